@@ -1,0 +1,23 @@
+# One library per concept; dependencies only point down:
+#   core <- moments <- gp <- policy ; moments <- cost ; {gp, policy, cost} <- propagation
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+function(pilco_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pilco/${name}/*.cpp)
+  add_library(pilco_${name} STATIC ${sources})
+  target_include_directories(pilco_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(pilco_${name} PUBLIC ${ARG_DEPS} PRIVATE pilco_options)
+  target_compile_features(pilco_${name} PUBLIC cxx_std_20)
+endfunction()
+
+pilco_module(core DEPS Eigen3::Eigen spdlog::spdlog OpenMP::OpenMP_CXX)
+pilco_module(moments DEPS pilco_core)
+pilco_module(gp DEPS pilco_moments)
+pilco_module(policy DEPS pilco_gp pilco_moments)
+pilco_module(cost DEPS pilco_moments)
+pilco_module(propagation DEPS pilco_gp pilco_policy pilco_cost)
+
+# Everything, for the application and the tests.
+add_library(pilco_lib INTERFACE)
+target_link_libraries(pilco_lib INTERFACE pilco_propagation)

@@ -1,0 +1,107 @@
+#pragma once
+// Policies (controllers) u = pi(x). At a Gaussian state they return the moments of the control
+// and C = s^{-1} cov(x, u), with derivatives with respect to the state distribution and to
+// the policy's own parameters (seed, chapter 3.2).
+#include <memory>
+
+#include "pilco/core/gaussian_map.hpp"
+#include "pilco/gp/gp_model.hpp"
+
+namespace pilco {
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+
+  [[nodiscard]] virtual Index inputDim() const = 0;
+  [[nodiscard]] virtual Index outputDim() const = 0;
+  [[nodiscard]] virtual Index numParams() const = 0;
+  /// The free parameters, flattened in the policy's documented order.
+  [[nodiscard]] virtual Vec params() const = 0;
+  virtual void setParams(const Vec& p) = 0;
+  [[nodiscard]] virtual std::unique_ptr<Policy> clone() const = 0;
+
+  /// Moments of the control for x ~ N(m, s). Derivatives::Input adds dXdm, dXds;
+  /// Derivatives::All also dXdp. Validates its arguments.
+  [[nodiscard]] GaussianMap predict(const Vec& m, const Mat& s,
+                                    Derivatives derivs = Derivatives::None) const;
+
+  /// The control at a known state.
+  [[nodiscard]] Vec control(const Vec& x) const;
+
+ protected:
+  [[nodiscard]] virtual GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const = 0;
+};
+
+/// conlin: u = w x + b. Parameters ordered [b (E); vec(w) (E x D, column-major)].
+class LinearPolicy final : public Policy {
+ public:
+  LinearPolicy(Mat w, Vec b);
+  [[nodiscard]] Index inputDim() const override { return w_.cols(); }
+  [[nodiscard]] Index outputDim() const override { return w_.rows(); }
+  [[nodiscard]] Index numParams() const override { return w_.size() + b_.size(); }
+  [[nodiscard]] Vec params() const override;
+  void setParams(const Vec& p) override;
+  [[nodiscard]] std::unique_ptr<Policy> clone() const override { return std::make_unique<LinearPolicy>(*this); }
+  [[nodiscard]] const Mat& weights() const { return w_; }
+  [[nodiscard]] const Vec& bias() const { return b_; }
+
+ protected:
+  [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
+
+ private:
+  Mat w_;
+  Vec b_;
+};
+
+/// congp: the mean of a GP with pseudo training set (centres, targets), i.e. an RBF network.
+/// The signal std is fixed to 1 and the noise std to 0.01 (log values 0 and log 0.01),
+/// whatever hyp holds, so only the log length-scales, centres and targets are learned.
+/// Parameters ordered [vec(hyp) ((D+2) x E); vec(centres) (n x D); vec(targets) (n x E)];
+/// the derivatives for the fixed hyp rows are zero.
+class RbfPolicy final : public Policy {
+ public:
+  RbfPolicy(Mat centres, Mat targets, Mat hyp);
+  [[nodiscard]] Index inputDim() const override { return centres_.cols(); }
+  [[nodiscard]] Index outputDim() const override { return targets_.cols(); }
+  [[nodiscard]] Index numParams() const override { return hyp_.size() + centres_.size() + targets_.size(); }
+  [[nodiscard]] Vec params() const override;
+  void setParams(const Vec& p) override;
+  [[nodiscard]] std::unique_ptr<Policy> clone() const override { return std::make_unique<RbfPolicy>(*this); }
+  [[nodiscard]] const Mat& centres() const { return centres_; }
+  [[nodiscard]] const Mat& targets() const { return targets_; }
+  [[nodiscard]] const Mat& hyp() const { return hyp_; }
+  /// The GP model the policy evaluates (hyp with the fixed rows overwritten).
+  [[nodiscard]] GpModel model() const;
+
+ protected:
+  [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
+
+ private:
+  Mat centres_, targets_, hyp_;
+};
+
+/// conCat: any policy followed by the saturation maxU (9 sin v + sin 3v) / 8 of its output.
+/// Parameters are the inner policy's.
+class SquashedPolicy final : public Policy {
+ public:
+  SquashedPolicy(std::unique_ptr<Policy> inner, Vec maxU);
+  SquashedPolicy(const SquashedPolicy& other);
+  [[nodiscard]] Index inputDim() const override { return inner_->inputDim(); }
+  [[nodiscard]] Index outputDim() const override { return maxU_.size(); }
+  [[nodiscard]] Index numParams() const override { return inner_->numParams(); }
+  [[nodiscard]] Vec params() const override { return inner_->params(); }
+  void setParams(const Vec& p) override { inner_->setParams(p); }
+  [[nodiscard]] std::unique_ptr<Policy> clone() const override { return std::make_unique<SquashedPolicy>(*this); }
+  [[nodiscard]] const Policy& inner() const { return *inner_; }
+  [[nodiscard]] const Vec& maxU() const { return maxU_; }
+
+ protected:
+  [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
+
+ private:
+  std::unique_ptr<Policy> inner_;
+  Vec maxU_;
+};
+
+}  // namespace pilco

@@ -1,0 +1,28 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# Catch2's main and the shared test helpers (reference-vector reader, comparisons), built once.
+add_library(pilco_test_support STATIC support/catch_main.cpp support/reference.cpp)
+target_include_directories(pilco_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pilco_test_support PUBLIC Catch2::Catch2 pilco_core yaml-cpp PRIVATE pilco_options)
+target_compile_definitions(pilco_test_support PUBLIC
+  PILCO_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
+
+# One test program per library module: tests/unit/<module>/*.cpp.
+function(pilco_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${module} ${sources})
+  target_link_libraries(test_${module} PRIVATE pilco_test_support ${ARGN} pilco_options)
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}: " PROPERTIES LABELS "${module}")
+endfunction()
+
+pilco_module_tests(core pilco_core)
+pilco_module_tests(moments pilco_moments)
+pilco_module_tests(gp pilco_gp)
+pilco_module_tests(policy pilco_policy)
+pilco_module_tests(cost pilco_cost)
+pilco_module_tests(propagation pilco_propagation)
+pilco_module_tests(contract pilco_lib)
