@@ -9,6 +9,7 @@ function(pilco_module name)
   target_include_directories(pilco_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(pilco_${name} PUBLIC ${ARG_DEPS} PRIVATE pilco_options)
   target_compile_features(pilco_${name} PUBLIC cxx_std_20)
+  set_target_properties(pilco_${name} PROPERTIES LINKER_LANGUAGE CXX)
 endfunction()
 
 pilco_module(core DEPS Eigen3::Eigen spdlog::spdlog OpenMP::OpenMP_CXX)

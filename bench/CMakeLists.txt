@@ -1,2 +1,0 @@
-add_executable(pilco_bench bench_moment_matching.cpp)
-target_link_libraries(pilco_bench PRIVATE pilco_lib pilco_options)

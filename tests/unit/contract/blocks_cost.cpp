@@ -1,0 +1,8 @@
+// Blocks of this module for the finite-difference contract (filled in with the module).
+#include "contract/blocks.hpp"
+
+namespace pilco::test {
+
+std::vector<BlockCase> costBlocks() { return {}; }
+
+}  // namespace pilco::test
