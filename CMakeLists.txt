@@ -23,12 +23,9 @@ find_package(CLI11 REQUIRED)
 # Warnings and optimisation flags shared by every target of the project.
 add_library(pilco_options INTERFACE)
 target_compile_options(pilco_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
-# GCC 12 reports false positives inside Eigen's AVX-512 kernels.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(pilco_options INTERFACE -Wno-maybe-uninitialized)
-endif()
 if(PILCO_NATIVE)
-  target_compile_options(pilco_options INTERFACE -march=native)
+  # AVX2/FMA; AVX-512 stays off: it gains little here and GCC 12 warns inside its intrinsics.
+  target_compile_options(pilco_options INTERFACE -march=native -mno-avx512f)
 endif()
 if(PILCO_SANITIZE)
   target_compile_options(pilco_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)

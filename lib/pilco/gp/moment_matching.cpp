@@ -1,0 +1,303 @@
+#include "pilco/gp/moment_matching.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "pilco/core/check.hpp"
+#include "pilco/core/cholesky.hpp"
+#include "pilco/core/error.hpp"
+#include "pilco/core/vectorize.hpp"
+
+namespace pilco {
+namespace {
+
+// Jitter of the inducing-point kernel matrix, as in the original FITC code (absolute).
+constexpr double kInducingRidge = 1e-6;
+// Variance added to the mean-only GP's outputs, as the original's gp2 does.
+constexpr double kMeanOnlyJitter = 1e-6;
+
+GpPredictor::Output fullOutput(const GpModel& model, Index a, bool withUncertainty) {
+  GpPredictor::Output out;
+  const Index D = model.inputDim();
+  const Vec h = model.hyp.col(a);
+  out.centres = model.inputs;
+  out.logEll = h.head(D);
+  out.logSf = h(D);
+  Mat K = seArdKernel(model.inputs, model.inputs, h);
+  K.diagonal().array() += std::exp(2.0 * h(D + 1));
+  const RobustCholesky chol = robustCholesky(K);
+  out.beta = chol.llt.solve(model.targets.col(a));
+  if (withUncertainty) out.invK = chol.llt.solve(Mat::Identity(K.rows(), K.cols()));
+  return out;
+}
+
+// FITC posterior in the inducing space: with Kmm = L L', V = L^{-1} Kmn,
+// Gamma = diag(Knn - Qnn) + sn^2 and A = I + V Gamma^{-1} V', the FITC predictive mean is
+// k_m(x)' beta with beta = L^{-T} A^{-1} V Gamma^{-1} y, and its variance
+// k(x,x) - k_m(x)' (Kmm^{-1} - B^{-1}) k_m(x) with B^{-1} = L^{-T} A^{-1} L^{-1}.
+GpPredictor::Output sparseOutput(const GpModel& model, Index a) {
+  GpPredictor::Output out;
+  const Index D = model.inputDim();
+  const Vec h = model.hyp.col(a);
+  const Mat& induce = model.induce[std::min<std::size_t>(static_cast<std::size_t>(a), model.induce.size() - 1)];
+  const Index np = induce.rows();
+  out.centres = induce;
+  out.logEll = h.head(D);
+  out.logSf = h(D);
+  const double sf2 = std::exp(2.0 * h(D));
+  const double sn2 = std::exp(2.0 * h(D + 1));
+
+  Mat Kmm = seArdKernel(induce, induce, h);
+  Kmm.diagonal().array() += kInducingRidge;
+  const Mat Kmn = seArdKernel(induce, model.inputs, h);
+  const RobustCholesky cholKmm = robustCholesky(Kmm);
+  const auto L = cholKmm.llt.matrixL();
+  const Mat V = L.solve(Kmn);
+  const Eigen::ArrayXd gamma = sf2 - V.colwise().squaredNorm().transpose().array() + sn2;
+  const Mat Vs = V.array().rowwise() / gamma.sqrt().transpose();  // V Gamma^{-1/2}
+  Mat A = Vs * Vs.transpose();
+  A.diagonal().array() += 1.0;
+  const RobustCholesky cholA = robustCholesky(A);
+  const Vec w = V * (model.targets.col(a).array() / gamma).matrix();
+  out.beta = L.transpose().solve(cholA.llt.solve(w));
+  // Kmm^{-1} - B^{-1} = L^{-T} (I - A^{-1}) L^{-1}
+  Mat middle = -cholA.llt.solve(Mat::Identity(np, np));
+  middle.diagonal().array() += 1.0;
+  const Mat Linv = L.solve(Mat::Identity(np, np));
+  out.invK = Linv.transpose() * middle * Linv;
+  out.invK = 0.5 * (out.invK + out.invK.transpose());
+  return out;
+}
+
+}  // namespace
+
+GpPredictor::GpPredictor(const GpModel& model, GpKind kind) : kind_(kind) {
+  model.validate();
+  if (kind_ == GpKind::Sparse && !model.sparse()) kind_ = GpKind::Full;
+  D_ = model.inputDim();
+  E_ = model.outputDim();
+  out_.reserve(static_cast<std::size_t>(E_));
+  for (Index a = 0; a < E_; ++a) {
+    switch (kind_) {
+      case GpKind::Full: out_.push_back(fullOutput(model, a, true)); break;
+      case GpKind::MeanOnly: out_.push_back(fullOutput(model, a, false)); break;
+      case GpKind::Sparse: out_.push_back(sparseOutput(model, a)); break;
+    }
+  }
+}
+
+Mat GpPredictor::mean(const Mat& x) const {
+  requireSize(x, x.rows(), D_, "GP test inputs");
+  requireFinite(x, "GP test inputs");
+  Mat out(x.rows(), E_);
+  for (Index a = 0; a < E_; ++a) {
+    const Output& o = out_[static_cast<std::size_t>(a)];
+    Vec h(D_ + 1);
+    h << o.logEll, o.logSf;
+    out.col(a) = seArdKernel(x, o.centres, h) * o.beta;
+  }
+  return out;
+}
+
+namespace {
+
+// Per-output quantities of the mean step, kept for the covariance step.
+struct OutputTerms {
+  Mat zeta;          // n x D, centres - m'
+  Mat zetaScaled;    // n x D, zeta Lambda^{-1}
+  Vec logK;          // n, 2 log sf - |zeta Lambda^{-1/2}|^2 / 2
+  Mat T;             // n x D, rows ((s + Lambda)^{-1} zeta_p)'
+  Vec lb;            // n, beta_p q_p
+  Mat A;             // D x D, (s + Lambda)^{-1}
+  Eigen::ArrayXd invLambda;  // D
+};
+
+// Derivatives of a non-central second moment E[f_a f_b] for one pair of outputs.
+struct PairTerms {
+  double value = 0.0;
+  Vec dm;  // D
+  Mat ds;  // D x D (symmetric)
+};
+
+// E[f_a f_b] = sum_pr W_pr Q_pr with W = beta_a beta_b' (minus K^{-1} on the diagonal pair).
+PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& betaA,
+                     const Vec& betaB, const Mat* invK, const Mat& s, bool derivs, Mat& Q) {
+  const Eigen::ArrayXd lambdaSum = ta.invLambda + tb.invLambda;
+  Mat R = s * lambdaSum.matrix().asDiagonal();
+  R.diagonal().array() += 1.0;
+  const Eigen::PartialPivLU<Mat> luR(R);
+  Mat Xi = luR.solve(s);  // R^{-1} s, symmetric
+  Xi = 0.5 * (Xi + Xi.transpose());
+  const double t = 1.0 / std::sqrt(luR.determinant());
+
+  // exponent(p, r) = logK_a(p) + logK_b(r) + z' Xi z / 2, z = zetaScaled_a(p) + zetaScaled_b(r)
+  const Mat aXi = ta.zetaScaled * Xi;
+  const Vec u = ta.logK + 0.5 * (aXi.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
+  const Vec v = tb.logK + 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix();
+  Q.noalias() = aXi * tb.zetaScaled.transpose();
+  Q = ((Q.array().colwise() + u.array()).rowwise() + v.array().transpose()).exp() * t;
+
+  PairTerms out;
+  if (invK == nullptr) {
+    const Vec Qb = Q * betaB;
+    out.value = betaA.dot(Qb);
+    if (!derivs) return out;
+    // Omega = diag(beta_a) Q diag(beta_b); rows sums r, column sums c.
+    const Vec r = betaA.cwiseProduct(Qb);
+    const Vec c = betaB.cwiseProduct(Q.transpose() * betaA);
+    const Mat Rinv = luR.inverse();
+    const Mat Ya = ta.zetaScaled * Rinv;  // rows z' R^{-1}
+    const Mat Yb = tb.zetaScaled * Rinv;
+    const Mat OmegaYb = betaA.asDiagonal() * (Q * (betaB.asDiagonal() * Yb));
+    out.dm = Ya.transpose() * r + Yb.transpose() * c;
+    const Mat cross = Ya.transpose() * OmegaYb;
+    out.ds = 0.5 * (Ya.transpose() * r.asDiagonal() * Ya + Yb.transpose() * c.asDiagonal() * Yb +
+                    cross + cross.transpose());
+    const Mat LambdaRinv = lambdaSum.matrix().asDiagonal() * Rinv;
+    out.ds -= 0.5 * out.value * symmetricPart(LambdaRinv);
+    return out;
+  }
+  // Diagonal pair with model uncertainty: the weights are a full matrix.
+  Mat& Omega = Q;
+  Omega.array() *= (betaA * betaB.transpose() - *invK).array();
+  out.value = Omega.sum();
+  if (!derivs) return out;
+  const Vec r = Omega.rowwise().sum();
+  const Vec c = Omega.colwise().sum().transpose();
+  const Mat Rinv = luR.inverse();
+  const Mat Ya = ta.zetaScaled * Rinv;
+  const Mat Yb = tb.zetaScaled * Rinv;
+  const Mat OmegaYb = Omega * Yb;
+  out.dm = Ya.transpose() * r + Yb.transpose() * c;
+  const Mat cross = Ya.transpose() * OmegaYb;
+  out.ds = 0.5 * (Ya.transpose() * r.asDiagonal() * Ya + Yb.transpose() * c.asDiagonal() * Yb +
+                  cross + cross.transpose());
+  const Mat LambdaRinv = lambdaSum.matrix().asDiagonal() * Rinv;
+  out.ds -= 0.5 * out.value * symmetricPart(LambdaRinv);
+  return out;
+}
+
+}  // namespace
+
+GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs) const {
+  requireVectorSize(m, D_, "GP test input mean");
+  requireGaussian(m, s, "GP test input");
+  const bool d = derivs != Derivatives::None;
+  const Index D = D_, E = E_;
+
+  GaussianMap g;
+  g.M.resize(E);
+  g.S.resize(E, E);
+  g.C.resize(D, E);
+  if (d) {
+    g.dMdm.setZero(E, D);
+    g.dMds.setZero(E, D * D);
+    g.dCdm.setZero(D * E, D);
+    g.dCds.setZero(D * E, D * D);
+    g.dSdm.setZero(E * E, D);
+    g.dSds.setZero(E * E, D * D);
+  }
+
+  // 1) Means and s^{-1} cov(x, f).
+  std::vector<OutputTerms> terms(static_cast<std::size_t>(E));
+  for (Index a = 0; a < E; ++a) {
+    const Output& o = out_[static_cast<std::size_t>(a)];
+    OutputTerms& tt = terms[static_cast<std::size_t>(a)];
+    const Eigen::ArrayXd invEll = (-o.logEll.array()).exp();
+    tt.invLambda = invEll.square();
+    tt.zeta = o.centres.rowwise() - m.transpose();
+    const Mat in = tt.zeta.array().rowwise() * invEll.transpose();
+    Mat B = invEll.matrix().asDiagonal() * s * invEll.matrix().asDiagonal();
+    B.diagonal().array() += 1.0;
+    const Eigen::LLT<Mat> cholB(B);
+    if (cholB.info() != Eigen::Success) throw NumericalError("GP prediction: I + L^-1 s L^-1 is not positive definite");
+    const Mat tIn = cholB.solve(in.transpose()).transpose();  // in B^{-1}
+    const Eigen::ArrayXd l = (-0.5 * (in.array() * tIn.array()).rowwise().sum()).exp();
+    tt.T = tIn.array().rowwise() * invEll.transpose();
+    const double logDetB = 2.0 * cholB.matrixLLT().diagonal().array().log().sum();
+    const double c = std::exp(2.0 * o.logSf - 0.5 * logDetB);
+    tt.lb = (l * o.beta.array()).matrix() * c;
+    tt.zetaScaled = tt.zeta.array().rowwise() * tt.invLambda.transpose();
+    tt.logK = (2.0 * o.logSf - 0.5 * in.rowwise().squaredNorm().array()).matrix();
+
+    g.M(a) = tt.lb.sum();
+    g.C.col(a) = tt.T.transpose() * tt.lb;
+
+    if (d) {
+      tt.A = invEll.matrix().asDiagonal() * cholB.solve(Mat(invEll.matrix().asDiagonal())) ;
+      tt.A = 0.5 * (tt.A + tt.A.transpose());
+      const Mat TlT = tt.T.transpose() * tt.lb.asDiagonal() * tt.T;
+      g.dMdm.row(a) = g.C.col(a).transpose();
+      const Mat dMds = 0.5 * (TlT - g.M(a) * tt.A);
+      g.dMds.row(a) = vec(dMds).transpose();
+      g.dCdm.middleRows(a * D, D) = 2.0 * dMds;
+      // dV_i/ds_kl = -(A_ik V_l + A_il V_k)/2 + sum_p lb_p t_pi t_pk t_pl / 2 - V_i A_kl / 2
+      const Vec& Va = g.C.col(a);
+      for (Index i = 0; i < D; ++i) {
+        const Mat third = tt.T.transpose() * (tt.lb.array() * tt.T.col(i).array()).matrix().asDiagonal() * tt.T;
+        Mat dVi = 0.5 * third - 0.5 * Va(i) * tt.A;
+        dVi -= 0.5 * (tt.A.row(i).transpose() * Va.transpose() + Va * tt.A.row(i));
+        g.dCds.row(i + a * D) = vec(dVi).transpose();
+      }
+    }
+  }
+
+  // 2) Non-central second moments, pair by pair; the pairs are independent.
+  const Index numPairs = E * (E + 1) / 2;
+  std::vector<PairTerms> pairs(static_cast<std::size_t>(numPairs));
+  std::vector<std::pair<Index, Index>> index;
+  for (Index a = 0; a < E; ++a)
+    for (Index b = 0; b <= a; ++b) index.emplace_back(a, b);
+
+  const bool meanOnly = kind_ == GpKind::MeanOnly;
+  std::string failure;
+#pragma omp parallel
+  {
+    Mat Q;
+#pragma omp for schedule(dynamic, 1)
+    for (Index k = 0; k < numPairs; ++k) {
+      const auto [a, b] = index[static_cast<std::size_t>(k)];
+      const Output& oa = out_[static_cast<std::size_t>(a)];
+      const Output& ob = out_[static_cast<std::size_t>(b)];
+      const Mat* invK = (a == b && !meanOnly) ? &oa.invK : nullptr;
+      try {
+        pairs[static_cast<std::size_t>(k)] =
+            pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)],
+                       oa.beta, ob.beta, invK, s, d, Q);
+      } catch (const std::exception& e) {
+#pragma omp critical
+        failure = e.what();
+      }
+    }
+  }
+  if (!failure.empty()) throw NumericalError("GP prediction: " + failure);
+
+  for (Index k = 0; k < numPairs; ++k) {
+    const auto [a, b] = index[static_cast<std::size_t>(k)];
+    const PairTerms& pt = pairs[static_cast<std::size_t>(k)];
+    double value = pt.value;
+    if (a == b) value += meanOnly ? kMeanOnlyJitter : std::exp(2.0 * out_[static_cast<std::size_t>(a)].logSf);
+    const double cov = value - g.M(a) * g.M(b);
+    g.S(a, b) = cov;
+    g.S(b, a) = cov;
+    if (d) {
+      const RowVec dm = pt.dm.transpose() - g.M(a) * g.dMdm.row(b) - g.M(b) * g.dMdm.row(a);
+      const RowVec ds = vec(pt.ds).transpose() - g.M(a) * g.dMds.row(b) - g.M(b) * g.dMds.row(a);
+      g.dSdm.row(vecIndex(a, b, E)) = dm;
+      g.dSdm.row(vecIndex(b, a, E)) = dm;
+      g.dSds.row(vecIndex(a, b, E)) = ds;
+      g.dSds.row(vecIndex(b, a, E)) = ds;
+    }
+  }
+  if (!g.M.allFinite() || !g.S.allFinite() || !g.C.allFinite()) {
+    throw NumericalError("GP prediction produced non-finite moments");
+  }
+  return g;
+}
+
+GaussianMap gpPredict(const GpModel& model, GpKind kind, const Vec& m, const Mat& s,
+                      Derivatives derivs) {
+  return GpPredictor(model, kind).predict(m, s, derivs);
+}
+
+}  // namespace pilco
