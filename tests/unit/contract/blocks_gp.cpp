@@ -1,8 +1,37 @@
-// Blocks of this module for the finite-difference contract (filled in with the module).
+// GP predictions at uncertain inputs for the finite-difference contract.
+#include <memory>
+
 #include "contract/blocks.hpp"
+#include "gp/gp_fixtures.hpp"
+#include "pilco/gp/moment_matching.hpp"
 
 namespace pilco::test {
 
-std::vector<BlockCase> gpBlocks() { return {}; }
+namespace {
+
+BlockCase gpBlock(const std::string& name, const GpModel& model, GpKind kind, Rng& rng) {
+  auto gp = std::make_shared<GpPredictor>(model, kind);
+  BlockCase b;
+  b.name = name;
+  b.m = rng.normalVector(model.inputDim()) * 0.5;
+  b.s = rng.spdMatrix(model.inputDim(), 0.2);
+  b.eval = [gp](const Vec& m, const Mat& s, const Vec&, bool d) {
+    return gp->predict(m, s, d ? Derivatives::Input : Derivatives::None);
+  };
+  return b;
+}
+
+}  // namespace
+
+std::vector<BlockCase> gpBlocks() {
+  Rng rng(2024);
+  std::vector<BlockCase> out;
+  out.push_back(gpBlock("gp0 full GP (D=3, E=2, n=20)", randomGpModel(rng, 20, 3, 2), GpKind::Full, rng));
+  out.push_back(gpBlock("gp0 full GP (D=6, E=4, n=30)", randomGpModel(rng, 30, 6, 4), GpKind::Full, rng));
+  out.push_back(gpBlock("gp1 FITC shared inducing (D=3, E=2, n=30, np=8)", randomGpModel(rng, 30, 3, 2, 8), GpKind::Sparse, rng));
+  out.push_back(gpBlock("gp1 FITC inducing per output (D=4, E=3, n=30, np=6)", randomGpModel(rng, 30, 4, 3, 6, true), GpKind::Sparse, rng));
+  out.push_back(gpBlock("gp2 mean-only GP (D=4, E=2, n=15)", randomGpModel(rng, 15, 4, 2), GpKind::MeanOnly, rng));
+  return out;
+}
 
 }  // namespace pilco::test
