@@ -83,6 +83,10 @@ GpPredictor::GpPredictor(const GpModel& model, GpKind kind) : kind_(kind) {
       case GpKind::MeanOnly: out_.push_back(fullOutput(model, a, false)); break;
       case GpKind::Sparse: out_.push_back(sparseOutput(model, a)); break;
     }
+    if (kind_ != GpKind::MeanOnly) {
+      const Output& o = out_.back();
+      diagWeights_.push_back(o.beta * o.beta.transpose() - o.invK);
+    }
   }
 }
 
@@ -119,18 +123,25 @@ struct PairTerms {
   Mat ds;  // D x D (symmetric)
 };
 
-// E[f_a f_b] = sum_pr W_pr Q_pr with W = beta_a beta_b' (minus K^{-1} on the diagonal pair).
+// E[f_a f_b] = sum_pr W_pr Q_pr with W = beta_a beta_b' for a != b, and W = beta beta' - K^{-1}
+// (full, precomputed) on the diagonal pair. With y_pr = R^{-T} z_pr (z as in the header):
+//   dE/dm = sum_pr Omega_pr y_pr,
+//   dE/ds = sum_pr Omega_pr (y_pr y_pr' - Lambda' R^{-1}) / 2,   Omega = W .* Q,
+// and, since z_pr = zs_a(p) + zs_b(r), both reduce to the row sums r and column sums c of Omega
+// and the product Omega zs_b: O(n^2 D) in all.
 PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& betaA,
-                     const Vec& betaB, const Mat* invK, const Mat& s, bool derivs, Mat& Q) {
+                     const Vec& betaB, const Mat* weights, const Mat& s, bool derivs, Mat& Q) {
+  const Index D = s.rows();
   const Eigen::ArrayXd lambdaSum = ta.invLambda + tb.invLambda;
   Mat R = s * lambdaSum.matrix().asDiagonal();
   R.diagonal().array() += 1.0;
   const Eigen::PartialPivLU<Mat> luR(R);
-  Mat Xi = luR.solve(s);  // R^{-1} s, symmetric
+  const Mat Rinv = luR.inverse();
+  Mat Xi = Rinv * s;  // R^{-1} s, symmetric
   Xi = 0.5 * (Xi + Xi.transpose());
   const double t = 1.0 / std::sqrt(luR.determinant());
 
-  // exponent(p, r) = logK_a(p) + logK_b(r) + z' Xi z / 2, z = zetaScaled_a(p) + zetaScaled_b(r)
+  // exponent(p, r) = logK_a(p) + logK_b(r) + z' Xi z / 2
   const Mat aXi = ta.zetaScaled * Xi;
   const Vec u = ta.logK + 0.5 * (aXi.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
   const Vec v = tb.logK + 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix();
@@ -138,42 +149,46 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
   Q = ((Q.array().colwise() + u.array()).rowwise() + v.array().transpose()).exp() * t;
 
   PairTerms out;
-  if (invK == nullptr) {
-    const Vec Qb = Q * betaB;
-    out.value = betaA.dot(Qb);
-    if (!derivs) return out;
-    // Omega = diag(beta_a) Q diag(beta_b); rows sums r, column sums c.
-    const Vec r = betaA.cwiseProduct(Qb);
-    const Vec c = betaB.cwiseProduct(Q.transpose() * betaA);
-    const Mat Rinv = luR.inverse();
-    const Mat Ya = ta.zetaScaled * Rinv;  // rows z' R^{-1}
-    const Mat Yb = tb.zetaScaled * Rinv;
-    const Mat OmegaYb = betaA.asDiagonal() * (Q * (betaB.asDiagonal() * Yb));
-    out.dm = Ya.transpose() * r + Yb.transpose() * c;
-    const Mat cross = Ya.transpose() * OmegaYb;
-    out.ds = 0.5 * (Ya.transpose() * r.asDiagonal() * Ya + Yb.transpose() * c.asDiagonal() * Yb +
-                    cross + cross.transpose());
-    const Mat LambdaRinv = lambdaSum.matrix().asDiagonal() * Rinv;
-    out.ds -= 0.5 * out.value * symmetricPart(LambdaRinv);
-    return out;
+  Vec r, c;
+  Mat OmegaB;  // Omega zs_b, n_a x D
+  if (weights == nullptr) {
+    if (!derivs) {
+      out.value = betaA.dot(Q * betaB);
+      return out;
+    }
+    // Omega = diag(beta_a) Q diag(beta_b): one product gives Q beta_b and Q diag(beta_b) zs_b.
+    Mat rhs(tb.zetaScaled.rows(), D + 1);
+    rhs.col(0) = betaB;
+    rhs.rightCols(D) = betaB.asDiagonal() * tb.zetaScaled;
+    const Mat prod = Q * rhs;
+    r = betaA.cwiseProduct(prod.col(0));
+    out.value = r.sum();
+    OmegaB = betaA.asDiagonal() * prod.rightCols(D);
+    c = betaB.cwiseProduct(Q.transpose() * betaA);
+  } else {
+    Mat& Omega = Q;
+    Omega.array() *= weights->array();
+    if (!derivs) {
+      out.value = Omega.sum();
+      return out;
+    }
+    Mat rhs(tb.zetaScaled.rows(), D + 1);
+    rhs.col(0).setOnes();
+    rhs.rightCols(D) = tb.zetaScaled;
+    const Mat prod = Omega * rhs;
+    r = prod.col(0);
+    out.value = r.sum();
+    OmegaB = prod.rightCols(D);
+    c = r;  // Omega is symmetric on the diagonal pair
   }
-  // Diagonal pair with model uncertainty: the weights are a full matrix.
-  Mat& Omega = Q;
-  Omega.array() *= (betaA * betaB.transpose() - *invK).array();
-  out.value = Omega.sum();
-  if (!derivs) return out;
-  const Vec r = Omega.rowwise().sum();
-  const Vec c = Omega.colwise().sum().transpose();
-  const Mat Rinv = luR.inverse();
-  const Mat Ya = ta.zetaScaled * Rinv;
-  const Mat Yb = tb.zetaScaled * Rinv;
-  const Mat OmegaYb = Omega * Yb;
-  out.dm = Ya.transpose() * r + Yb.transpose() * c;
-  const Mat cross = Ya.transpose() * OmegaYb;
-  out.ds = 0.5 * (Ya.transpose() * r.asDiagonal() * Ya + Yb.transpose() * c.asDiagonal() * Yb +
-                  cross + cross.transpose());
-  const Mat LambdaRinv = lambdaSum.matrix().asDiagonal() * Rinv;
-  out.ds -= 0.5 * out.value * symmetricPart(LambdaRinv);
+  // y rows: zs R^{-1}; every sum below is a D x D product of n x D factors.
+  const Mat AtRA = ta.zetaScaled.transpose() * r.asDiagonal() * ta.zetaScaled;
+  const Mat BtCB = tb.zetaScaled.transpose() * c.asDiagonal() * tb.zetaScaled;
+  const Mat AtOB = ta.zetaScaled.transpose() * OmegaB;
+  out.dm = Rinv.transpose() * (ta.zetaScaled.transpose() * r + tb.zetaScaled.transpose() * c);
+  const Mat cross = Rinv.transpose() * AtOB * Rinv;
+  out.ds = 0.5 * (Rinv.transpose() * (AtRA + BtCB) * Rinv + cross + cross.transpose());
+  out.ds -= 0.5 * out.value * symmetricPart(lambdaSum.matrix().asDiagonal() * Rinv);
   return out;
 }
 
@@ -259,11 +274,11 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs)
       const auto [a, b] = index[static_cast<std::size_t>(k)];
       const Output& oa = out_[static_cast<std::size_t>(a)];
       const Output& ob = out_[static_cast<std::size_t>(b)];
-      const Mat* invK = (a == b && !meanOnly) ? &oa.invK : nullptr;
+      const Mat* weights = (a == b && !meanOnly) ? &diagWeights_[static_cast<std::size_t>(a)] : nullptr;
       try {
         pairs[static_cast<std::size_t>(k)] =
             pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)],
-                       oa.beta, ob.beta, invK, s, d, Q);
+                       oa.beta, ob.beta, weights, s, d, Q);
       } catch (const std::exception& e) {
 #pragma omp critical
         failure = e.what();

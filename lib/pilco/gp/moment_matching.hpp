@@ -61,6 +61,7 @@ class GpPredictor {
   GpKind kind_;
   Index D_ = 0, E_ = 0;
   std::vector<Output> out_;
+  std::vector<Mat> diagWeights_;  ///< beta beta' - K^{-1} per output (not for the mean-only GP)
 };
 
 /// gp0 / gp1 / gp2 in one call, for convenience.

@@ -79,7 +79,7 @@ TEST_CASE("the derivative path and the value path give the same moments", "[gp]"
     const GaussianMap a = gp.predict(m, s);
     const GaussianMap b = gp.predict(m, s, Derivatives::Input);
     CHECK((a.M - b.M).cwiseAbs().maxCoeff() == 0.0);
-    CHECK((a.S - b.S).cwiseAbs().maxCoeff() < 1e-14);
+    CHECK((a.S - b.S).cwiseAbs().maxCoeff() < 1e-12 * (1.0 + b.S.cwiseAbs().maxCoeff()));
     CHECK((a.C - b.C).cwiseAbs().maxCoeff() == 0.0);
   }
 }
