@@ -56,12 +56,15 @@ double relativeDifference(const Mat& analytic, const Mat& numeric) {
 
 double maxScaledError(const Mat& analytic, const Mat& numeric, double floor) {
   if (analytic.rows() != numeric.rows() || analytic.cols() != numeric.cols()) return INFINITY;
+  // Entries far below the block's largest are compared on the block's scale: central
+  // differences carry an absolute rounding error proportional to the function's size.
+  const double blockFloor = floor * std::max(1.0, analytic.cwiseAbs().maxCoeff());
   double worst = 0.0;
   for (Index j = 0; j < analytic.cols(); ++j) {
     for (Index i = 0; i < analytic.rows(); ++i) {
       const double a = analytic(i, j);
       const double n = numeric(i, j);
-      const double scale = std::max({std::abs(a), std::abs(n), floor});
+      const double scale = std::max({std::abs(a), std::abs(n), blockFloor});
       worst = std::max(worst, std::abs(a - n) / scale);
     }
   }
@@ -84,7 +87,7 @@ void compare(std::vector<GradientCheckEntry>& out, const std::string& what, cons
   const Index offsets[3] = {0, nM, nM + nS};
   const Index sizes[3] = {nM, nS, nC};
   for (int b = 0; b < 3; ++b) {
-    if (sizes[b] == 0) continue;
+    if (sizes[b] == 0 || numeric.cols() == 0) continue;  // no such output, or no such input
     const Mat& analytic = *blocks[b];
     const Mat num = numeric.middleRows(offsets[b], sizes[b]);
     GradientCheckEntry e{std::string(names[b]) + what, 0.0};
@@ -102,6 +105,7 @@ void compare(std::vector<GradientCheckEntry>& out, const std::string& what, cons
 std::vector<GradientCheckEntry> checkBlockGradients(const BlockFunction& f, const Vec& m,
                                                     const Mat& s, const Vec& p, double h,
                                                     double floor) {
+  if (!(floor > 0.0)) throw InvalidArgument("gradient check: the floor must be positive");
   const GaussianMap g = f(m, s, p, true);
   const Index nM = g.M.size(), nS = g.S.size(), nC = g.C.size();
   std::vector<GradientCheckEntry> out;

@@ -20,8 +20,8 @@ Mat finiteDifferenceCovarianceJacobian(const std::function<Vec(const Mat&)>& f, 
 /// The package's checkgrad measure ||a - b|| / ||a + b|| (0 when both are zero).
 double relativeDifference(const Mat& analytic, const Mat& numeric);
 
-/// Relative difference between analytic and finite-difference blocks, using an absolute floor:
-/// max over entries of |a - n| / max(|a|, |n|, floor).
+/// Relative difference between analytic and finite-difference blocks:
+/// max over entries of |a - n| / max(|a|, |n|, floor * max(1, max |a|)).
 double maxScaledError(const Mat& analytic, const Mat& numeric, double floor);
 
 /// A block seen as a function of (m, s, p); with `derivs` it must fill every derivative
@@ -36,6 +36,6 @@ struct GradientCheckEntry {
 /// Compare every derivative block of `f` at (m, s, p) with central differences of step h.
 std::vector<GradientCheckEntry> checkBlockGradients(const BlockFunction& f, const Vec& m,
                                                     const Mat& s, const Vec& p, double h = 1e-6,
-                                                    double floor = 1e-6);
+                                                    double floor = 1e-3);
 
 }  // namespace pilco

@@ -10,6 +10,8 @@ using namespace pilco::test;
 
 namespace {
 
+constexpr double kStep = 1e-5;
+
 std::vector<BlockCase> allBlocks() {
   std::vector<BlockCase> all;
   for (auto list : {momentBlocks, costBlocks, gpBlocks, policyBlocks, propagationBlocks}) {
@@ -20,7 +22,9 @@ std::vector<BlockCase> allBlocks() {
 }
 
 void requireGradientsMatch(const BlockCase& block) {
-  const auto entries = checkBlockGradients(block.eval, block.m, block.s, block.p);
+  // Step 1e-5: the GP moments carry rounding noise of ~1e-12 (cancellation in E[ff] - M M'), so
+  // smaller steps measure noise rather than the derivative.
+  const auto entries = checkBlockGradients(block.eval, block.m, block.s, block.p, kStep);
   REQUIRE(!entries.empty());
   for (const auto& e : entries) {
     INFO(block.name << " " << e.name << ": max scaled error " << e.error);
@@ -56,7 +60,7 @@ TEST_CASE("finite-difference contract: a deliberately wrong derivative is caught
       const Mat* blk[3] = {&probe.dMdm, &probe.dSds, &probe.dCdm};
       if (blk[target]->size() == 0) continue;
       const char* names[3] = {"dMdm", "dSds", "dCdm"};
-      const auto entries = checkBlockGradients(wrong, block.m, block.s, block.p);
+      const auto entries = checkBlockGradients(wrong, block.m, block.s, block.p, kStep);
       bool flagged = false;
       for (const auto& e : entries) {
         if (e.name == names[target] && e.error > block.tolerance) flagged = true;
