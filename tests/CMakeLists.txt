@@ -27,3 +27,23 @@ pilco_module_tests(policy pilco_policy)
 pilco_module_tests(cost pilco_cost)
 pilco_module_tests(propagation pilco_propagation)
 pilco_module_tests(contract pilco_lib)
+
+# ------------------------------------------------------------------------------------------------
+# Command-line tests of the pilco program (tests/cli): exit codes and messages. Label: cli.
+# ------------------------------------------------------------------------------------------------
+set(PILCO_CLI_TEST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
+function(pilco_cli_test title)
+  add_test(NAME "cli: ${title}" COMMAND bash ${PILCO_CLI_TEST_SCRIPT} $<TARGET_FILE:pilco> ${ARGN})
+  set_tests_properties("cli: ${title}" PROPERTIES LABELS cli)
+endfunction()
+
+pilco_cli_test("--help lists every planned subcommand" help)
+foreach(command check list schema rollout train learn evaluate run)
+  pilco_cli_test("${command} is not available yet and exits 3" unavailable ${command})
+endforeach()
+pilco_cli_test("an unknown option exits 2" unknown-option)
+pilco_cli_test("an invalid option value exits 2" bad-value)
+pilco_cli_test("a missing or unknown subcommand exits 2" no-subcommand)
+pilco_cli_test("--version prints the version" version)
+pilco_cli_test("check-gradients --horizon 3 passes" check-gradients)
+pilco_cli_test("--log-level controls the messages on stderr" log-level)

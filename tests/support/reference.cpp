@@ -88,7 +88,8 @@ void requireClose(const Mat& actual, const Mat& expected, double rel, double abs
       const double e = expected(i, j);
       const double a = actual(i, j);
       const double tol = std::max(rel * std::abs(e), abs);
-      const double excess = std::abs(a - e) / tol;
+      const double err = std::abs(a - e);
+      const double excess = err == 0.0 ? 0.0 : err / tol;
       if (!(excess <= worst)) {  // also catches NaN
         worst = std::isnan(excess) ? INFINITY : excess;
         wi = i;

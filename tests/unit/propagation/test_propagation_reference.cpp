@@ -106,6 +106,12 @@ TEST_CASE("value: the cart-pole pipeline's trained model and initial policy over
   const Vec m0 = vector(c["inputs"]["mu0Sim"]);
   const Mat S0 = matrix(c["inputs"]["S0Sim"]);
 
+  // The trained model is ill-conditioned enough (signal-to-noise ratios near 100, length-scales
+  // up to 270) that perturbing its training targets by 1e-16 relative moves the predicted means
+  // by up to 4e-8 over the horizon: the per-step predictions are compared at 1e-7 relative / 1e-7
+  // absolute, the value, which sums them, at 1e-8.
+  constexpr double kPipelineRel = 1e-7;
+  constexpr double kPipelineAbs = 1e-7;
   const Trajectory traj = predictTrajectory(m0, S0, layout, gp, *policy, *cost, H);
   const Mat M = matrix(out["initial_policy"]["M"]);
   const auto Sigma = pages(out["initial_policy"]["Sigma"]);
@@ -113,10 +119,10 @@ TEST_CASE("value: the cart-pole pipeline's trained model and initial policy over
   const Mat fantasyStd = matrix(out["initial_policy"]["fantasy_std"]);
   for (int t = 0; t <= H; ++t) {
     const auto k = static_cast<std::size_t>(t);
-    requireClose(traj.means[k], M.col(t), 1e-8, 1e-10, "pred M step " + std::to_string(t));
-    requireClose(traj.covariances[k], Sigma[k], 1e-8, 1e-10, "pred Sigma step " + std::to_string(t));
-    requireClose(Mat::Constant(1, 1, traj.costMean[k]), Mat::Constant(1, 1, fantasyMean(0, t)), 1e-8, 1e-10, "fantasy mean step " + std::to_string(t));
-    requireClose(Mat::Constant(1, 1, traj.costStd[k]), Mat::Constant(1, 1, fantasyStd(0, t)), 1e-7, 1e-9, "fantasy std step " + std::to_string(t));
+    requireClose(traj.means[k], M.col(t), kPipelineRel, kPipelineAbs, "pred M step " + std::to_string(t));
+    requireClose(traj.covariances[k], Sigma[k], kPipelineRel, kPipelineAbs, "pred Sigma step " + std::to_string(t));
+    requireClose(Mat::Constant(1, 1, traj.costMean[k]), Mat::Constant(1, 1, fantasyMean(0, t)), kPipelineRel, kPipelineAbs, "fantasy mean step " + std::to_string(t));
+    requireClose(Mat::Constant(1, 1, traj.costStd[k]), Mat::Constant(1, 1, fantasyStd(0, t)), kPipelineRel, kPipelineAbs, "fantasy std step " + std::to_string(t));
   }
 
   const ValueResult r = value(m0, S0, layout, gp, *policy, *cost, H, 1.0, true);

@@ -1,0 +1,127 @@
+// congp: the RBF policy, the mean of a GP with pseudo training set and fixed signal / noise.
+#include <cmath>
+
+#include "pilco/core/error.hpp"
+#include "pilco/core/vectorize.hpp"
+#include "pilco/gp/moment_matching.hpp"
+#include "policy/policy_testing.hpp"
+
+using namespace pilco;
+using namespace pilco::test;
+
+TEST_CASE("RBF policy matches congp", "[policy][rbf][reference]") {
+  const auto cases = referenceCases("control_congp.json");
+  REQUIRE(cases.size() == 3);
+  for (const auto& c : cases) {
+    INFO(c["name"].as<std::string>());
+    const auto policy = rbfFromReference(c["inputs"]["policy"]);
+    requirePolicyMatchesReference(*policy, c);
+  }
+}
+
+TEST_CASE("RBF policy derivatives match finite differences", "[policy][rbf][fd]") {
+  struct Shape {
+    Index D, E, n;
+  };
+  for (const Shape sh : {Shape{1, 1, 4}, Shape{3, 2, 8}, Shape{5, 1, 12}}) {
+    Rng rng(300 + static_cast<std::uint64_t>(sh.D));
+    const auto policy = randomRbf(rng, sh.D, sh.E, sh.n);
+    const Vec m = 0.5 * rng.normalVector(sh.D);
+    const Mat s = rng.spdMatrix(sh.D, 0.3);
+    INFO("D=" << sh.D << " E=" << sh.E << " n=" << sh.n);
+    requirePolicyGradients(*policy, m, s);
+  }
+}
+
+TEST_CASE("RBF policy fixes the signal and noise hyper-parameters", "[policy][rbf]") {
+  Rng rng(17);
+  const auto policy = randomRbf(rng, 3, 2, 6);
+  const Vec m = 0.3 * rng.normalVector(3);
+  const Mat s = rng.spdMatrix(3, 0.3);
+  const GaussianMap g = policy->predict(m, s, Derivatives::All);
+
+  const GpModel model = policy->model();
+  CHECK(model.hyp.topRows(3) == policy->hyp().topRows(3));
+  CHECK((model.hyp.row(3).array() == 0.0).all());
+  CHECK((model.hyp.row(4).array() == std::log(0.01)).all());
+
+  // Other values in the fixed rows change nothing, and their derivative columns are zero.
+  auto other = policy->clone();
+  Vec p = policy->params();
+  for (Index a = 0; a < 2; ++a) {
+    p(vecIndex(3, a, 5)) += 0.7;
+    p(vecIndex(4, a, 5)) -= 0.4;
+  }
+  other->setParams(p);
+  const GaussianMap h = other->predict(m, s);
+  CHECK(h.M == g.M);
+  CHECK(h.S == g.S);
+  CHECK(h.C == g.C);
+  for (Index a = 0; a < 2; ++a) {
+    for (Index r : {3, 4}) {
+      const Index col = vecIndex(r, a, 5);
+      CHECK(g.dMdp.col(col).isZero(0.0));
+      CHECK(g.dSdp.col(col).isZero(0.0));
+      CHECK(g.dCdp.col(col).isZero(0.0));
+    }
+  }
+  // The learned hyper-parameters (length-scales) do have an effect.
+  CHECK(g.dMdp.col(vecIndex(0, 0, 5)).norm() > 0.0);
+}
+
+TEST_CASE("RBF policy parameters are [vec(hyp); vec(centres); vec(targets)]", "[policy][rbf]") {
+  Rng rng(4);
+  auto policy = randomRbf(rng, 2, 2, 3);
+  REQUIRE(policy->numParams() == 8 + 6 + 6);
+  Vec expected(20);
+  expected << vec(policy->hyp()), vec(policy->centres()), vec(policy->targets());
+  CHECK(policy->params() == expected);
+  const Vec p = Vec::LinSpaced(20, -1.0, 1.0);
+  policy->setParams(p);
+  CHECK(policy->hyp() == unvec(p.head(8), 4, 2));
+  CHECK(policy->centres() == unvec(p.segment(8, 6), 3, 2));
+  CHECK(policy->targets() == unvec(p.tail(6), 3, 2));
+}
+
+TEST_CASE("RBF policy control is the GP mean at the state", "[policy][rbf]") {
+  Rng rng(21);
+  const auto policy = randomRbf(rng, 4, 2, 10);
+  const GpPredictor gp(policy->model(), GpKind::MeanOnly);
+  for (int k = 0; k < 5; ++k) {
+    const Vec x = rng.normalVector(4);
+    const Vec u = policy->control(x);
+    const Vec ref = gp.mean(x.transpose()).transpose();
+    requireClose(u, ref, 1e-11, 1e-13, "control");
+  }
+}
+
+TEST_CASE("RBF policy rejects invalid arguments", "[policy][rbf][invalid]") {
+  CHECK_THROWS_AS(RbfPolicy(Mat::Ones(4, 2), Mat::Ones(3, 1), Mat::Zero(4, 1)), InvalidArgument);
+  CHECK_THROWS_AS(RbfPolicy(Mat::Ones(4, 2), Mat::Ones(4, 1), Mat::Zero(3, 1)), InvalidArgument);
+  CHECK_THROWS_AS(RbfPolicy(Mat::Ones(4, 2), Mat::Ones(4, 1), Mat::Zero(4, 2)), InvalidArgument);
+  CHECK_THROWS_AS(RbfPolicy(Mat(0, 2), Mat(0, 1), Mat::Zero(4, 1)), InvalidArgument);
+  Mat nanCentres = Mat::Ones(4, 2);
+  nanCentres(2, 1) = std::nan("");
+  CHECK_THROWS_AS(RbfPolicy(nanCentres, Mat::Ones(4, 1), Mat::Zero(4, 1)), InvalidArgument);
+
+  Rng rng(8);
+  auto policy = randomRbf(rng, 3, 1, 5);
+  const Vec m = Vec::Zero(3);
+  const Mat s = 0.1 * Mat::Identity(3, 3);
+  CHECK_THROWS_AS(policy->predict(Vec::Zero(2), Mat::Identity(2, 2)), InvalidArgument);
+  CHECK_THROWS_AS(policy->predict(m, Mat::Identity(4, 4), Derivatives::All), InvalidArgument);
+  Mat asym = s;
+  asym(1, 0) = 0.3;
+  CHECK_THROWS_AS(policy->predict(m, asym, Derivatives::All), InvalidArgument);
+  Mat indefinite = s;
+  indefinite(2, 2) = -1.0;
+  CHECK_THROWS_AS(policy->predict(m, indefinite), InvalidArgument);
+  Vec nanM = m;
+  nanM(2) = std::nan("");
+  CHECK_THROWS_AS(policy->predict(nanM, s, Derivatives::Input), InvalidArgument);
+  CHECK_THROWS_AS(policy->control(Vec::Zero(2)), InvalidArgument);
+  CHECK_THROWS_AS(policy->setParams(Vec::Zero(policy->numParams() + 1)), InvalidArgument);
+  Vec bad = policy->params();
+  bad(0) = std::nan("");
+  CHECK_THROWS_AS(policy->setParams(bad), InvalidArgument);
+}
