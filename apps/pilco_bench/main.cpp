@@ -1,1 +1,149 @@
-int main() { return 0; }
+// Timing figures of the moment-matching core at the cart-pole sizes: GP prediction at an
+// uncertain input with all derivatives, one propagation step with derivatives, and the
+// horizon value with its gradient. Prints the median wall-clock time per call.
+//
+//   pilco_bench [--quick] [--threads N] [--n N] [--basis B]
+//
+// The GP has n training points, 6 inputs (x, v, dtheta, sin theta, cos theta, u) and 4
+// outputs; the policy is a squashed RBF network on 5 inputs with 10 or 100 basis functions.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "pilco/core/random.hpp"
+#include "pilco/cost/distance_cost.hpp"
+#include "pilco/gp/moment_matching.hpp"
+#include "pilco/policy/policy.hpp"
+#include "pilco/propagation/value.hpp"
+
+using namespace pilco;
+
+namespace {
+
+struct Problem {
+  GpModel model;
+  StateLayout layout;
+  std::unique_ptr<Policy> policy;
+  std::unique_ptr<Cost> cost;
+  Vec m0;
+  Mat S0;
+};
+
+Problem cartPoleProblem(Index n, Index basis, Rng& rng) {
+  Problem p;
+  // Training inputs spread like swing-up data: positions and velocities of order one, an angle
+  // anywhere on the circle, controls within +-10.
+  p.model.inputs.resize(n, 6);
+  p.model.targets.resize(n, 4);
+  for (Index i = 0; i < n; ++i) {
+    const double theta = rng.uniform(-M_PI, 2 * M_PI);
+    p.model.inputs.row(i) << rng.normal(), 2 * rng.normal(), 3 * rng.normal(), std::sin(theta),
+        std::cos(theta), rng.uniform(-10, 10);
+    p.model.targets.row(i) << 0.1 * rng.normal(), 0.5 * rng.normal(), rng.normal(), 0.3 * rng.normal();
+  }
+  p.model.hyp.resize(8, 4);
+  for (Index a = 0; a < 4; ++a) {
+    p.model.hyp.col(a) << std::log(1.5), std::log(3.0), std::log(4.0), std::log(0.8),
+        std::log(0.8), std::log(8.0), std::log(0.5 + 0.2 * a), std::log(0.01);
+  }
+  p.layout.stateDim = 4;
+  p.layout.angles = {3};
+  p.layout.policyInputs = {0, 1, 2, 4, 5};
+  p.layout.dynamicsInputs = {0, 1, 2, 4, 5};
+  p.layout.differenceTargets = {0, 1, 2, 3};
+
+  Mat centres = 0.3 * rng.normalMatrix(basis, 5);
+  Mat targets = 0.1 * rng.normalMatrix(basis, 1);
+  Mat hyp(7, 1);
+  hyp << std::log(1.0), std::log(1.0), std::log(1.0), std::log(0.7), std::log(0.7), 0.0, std::log(0.01);
+  p.policy = std::make_unique<SquashedPolicy>(std::make_unique<RbfPolicy>(centres, targets, hyp),
+                                              Vec::Constant(1, 10.0));
+  p.cost = std::make_unique<DistanceCost>(Vec((Vec(4) << 0, 0, 0, M_PI).finished()), std::vector<Index>{3},
+                                          DistanceCost::cartPoleQ(0.6), std::vector<double>{0.25});
+  p.m0 = Vec::Zero(4);
+  p.S0 = 0.01 * Mat::Identity(4, 4);
+  return p;
+}
+
+double medianMilliseconds(const std::function<void()>& f, double budgetSeconds, int maxReps) {
+  using clock = std::chrono::steady_clock;
+  f();  // warm-up
+  std::vector<double> times;
+  const auto start = clock::now();
+  while (static_cast<int>(times.size()) < maxReps) {
+    const auto t0 = clock::now();
+    f();
+    const auto t1 = clock::now();
+    times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (std::chrono::duration<double>(t1 - start).count() > budgetSeconds && times.size() >= 5) break;
+  }
+  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
+  return times[times.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  int threads = 0;
+  long onlyN = 0, onlyBasis = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) {
+      quick = true;
+    } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
+      threads = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--n") == 0 && i + 1 < argc) {
+      onlyN = std::atol(argv[++i]);
+    } else if (std::strcmp(argv[i], "--basis") == 0 && i + 1 < argc) {
+      onlyBasis = std::atol(argv[++i]);
+    } else {
+      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B]\n");
+      return 2;
+    }
+  }
+  if (threads > 0) omp_set_num_threads(threads);
+  const double budget = quick ? 0.3 : 2.0;
+  const int H = 40;
+
+  std::printf("pilco_bench: median wall-clock time per call (threads: %d, hardware: %u)\n",
+              omp_get_max_threads(), std::thread::hardware_concurrency());
+  std::printf("GP: 6 inputs, 4 outputs; policy: squashed RBF on 5 inputs; horizon H = %d\n\n", H);
+  std::printf("%-44s %6s %6s %12s\n", "call", "n", "basis", "median [ms]");
+
+  for (Index basis : {Index{10}, Index{100}}) {
+    for (Index n : {Index{40}, Index{120}, Index{300}}) {
+      if ((onlyN > 0 && n != onlyN) || (onlyBasis > 0 && basis != onlyBasis)) continue;
+      Rng rng(static_cast<std::uint64_t>(n * 1000 + basis));
+      Problem p = cartPoleProblem(n, basis, rng);
+      const GpPredictor gp(p.model, GpKind::Full);
+      Vec mIn(6);
+      mIn << 0.1, -0.2, 0.3, 0.05, -0.99, 1.0;
+      const Mat sIn = 0.02 * Mat::Identity(6, 6) + 0.005 * Mat::Ones(6, 6);
+
+      if (basis == 10) {
+        const double tGp = medianMilliseconds([&] { (void)gp.predict(mIn, sIn, Derivatives::Input); }, budget, 2000);
+        std::printf("%-44s %6ld %6s %12.4f\n", "GP prediction, uncertain input, derivatives", static_cast<long>(n), "-", tGp);
+      }
+      const Vec m = (Vec(4) << 0.1, 0.2, -0.3, 0.4).finished();
+      const Mat s = 0.01 * Mat::Identity(4, 4);
+      const double tStep = medianMilliseconds(
+          [&] { (void)propagate(m, s, p.layout, gp, *p.policy, Derivatives::All); }, budget, 2000);
+      std::printf("%-44s %6ld %6ld %12.4f\n", "one propagation step with derivatives", static_cast<long>(n), static_cast<long>(basis), tStep);
+      const double tValue = medianMilliseconds(
+          [&] { (void)value(p.m0, p.S0, p.layout, gp, *p.policy, *p.cost, H, 1.0, true); }, budget, 200);
+      std::printf("%-44s %6ld %6ld %12.4f\n", "horizon value with gradient (H = 40)", static_cast<long>(n), static_cast<long>(basis), tValue);
+      const double tPlain = medianMilliseconds(
+          [&] { (void)value(p.m0, p.S0, p.layout, gp, *p.policy, *p.cost, H, 1.0, false); }, budget, 200);
+      std::printf("%-44s %6ld %6ld %12.4f\n", "horizon value without gradient (H = 40)", static_cast<long>(n), static_cast<long>(basis), tPlain);
+    }
+  }
+  return 0;
+}

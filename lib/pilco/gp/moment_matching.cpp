@@ -146,7 +146,10 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
   const Vec u = ta.logK + 0.5 * (aXi.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
   const Vec v = tb.logK + 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix();
   Q.noalias() = aXi * tb.zetaScaled.transpose();
-  Q = ((Q.array().colwise() + u.array()).rowwise() + v.array().transpose()).exp() * t;
+  // In place and without broadcasting inside exp(), so that Eigen uses its vectorised exp.
+  Q.colwise() += u;
+  Q.rowwise() += (v.array() + std::log(t)).matrix().transpose();
+  Q.array() = Q.array().exp();
 
   PairTerms out;
   Vec r, c;
