@@ -13,6 +13,9 @@ function(pilco_module name)
 endfunction()
 
 pilco_module(core DEPS Eigen3::Eigen spdlog::spdlog OpenMP::OpenMP_CXX)
+# Threads are spent on independent GP output pairs; Eigen's own GEMM threading would only add
+# fork/join overhead on the small products of the chain rule.
+target_compile_definitions(pilco_core PUBLIC EIGEN_DONT_PARALLELIZE)
 pilco_module(moments DEPS pilco_core)
 pilco_module(gp DEPS pilco_moments)
 pilco_module(policy DEPS pilco_gp pilco_moments)

@@ -2,7 +2,7 @@
 // uncertain input with all derivatives, one propagation step with derivatives, and the
 // horizon value with its gradient. Prints the median wall-clock time per call.
 //
-//   pilco_bench [--quick] [--threads N] [--n N] [--basis B]
+//   pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain]
 //
 // The GP has n training points, 6 inputs (x, v, dtheta, sin theta, cos theta, u) and 4
 // outputs; the policy is a squashed RBF network on 5 inputs with 10 or 100 basis functions.
@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
   bool quick = false;
   int threads = 0;
   long onlyN = 0, onlyBasis = 0;
+  std::string onlyCall;  // gp, step, value or plain (value without gradient)
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
@@ -102,10 +103,12 @@ int main(int argc, char** argv) {
       threads = std::atoi(argv[++i]);
     } else if (std::strcmp(argv[i], "--n") == 0 && i + 1 < argc) {
       onlyN = std::atol(argv[++i]);
+    } else if (std::strcmp(argv[i], "--call") == 0 && i + 1 < argc) {
+      onlyCall = argv[++i];
     } else if (std::strcmp(argv[i], "--basis") == 0 && i + 1 < argc) {
       onlyBasis = std::atol(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B]\n");
+      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain]\n");
       return 2;
     }
   }
@@ -128,21 +131,28 @@ int main(int argc, char** argv) {
       mIn << 0.1, -0.2, 0.3, 0.05, -0.99, 1.0;
       const Mat sIn = 0.02 * Mat::Identity(6, 6) + 0.005 * Mat::Ones(6, 6);
 
-      if (basis == 10) {
+      const auto wanted = [&](const char* call) { return onlyCall.empty() || onlyCall == call; };
+      if (basis == 10 && wanted("gp")) {
         const double tGp = medianMilliseconds([&] { (void)gp.predict(mIn, sIn, Derivatives::Input); }, budget, 2000);
         std::printf("%-44s %6ld %6s %12.4f\n", "GP prediction, uncertain input, derivatives", static_cast<long>(n), "-", tGp);
       }
       const Vec m = (Vec(4) << 0.1, 0.2, -0.3, 0.4).finished();
       const Mat s = 0.01 * Mat::Identity(4, 4);
+      if (wanted("step")) {
       const double tStep = medianMilliseconds(
           [&] { (void)propagate(m, s, p.layout, gp, *p.policy, Derivatives::All); }, budget, 2000);
       std::printf("%-44s %6ld %6ld %12.4f\n", "one propagation step with derivatives", static_cast<long>(n), static_cast<long>(basis), tStep);
+      }
+      if (wanted("value")) {
       const double tValue = medianMilliseconds(
           [&] { (void)value(p.m0, p.S0, p.layout, gp, *p.policy, *p.cost, H, 1.0, true); }, budget, 200);
       std::printf("%-44s %6ld %6ld %12.4f\n", "horizon value with gradient (H = 40)", static_cast<long>(n), static_cast<long>(basis), tValue);
+      }
+      if (wanted("plain")) {
       const double tPlain = medianMilliseconds(
           [&] { (void)value(p.m0, p.S0, p.layout, gp, *p.policy, *p.cost, H, 1.0, false); }, budget, 200);
       std::printf("%-44s %6ld %6ld %12.4f\n", "horizon value without gradient (H = 40)", static_cast<long>(n), static_cast<long>(basis), tPlain);
+      }
     }
   }
   return 0;

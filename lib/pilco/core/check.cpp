@@ -51,12 +51,13 @@ void requireGaussian(const Vec& m, const Mat& s, std::string_view what) {
     throw InvalidArgument(o.str());
   }
   if (s.size() == 0) return;
-  const Eigen::SelfAdjointEigenSolver<Mat> eig(0.5 * (s + s.transpose()), Eigen::EigenvaluesOnly);
-  const double lowest = eig.eigenvalues().minCoeff();
-  if (lowest < -1e-8 * scale) {
+  // A pivoted LDL' factorisation is much cheaper than an eigen-decomposition and exposes a
+  // negative curvature direction as a negative pivot.
+  const Eigen::LDLT<Mat> ldlt(0.5 * (s + s.transpose()));
+  const double lowest = ldlt.vectorD().minCoeff();
+  if (ldlt.info() != Eigen::Success || lowest < -1e-8 * scale) {
     std::ostringstream o;
-    o << name << " covariance is not positive semi-definite (smallest eigenvalue " << lowest
-      << ")";
+    o << name << " covariance is not positive semi-definite (smallest pivot " << lowest << ")";
     throw InvalidArgument(o.str());
   }
 }
