@@ -6,6 +6,7 @@
 #include "pilco/core/check.hpp"
 #include "pilco/core/cholesky.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/core/fast_exp.hpp"
 #include "pilco/core/vectorize.hpp"
 
 namespace pilco {
@@ -146,10 +147,7 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
   const Vec u = ta.logK + 0.5 * (aXi.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
   const Vec v = tb.logK + 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix();
   Q.noalias() = aXi * tb.zetaScaled.transpose();
-  // In place and without broadcasting inside exp(), so that Eigen uses its vectorised exp.
-  Q.colwise() += u;
-  Q.rowwise() += (v.array() + std::log(t)).matrix().transpose();
-  Q.array() = Q.array().exp();
+  expWithOffsetsInPlace(Q, u, (v.array() + std::log(t)).matrix());
 
   PairTerms out;
   Vec r, c;

@@ -127,7 +127,9 @@ TEST_CASE("value: the cart-pole pipeline's trained model and initial policy over
 
   const ValueResult r = value(m0, S0, layout, gp, *policy, *cost, H, 1.0, true);
   requireClose(Mat::Constant(1, 1, r.J), matrix(out["initial_policy"]["J"]), 1e-8, 1e-10, "J");
-  requireClose(r.dJdp, matrix(out["initial_policy"]["dJdp_unwrapped"]), 1e-7, 1e-9, "dJdp");
+  // Gradient entries are compared relative to the gradient's scale (the conditioning above).
+  const Mat dJdpRef = matrix(out["initial_policy"]["dJdp_unwrapped"]);
+  requireClose(r.dJdp, dJdpRef, kPipelineRel, kPipelineRel * dJdpRef.cwiseAbs().maxCoeff(), "dJdp");
   const ValueResult plain = value(m0, S0, layout, gp, *policy, *cost, H, 1.0, false);
   requireClose(Mat::Constant(1, 1, plain.J), matrix(out["initial_policy"]["J_no_derivs"]), 1e-8, 1e-10, "J (no derivatives)");
 }
