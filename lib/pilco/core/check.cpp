@@ -51,13 +51,18 @@ void requireGaussian(const Vec& m, const Mat& s, std::string_view what) {
     throw InvalidArgument(o.str());
   }
   if (s.size() == 0) return;
-  // A pivoted LDL' factorisation is much cheaper than an eigen-decomposition and exposes a
-  // negative curvature direction as a negative pivot.
-  const Eigen::LDLT<Mat> ldlt(0.5 * (s + s.transpose()));
-  const double lowest = ldlt.vectorD().minCoeff();
-  if (ldlt.info() != Eigen::Success || lowest < -1e-8 * scale) {
+  // A pivoted LDL' factorisation is much cheaper than an eigen-decomposition; it settles the
+  // common positive-definite case. Singular covariances (joint distributions of a variable and
+  // a linear function of it) can stop the factorisation early, and get the exact test.
+  const Mat sym = 0.5 * (s + s.transpose());
+  const Eigen::LDLT<Mat> ldlt(sym);
+  double lowest = ldlt.info() == Eigen::Success ? ldlt.vectorD().minCoeff() : -INFINITY;
+  if (lowest < 0.0) {
+    lowest = Eigen::SelfAdjointEigenSolver<Mat>(sym, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+  }
+  if (lowest < -1e-8 * scale) {
     std::ostringstream o;
-    o << name << " covariance is not positive semi-definite (smallest pivot " << lowest << ")";
+    o << name << " covariance is not positive semi-definite (smallest eigenvalue " << lowest << ")";
     throw InvalidArgument(o.str());
   }
 }

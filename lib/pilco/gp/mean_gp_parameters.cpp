@@ -106,19 +106,24 @@ PairTerms pairTerms(const OutputTerms& oa, const OutputTerms& ob, const Mat& zet
                  0.5 * (za.array() * U.array()).rowwise().sum();
   const Vec eb = -0.5 * (zeta.array() * zb.array()).rowwise().sum() +
                  0.5 * (zb.array() * W.array()).rowwise().sum();
-  Mat expo = U * zb.transpose();
-  expo.colwise() += ea;
-  expo.rowwise() += eb.transpose();
 
+  // Q is the only n x n matrix: built in place, and L = diag(beta_a) Q diag(beta_b) is only
+  // used through products with Q.
   PairTerms pt;
-  pt.Q = (oa.sf2 * ob.sf2 / std::sqrt(detR)) * expo.array().exp().matrix();
-  const Mat L = oa.beta.asDiagonal() * pt.Q * ob.beta.asDiagonal();
-  pt.F = L.sum();
-  const Vec l1 = L.rowwise().sum();
-  const Vec l1t = L.colwise().sum().transpose();
-  const Mat LW = L * W;
-  const Mat LtU = L.transpose() * U;
-  const Mat LZ = L * zeta;
+  pt.Q.noalias() = U * zb.transpose();
+  pt.Q.colwise() += ea;
+  pt.Q.rowwise() += (eb.array() + std::log(oa.sf2 * ob.sf2 / std::sqrt(detR))).matrix().transpose();
+  pt.Q.array() = pt.Q.array().exp();
+  const Vec& ba = oa.beta;
+  const Vec& bb = ob.beta;
+  const Vec l1 = ba.cwiseProduct(pt.Q * bb);                // L 1
+  const Vec l1t = bb.cwiseProduct(pt.Q.transpose() * ba);   // L' 1
+  pt.F = l1.sum();
+  const Mat LW = (pt.Q * (W.array().colwise() * bb.array()).matrix()).array().colwise() * ba.array();
+  const Mat LZ =
+      (pt.Q * (zeta.array().colwise() * bb.array()).matrix()).array().colwise() * ba.array();
+  const Mat LtU = (pt.Q.transpose() * (U.array().colwise() * ba.array()).matrix()).array().colwise() *
+                  bb.array();
 
   pt.dFdX = ((U - zeta).array().colwise() * l1.array()).matrix() * iLa.asDiagonal() +
             LW * iLa.asDiagonal() +

@@ -267,7 +267,9 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs)
 
   const bool meanOnly = kind_ == GpKind::MeanOnly;
   std::string failure;
-#pragma omp parallel
+  // Threads pay off only once the pairs' n x n terms outweigh the fork and join.
+  const Index pairWork = out_.front().centres.rows() * out_.back().centres.rows();
+#pragma omp parallel if (numPairs > 1 && pairWork >= 64 * 64)
   {
     Mat Q;
 #pragma omp for schedule(dynamic, 1)

@@ -1,7 +1,8 @@
 #pragma once
 // Policies (controllers) u = pi(x). At a Gaussian state they return the moments of the control
 // and C = s^{-1} cov(x, u), with derivatives with respect to the state distribution and to
-// the policy's own parameters (seed, chapter 3.2).
+// the policy's own parameters (seed, chapter 3.2). All derivative blocks follow
+// gaussian_map.hpp; dXdp columns follow each policy's parameter order.
 #include <memory>
 
 #include "pilco/core/gaussian_map.hpp"
@@ -22,11 +23,14 @@ class Policy {
   [[nodiscard]] virtual std::unique_ptr<Policy> clone() const = 0;
 
   /// Moments of the control for x ~ N(m, s). Derivatives::Input adds dXdm, dXds;
-  /// Derivatives::All also dXdp. Validates its arguments.
+  /// Derivatives::All also dXdp. Throws InvalidArgument unless m has inputDim() finite entries
+  /// and s is a finite, symmetric, positive semi-definite inputDim() x inputDim() matrix.
   [[nodiscard]] GaussianMap predict(const Vec& m, const Mat& s,
                                     Derivatives derivs = Derivatives::None) const;
 
-  /// The control at a known state.
+  /// The control at a known state: the mean of predict(x, 0), as the original package applies
+  /// its policies in rollouts. (For the RBF policy this keeps its 1e-6 output variance, so a
+  /// squashed RBF policy returns E[sat(v)] for v ~ N(pi(x), 1e-6).)
   [[nodiscard]] Vec control(const Vec& x) const;
 
  protected:
@@ -34,6 +38,10 @@ class Policy {
 };
 
 /// conlin: u = w x + b. Parameters ordered [b (E); vec(w) (E x D, column-major)].
+///   M = w m + b,  S = w s w',  C = w',
+///   dS_ab/ds_ij = (w_ai w_bj + w_aj w_bi) / 2 (symmetric form),
+///   dM_a/dw_cd = [a == c] m_d,  dS_ab/dw_cd = [a == c] (w s)_bd + [b == c] (w s)_ad,
+///   dC_ia/dw_cd = [a == c][i == d]; C and S do not depend on m, nor M and C on s.
 class LinearPolicy final : public Policy {
  public:
   LinearPolicy(Mat w, Vec b);
@@ -54,7 +62,10 @@ class LinearPolicy final : public Policy {
   Vec b_;
 };
 
-/// congp: the mean of a GP with pseudo training set (centres, targets), i.e. an RBF network.
+/// congp: the mean of a GP with pseudo training set (centres, targets), i.e. an RBF network
+///   pi_a(x) = sum_p beta_ap k_a(x, c_p),  beta_a = (K_a + 0.01^2 I)^{-1} targets(:, a),
+/// evaluated by the mean-only GP (gp2, see moment_matching.hpp): exact moments of pi(x) for
+/// x ~ N(m, s), plus 1e-6 on the variances.
 /// The signal std is fixed to 1 and the noise std to 0.01 (log values 0 and log 0.01),
 /// whatever hyp holds, so only the log length-scales, centres and targets are learned.
 /// Parameters ordered [vec(hyp) ((D+2) x E); vec(centres) (n x D); vec(targets) (n x E)];
@@ -81,8 +92,15 @@ class RbfPolicy final : public Policy {
   Mat centres_, targets_, hyp_;
 };
 
-/// conCat: any policy followed by the saturation maxU (9 sin v + sin 3v) / 8 of its output.
-/// Parameters are the inner policy's.
+/// conCat: any policy followed by the saturation maxU (9 sin v + sin 3v) / 8 of its output
+/// (seed, section 7.2.1). With the inner policy's moments (Mv, Sv, Cv), the state and the
+/// unsquashed control are treated as jointly Gaussian,
+///   [x; v] ~ N([m; Mv], [[s, s Cv], [Cv' s, Sv]]),
+/// and saturate() gives the moments M, S of u and R = cov([x; v])^{-1} cov([x; v], u); then
+///   C = s^{-1} cov(x, u) = [I  Cv] R.
+/// Every derivative follows by the chain rule through the joint mean and covariance (whose
+/// cross block s Cv depends on m, s and p through Cv, and on s directly), plus the direct
+/// dependence of C on Cv. Parameters are the inner policy's.
 class SquashedPolicy final : public Policy {
  public:
   SquashedPolicy(std::unique_ptr<Policy> inner, Vec maxU);

@@ -126,8 +126,9 @@ TEST_CASE("mean-only GP parameter derivatives match finite differences", "[gp][g
       return derivs ? meanGpPredictWithParameterDerivatives(gp, mm, ss)
                     : gpPredict(gp, GpKind::MeanOnly, mm, ss);
     };
-    // Step 1e-5 balances truncation and rounding (S = F - M M' cancels); errors are relative
-    // to max(|analytic|, |numeric|, 1e-3), i.e. absolute 1e-8 for entries near zero.
+    // Step 1e-5 balances truncation and rounding (S = F - M M' cancels, leaving noise of a few
+    // 1e-14 that central differences turn into ~1e-9); errors are relative to
+    // max(|analytic|, |numeric|, 1e-3 max(1, max |analytic|)) (see maxScaledError).
     const auto entries = checkBlockGradients(f, m, s, packModel(model), 1e-5, 1e-3);
     REQUIRE(entries.size() == 9);
     for (const auto& e : entries) {

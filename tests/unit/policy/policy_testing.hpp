@@ -32,16 +32,28 @@ inline std::unique_ptr<Policy> randomLinear(Rng& rng, Index D, Index E) {
   return std::make_unique<LinearPolicy>(rng.normalMatrix(E, D), rng.normalVector(E));
 }
 
-/// An RBF policy with n centres spread like the states and moderately smooth length-scales.
-/// The signal and noise rows of hyp hold arbitrary values (the policy must ignore them).
+/// An RBF policy with n centres. The centres are redrawn until the kernel matrix is well
+/// conditioned (smallest eigenvalue > 0.05; the noise std is fixed to 0.01), so that the
+/// weights stay moderate and finite differences accurate. The signal and noise rows of hyp
+/// hold arbitrary values (the policy must ignore them).
 inline std::unique_ptr<RbfPolicy> randomRbf(Rng& rng, Index D, Index E, Index n) {
   Mat hyp(D + 2, E);
   for (Index a = 0; a < E; ++a) {
-    for (Index d = 0; d < D; ++d) hyp(d, a) = std::log(rng.uniform(0.8, 2.0));
+    for (Index d = 0; d < D; ++d) hyp(d, a) = std::log(rng.uniform(0.6, 1.5));
     hyp(D, a) = rng.uniform(-1.0, 1.0);
     hyp(D + 1, a) = rng.uniform(-3.0, -1.0);
   }
-  return std::make_unique<RbfPolicy>(rng.normalMatrix(n, D), 0.5 * rng.normalMatrix(n, E), hyp);
+  const Mat targets = 0.5 * rng.normalMatrix(n, E);
+  for (;;) {
+    auto policy = std::make_unique<RbfPolicy>(1.5 * rng.normalMatrix(n, D), targets, hyp);
+    const GpModel gp = policy->model();
+    double lowest = INFINITY;
+    for (Index a = 0; a < E; ++a) {
+      const Mat k = seArdKernel(gp.inputs, gp.inputs, gp.hyp.col(a));
+      lowest = std::min(lowest, Eigen::SelfAdjointEigenSolver<Mat>(k).eigenvalues().minCoeff());
+    }
+    if (lowest > 0.05) return policy;
+  }
 }
 
 /// Compare all twelve outputs of a policy (and the no-derivative path) with a reference case.
@@ -106,9 +118,10 @@ inline BlockFunction policyBlock(const Policy& policy) {
 }
 
 /// Central differences w.r.t. m, s and every parameter. Step 1e-5 balances truncation and
-/// rounding; errors are relative to max(|analytic|, |numeric|, 1e-3).
+/// rounding (the GP moments carry rounding noise from E[f f'] - M M'); errors are relative to
+/// max(|analytic|, |numeric|, 1e-3 max(1, max |analytic|)) (see maxScaledError).
 inline void requirePolicyGradients(const Policy& policy, const Vec& m, const Mat& s,
-                                   double tolerance = 1e-5) {
+                                   double tolerance = 1e-6) {
   const auto entries = checkBlockGradients(policyBlock(policy), m, s, policy.params(), 1e-5, 1e-3);
   REQUIRE(entries.size() == 9);
   for (const auto& e : entries) {

@@ -53,10 +53,11 @@ TEST_CASE("RBF policy fixes the signal and noise hyper-parameters", "[policy][rb
     p(vecIndex(4, a, 5)) -= 0.4;
   }
   other->setParams(p);
+  const GaussianMap g0 = policy->predict(m, s);
   const GaussianMap h = other->predict(m, s);
-  CHECK(h.M == g.M);
-  CHECK(h.S == g.S);
-  CHECK(h.C == g.C);
+  CHECK(h.M == g0.M);
+  CHECK(h.S == g0.S);
+  CHECK(h.C == g0.C);
   for (Index a = 0; a < 2; ++a) {
     for (Index r : {3, 4}) {
       const Index col = vecIndex(r, a, 5);

@@ -15,45 +15,40 @@ std::unique_ptr<Policy> squashedFromReference(const YAML::Node& policy, bool rbf
   return std::make_unique<SquashedPolicy>(std::move(inner), vector(policy["maxU"]));
 }
 
-/// Sample moments of y = f(x), x ~ N(m, s): mean, covariance, cov(x, y) and the standard error
-/// of every entry, estimated from the spread of the per-sample terms.
+/// n draws of x ~ N(m, s) (s positive definite) as the columns of a matrix.
+Mat drawGaussian(Rng& rng, const Vec& m, const Mat& s, int n) {
+  const Mat chol = s.llt().matrixL();
+  Mat xs(m.size(), n);
+  for (int k = 0; k < n; ++k) xs.col(k) = m + chol * rng.normalVector(m.size());
+  return xs;
+}
+
+/// Sample moments of paired draws (x_k, y_k): mean and covariance of y, cov(x, y), and the
+/// standard error of every entry, estimated from the spread of the per-sample terms.
 struct SampleMoments {
   Vec mean, meanSe;
   Mat cov, covSe;
   Mat cross, crossSe;  ///< cov(x, y), D x E
 };
 
-SampleMoments sampleMoments(const std::function<Vec(const Vec&)>& f, const Vec& m, const Mat& s,
-                            int n, std::uint64_t seed) {
-  Rng rng(seed);
-  const Mat chol = s.llt().matrixL();
-  const Index D = m.size();
-  Mat xs(D, n);
-  for (int k = 0; k < n; ++k) xs.col(k) = m + chol * rng.normalVector(D);
-  const Index E = f(m).size();
-  Mat ys(E, n);
-  for (int k = 0; k < n; ++k) ys.col(k) = f(xs.col(k));
-
-  const double nn = n;
+SampleMoments sampleMoments(const Mat& xs, const Mat& ys) {
+  const double nn = static_cast<double>(xs.cols());
   SampleMoments r;
   r.mean = ys.rowwise().mean();
   const Mat dy = ys.colwise() - r.mean;
   const Mat dx = xs.colwise() - xs.rowwise().mean();
   r.meanSe = (dy.array().square().rowwise().sum() / (nn - 1) / nn).sqrt();
-  r.cov = dy * dy.transpose() / (nn - 1);
-  r.covSe.resize(E, E);
-  for (Index a = 0; a < E; ++a)
-    for (Index b = 0; b < E; ++b) {
-      const Eigen::ArrayXd t = dy.row(a).array() * dy.row(b).array();
-      r.covSe(a, b) = std::sqrt((t - t.mean()).square().sum() / (nn - 1) / nn);
-    }
-  r.cross = dx * dy.transpose() / (nn - 1);
-  r.crossSe.resize(D, E);
-  for (Index i = 0; i < D; ++i)
-    for (Index a = 0; a < E; ++a) {
-      const Eigen::ArrayXd t = dx.row(i).array() * dy.row(a).array();
-      r.crossSe(i, a) = std::sqrt((t - t.mean()).square().sum() / (nn - 1) / nn);
-    }
+  const auto productMoments = [&](const Mat& a, const Mat& b, Mat& value, Mat& se) {
+    value = a * b.transpose() / (nn - 1);
+    se.resize(a.rows(), b.rows());
+    for (Index i = 0; i < a.rows(); ++i)
+      for (Index j = 0; j < b.rows(); ++j) {
+        const Eigen::ArrayXd t = a.row(i).array() * b.row(j).array();
+        se(i, j) = std::sqrt((t - t.mean()).square().sum() / (nn - 1) / nn);
+      }
+  };
+  productMoments(dy, dy, r.cov, r.covSe);
+  productMoments(dx, dy, r.cross, r.crossSe);
   return r;
 }
 
@@ -133,33 +128,63 @@ TEST_CASE("squashed policy control is the saturated inner control", "[policy][sq
 }
 
 TEST_CASE("squashed RBF policy moments agree with Monte Carlo", "[policy][squashed][montecarlo]") {
+  constexpr int kSamples = 100000;
+  constexpr double kSe = 4.0;
+  const Index D = 3, E = 2, n = 10;
   Rng rng(77);
-  const Index D = 3, E = 2;
-  auto inner = randomRbf(rng, D, E, 10);
+  // A smooth RBF network: long length-scales and targets from a linear function of the
+  // centres, so that its output is close to Gaussian at a narrow state distribution.
+  Mat hyp(D + 2, E);
+  hyp.topRows(D) = (Mat::Constant(D, E, std::log(2.5)) + 0.2 * rng.normalMatrix(D, E));
+  hyp.bottomRows(2).setZero();
+  const Mat centres = rng.normalMatrix(n, D);
+  const Mat targets = 0.25 * centres * rng.normalMatrix(D, E);
+  const RbfPolicy inner(centres, targets, hyp);
   const Vec maxU = (Vec(E) << 2.0, 1.0).finished();
-  const SquashedPolicy policy(inner->clone(), maxU);
+  const SquashedPolicy policy(inner.clone(), maxU);
   const Vec m = 0.3 * rng.normalVector(D);
-  const Mat s = rng.spdMatrix(D, 0.05);
-  constexpr int kSamples = 200000;
 
-  // The RBF network's moments are exact: mean, covariance and cov(x, v) = s C.
-  {
-    const GaussianMap g = inner->predict(m, s);
-    const SampleMoments mc =
-        sampleMoments([&](const Vec& x) { return inner->control(x); }, m, s, kSamples, 1);
-    requireWithin(g.M, mc.mean, mc.meanSe, 4.0, "RBF mean");
-    requireWithin(g.S, mc.cov, mc.covSe, 4.0, "RBF covariance");
-    requireWithin(s * g.C, mc.cross, mc.crossSe, 4.0, "RBF cov(x, v)");
+  SECTION("at a narrow state distribution, control(x) of the RBF and the squashed policy") {
+    // The RBF network's moments are exact. The squashed moments treat [x; v] as jointly
+    // Gaussian, which is accurate when the state spread is small against the length-scales.
+    const Mat s = rng.spdMatrix(D, 0.005);
+    const Mat xs = drawGaussian(rng, m, s, kSamples);
+    Mat vs(E, kSamples), us(E, kSamples);
+    for (int k = 0; k < kSamples; ++k) {
+      vs.col(k) = inner.control(xs.col(k));
+      us.col(k) = policy.control(xs.col(k));
+    }
+    const GaussianMap gv = inner.predict(m, s);
+    const SampleMoments mv = sampleMoments(xs, vs);
+    requireWithin(gv.M, mv.mean, mv.meanSe, kSe, "RBF mean");
+    requireWithin(gv.S, mv.cov, mv.covSe, kSe, "RBF covariance");
+    requireWithin(s * gv.C, mv.cross, mv.crossSe, kSe, "RBF cov(x, v)");
+
+    const GaussianMap gu = policy.predict(m, s);
+    const SampleMoments mu = sampleMoments(xs, us);
+    requireWithin(gu.M, mu.mean, mu.meanSe, kSe, "squashed mean");
+    requireWithin(gu.S, mu.cov, mu.covSe, kSe, "squashed covariance");
+    requireWithin(s * gu.C, mu.cross, mu.crossSe, kSe, "squashed cov(x, u)");
   }
-  // The squashed moments treat [x; v] as jointly Gaussian; with a state spread small against
-  // the length-scales the RBF output is close to Gaussian and the moments agree.
-  {
-    const GaussianMap g = policy.predict(m, s);
-    const SampleMoments mc =
-        sampleMoments([&](const Vec& x) { return policy.control(x); }, m, s, kSamples, 2);
-    requireWithin(g.M, mc.mean, mc.meanSe, 4.0, "squashed mean");
-    requireWithin(g.S, mc.cov, mc.covSe, 4.0, "squashed covariance");
-    requireWithin(s * g.C, mc.cross, mc.crossSe, 4.0, "squashed cov(x, u)");
+
+  SECTION("at a wide state distribution, the saturation of the joint Gaussian [x; v]") {
+    // Far into the nonlinear range the squashed moments are exact for the Gaussian
+    // [x; v] ~ N([m; M], [[s, s C], [C' s, S]]) built from the RBF moments.
+    const Mat s = rng.spdMatrix(D, 0.3);
+    const GaussianMap gv = inner.predict(m, s);
+    Vec mj(D + E);
+    mj << m, gv.M;
+    Mat sj(D + E, D + E);
+    sj << s, s * gv.C, (s * gv.C).transpose(), gv.S;
+    const Mat zs = drawGaussian(rng, mj, sj, kSamples);
+    Mat us(E, kSamples);
+    for (int k = 0; k < kSamples; ++k) us.col(k) = saturatePoint(zs.col(k).tail(E), maxU);
+    const GaussianMap gu = policy.predict(m, s);
+    const SampleMoments mu = sampleMoments(zs.topRows(D), us);
+    REQUIRE(gv.S.diagonal().minCoeff() > 0.05);  // the saturation is far from linear here
+    requireWithin(gu.M, mu.mean, mu.meanSe, kSe, "squashed mean");
+    requireWithin(gu.S, mu.cov, mu.covSe, kSe, "squashed covariance");
+    requireWithin(s * gu.C, mu.cross, mu.crossSe, kSe, "squashed cov(x, u)");
   }
 }
 

@@ -1,0 +1,75 @@
+#include <cmath>
+
+#include "pilco/core/check.hpp"
+#include "pilco/core/error.hpp"
+#include "pilco/core/vectorize.hpp"
+#include "pilco/gp/moment_matching.hpp"
+#include "pilco/policy/policy.hpp"
+
+namespace pilco {
+namespace {
+
+// The fixed hyper-parameters of the RBF policy (log signal std, log noise std).
+constexpr double kLogSignalStd = 0.0;
+const double kLogNoiseStd = std::log(0.01);
+
+}  // namespace
+
+RbfPolicy::RbfPolicy(Mat centres, Mat targets, Mat hyp)
+    : centres_(std::move(centres)), targets_(std::move(targets)), hyp_(std::move(hyp)) {
+  if (centres_.rows() == 0 || centres_.cols() == 0 || targets_.cols() == 0) {
+    throw InvalidArgument("RBF policy: needs at least one centre, one input and one output");
+  }
+  requireSize(targets_, centres_.rows(), targets_.cols(),
+              "RBF policy: targets (one row per centre)");
+  requireSize(hyp_, centres_.cols() + 2, targets_.cols(), "RBF policy: hyp ((D + 2) x E)");
+  requireFinite(centres_, "RBF policy: centres");
+  requireFinite(targets_, "RBF policy: targets");
+  requireFinite(hyp_, "RBF policy: hyp");
+}
+
+Vec RbfPolicy::params() const {
+  Vec p(numParams());
+  p << vec(hyp_), vec(centres_), vec(targets_);
+  return p;
+}
+
+void RbfPolicy::setParams(const Vec& p) {
+  requireVectorSize(p, numParams(), "RBF policy: parameters");
+  requireFinite(p, "RBF policy: parameters");
+  const Index nh = hyp_.size(), nc = centres_.size(), nt = targets_.size();
+  hyp_ = unvec(p.head(nh), hyp_.rows(), hyp_.cols());
+  centres_ = unvec(p.segment(nh, nc), centres_.rows(), centres_.cols());
+  targets_ = unvec(p.tail(nt), targets_.rows(), targets_.cols());
+}
+
+GpModel RbfPolicy::model() const {
+  GpModel gp;
+  gp.hyp = hyp_;
+  const Index D = centres_.cols();
+  gp.hyp.row(D).setConstant(kLogSignalStd);
+  gp.hyp.row(D + 1).setConstant(kLogNoiseStd);
+  gp.inputs = centres_;
+  gp.targets = targets_;
+  return gp;
+}
+
+GaussianMap RbfPolicy::doPredict(const Vec& m, const Mat& s, Derivatives derivs) const {
+  if (derivs != Derivatives::All) {
+    return GpPredictor(model(), GpKind::MeanOnly).predict(m, s, derivs);
+  }
+  GaussianMap g = meanGpPredictWithParameterDerivatives(model(), m, s);
+  // The signal and noise hyper-parameters are fixed: no derivative flows to them.
+  const Index D = centres_.cols(), rows = hyp_.rows();
+  for (Index a = 0; a < hyp_.cols(); ++a) {
+    for (Index r : {D, D + 1}) {
+      const Index col = vecIndex(r, a, rows);
+      g.dMdp.col(col).setZero();
+      g.dSdp.col(col).setZero();
+      g.dCdp.col(col).setZero();
+    }
+  }
+  return g;
+}
+
+}  // namespace pilco
