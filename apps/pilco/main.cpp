@@ -1,2 +1,83 @@
-#include <cstdio>
-int main() { std::puts("pilco"); return 0; }
+// The pilco program: parses the command line, sets up logging, runs the one subcommand given
+// and maps failures to exit codes (see ExitCode in command.hpp). The library never prints;
+// every message the user sees is written here or by a subcommand.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "command.hpp"
+#include "logging.hpp"
+#include "pilco/core/error.hpp"
+
+#ifndef PILCO_VERSION
+#define PILCO_VERSION "0.1.0"  // keep in step with project(VERSION) in the top CMakeLists.txt
+#endif
+
+namespace {
+
+using namespace pilco::app;
+
+constexpr const char* kExitCodes =
+    "Exit codes: 0 success; 1 a check failed or an unexpected error; 2 invalid command line or "
+    "input; 3 subcommand not available in this version; 4 numerical failure.";
+
+int runGuarded(const Command& command) {
+  try {
+    return command.run();
+  } catch (const pilco::InvalidArgument& e) {
+    std::cerr << "pilco " << command.app->get_name() << ": invalid input: " << e.what() << "\n";
+    return kUsage;
+  } catch (const pilco::NumericalError& e) {
+    std::cerr << "pilco " << command.app->get_name() << ": numerical failure: " << e.what() << "\n";
+    return kNumerical;
+  } catch (const std::exception& e) {
+    std::cerr << "pilco " << command.app->get_name() << ": error: " << e.what() << "\n";
+    return kFailure;
+  } catch (...) {
+    std::cerr << "pilco " << command.app->get_name() << ": unknown error\n";
+    return kFailure;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"pilco: model-based policy search with Gaussian-process dynamics models (PILCO)",
+               "pilco"};
+  app.set_version_flag("--version", std::string("pilco ") + PILCO_VERSION,
+                       "Print the version and exit");
+  std::string logLevel = kDefaultLogLevel;
+  app.add_option("--log-level", logLevel, "Verbosity of the log messages on stderr")
+      ->check(CLI::IsMember(logLevelNames()))
+      ->capture_default_str();
+  // Global options are also accepted after the subcommand's name.
+  app.fallthrough();
+  // At most one subcommand; "none" is reported below, after CLI11 has named any unknown
+  // argument (its own "subcommand required" check would hide that).
+  app.require_subcommand(0, 1);
+  app.footer(kExitCodes);
+
+  const std::vector<Command> commands = {
+      setupCheck(app),  setupList(app),  setupSchema(app),   setupRollout(app),
+      setupTrain(app),  setupLearn(app), setupEvaluate(app), setupRun(app),
+      setupCheckGradients(app),
+  };
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version end here with code 0; every usage error becomes kUsage, whatever
+    // CLI11's own code for it (105 validation, 106 required, 109 extras, ...).
+    return app.exit(e) == 0 ? kSuccess : kUsage;
+  }
+
+  initLogging(logLevel);
+  for (const auto& command : commands) {
+    if (command.app->parsed()) return runGuarded(command);
+  }
+  std::cerr << "pilco: a subcommand is required\nRun with --help for more information.\n";
+  return kUsage;
+}

@@ -96,6 +96,13 @@ case $case_name in
     grep -q "FAIL" "$out" && fail "a block failed"
     grep -Eq "^all [0-9]+ derivative blocks agree" "$out" || fail "no summary line"
     ;;
+  check-gradients-fail)
+    # An impossible tolerance: every row fails and the exit code says so.
+    run check-gradients --horizon 1 --tolerance 1e-300
+    expect_code 1
+    grep -Eq "^horizon value +dJdp +[0-9.e+-]+ +FAIL$" "$out" || fail "no FAIL row"
+    grep -Eq "^[0-9]+ of [0-9]+ derivative blocks disagree" "$out" || fail "no failure summary"
+    ;;
   log-level)
     # Log messages go to stderr and obey --log-level; the table stays on stdout.
     run check-gradients --horizon 1 --log-level off

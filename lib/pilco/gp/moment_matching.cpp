@@ -124,6 +124,85 @@ struct PairTerms {
   Mat ds;  // D x D (symmetric)
 };
 
+// Sums over the kernel terms Q(i, j) = exp(u_i + w_j + A_i . B_j) of one pair of outputs,
+// weighted by Omega = W .* Q: the total, the row sums r, the column sums c and Omega B.
+// Q is formed in blocks of columns and consumed while the block is in cache, so the n x n terms
+// are never stored whole; on the diagonal pair (Q and W symmetric) only the blocks on and above
+// the diagonal are formed.
+struct PairSums {
+  double value = 0.0;
+  Vec r, c;    // row and column sums of Omega
+  Mat OmegaB;  // Omega B, n_a x D
+};
+
+constexpr Index kColumnBlock = 64;
+
+// Q(0..rows-1, j0..j0+cols-1) into E (rows x cols).
+inline void kernelBlock(const Mat& A, const Mat& B, const Vec& u, const Vec& w, Index rows,
+                        Index j0, Index cols, Mat& E) {
+  E.resize(rows, cols);
+  E.noalias() = A.topRows(rows) * B.middleRows(j0, cols).transpose();
+  expWithOffsetsInPlace(E, u.head(rows), w.segment(j0, cols));
+}
+
+// Off-diagonal pair: W = beta_a beta_b'.
+void offDiagonalSums(const Mat& A, const Mat& B, const Vec& u, const Vec& w, const Vec& betaA,
+                     const Vec& betaB, bool derivs, PairSums& out, Mat& E) {
+  const Index na = A.rows(), nb = B.rows(), D = A.cols();
+  Mat prod, rhs;  // Q [beta_b, diag(beta_b) B]
+  if (derivs) {
+    prod.setZero(na, D + 1);
+    rhs.resize(nb, D + 1);
+    rhs.col(0) = betaB;
+    rhs.rightCols(D) = betaB.asDiagonal() * B;
+    out.c.resize(nb);
+  }
+  double value = 0.0;
+  for (Index j0 = 0; j0 < nb; j0 += kColumnBlock) {
+    const Index cols = std::min(kColumnBlock, nb - j0);
+    kernelBlock(A, B, u, w, na, j0, cols, E);
+    const Vec cBlock = betaB.segment(j0, cols).cwiseProduct(E.transpose() * betaA);
+    value += cBlock.sum();
+    if (!derivs) continue;
+    out.c.segment(j0, cols) = cBlock;
+    prod.noalias() += E * rhs.middleRows(j0, cols);
+  }
+  out.value = value;
+  if (!derivs) return;
+  out.r = betaA.cwiseProduct(prod.col(0));
+  out.OmegaB = betaA.asDiagonal() * prod.rightCols(D);
+}
+
+// Diagonal pair: W = beta beta' - K^{-1} (symmetric), A and B from the same output.
+void diagonalSums(const Mat& A, const Mat& B, const Vec& u, const Vec& w, const Mat& W,
+                  bool derivs, PairSums& out, Mat& E) {
+  const Index n = A.rows(), D = A.cols();
+  Mat prod, rhs;  // Omega [1, B]
+  if (derivs) {
+    prod.setZero(n, D + 1);
+    rhs.resize(n, D + 1);
+    rhs.col(0).setOnes();
+    rhs.rightCols(D) = B;
+  }
+  double value = 0.0;
+  for (Index j0 = 0; j0 < n; j0 += kColumnBlock) {
+    const Index cols = std::min(kColumnBlock, n - j0);
+    const Index rows = j0 + cols;  // rows 0..j0-1 above the diagonal block, then the block
+    kernelBlock(A, B, u, w, rows, j0, cols, E);
+    E.array() *= W.block(0, j0, rows, cols).array();
+    const double above = E.topRows(j0).sum();
+    value += E.sum() + above;  // the part above the diagonal block stands for its mirror too
+    if (!derivs) continue;
+    prod.topRows(rows).noalias() += E * rhs.middleRows(j0, cols);
+    if (j0 > 0) prod.middleRows(j0, cols).noalias() += E.topRows(j0).transpose() * rhs.topRows(j0);
+  }
+  out.value = value;
+  if (!derivs) return;
+  out.r = prod.col(0);
+  out.c = out.r;
+  out.OmegaB = prod.rightCols(D);
+}
+
 // E[f_a f_b] = sum_pr W_pr Q_pr with W = beta_a beta_b' for a != b, and W = beta beta' - K^{-1}
 // (full, precomputed) on the diagonal pair. With y_pr = R^{-T} z_pr (z as in the header):
 //   dE/dm = sum_pr Omega_pr y_pr,
@@ -131,8 +210,7 @@ struct PairTerms {
 // and, since z_pr = zs_a(p) + zs_b(r), both reduce to the row sums r and column sums c of Omega
 // and the product Omega zs_b: O(n^2 D) in all.
 PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& betaA,
-                     const Vec& betaB, const Mat* weights, const Mat& s, bool derivs, Mat& Q) {
-  const Index D = s.rows();
+                     const Vec& betaB, const Mat* weights, const Mat& s, bool derivs, Mat& E) {
   const Eigen::ArrayXd lambdaSum = ta.invLambda + tb.invLambda;
   Mat R = s * lambdaSum.matrix().asDiagonal();
   R.diagonal().array() += 1.0;
@@ -142,50 +220,26 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
   Xi = 0.5 * (Xi + Xi.transpose());
   const double t = 1.0 / std::sqrt(luR.determinant());
 
-  // exponent(p, r) = logK_a(p) + logK_b(r) + z' Xi z / 2
+  // exponent(p, r) = logK_a(p) + logK_b(r) + z' Xi z / 2 + log t
   const Mat aXi = ta.zetaScaled * Xi;
   const Vec u = ta.logK + 0.5 * (aXi.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
-  const Vec v = tb.logK + 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix();
-  Q.noalias() = aXi * tb.zetaScaled.transpose();
-  expWithOffsetsInPlace(Q, u, (v.array() + std::log(t)).matrix());
+  const Vec w = (tb.logK + 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix()).array() + std::log(t);
 
-  PairTerms out;
-  Vec r, c;
-  Mat OmegaB;  // Omega zs_b, n_a x D
+  PairSums sums;
   if (weights == nullptr) {
-    if (!derivs) {
-      out.value = betaA.dot(Q * betaB);
-      return out;
-    }
-    // Omega = diag(beta_a) Q diag(beta_b): one product gives Q beta_b and Q diag(beta_b) zs_b.
-    Mat rhs(tb.zetaScaled.rows(), D + 1);
-    rhs.col(0) = betaB;
-    rhs.rightCols(D) = betaB.asDiagonal() * tb.zetaScaled;
-    const Mat prod = Q * rhs;
-    r = betaA.cwiseProduct(prod.col(0));
-    out.value = r.sum();
-    OmegaB = betaA.asDiagonal() * prod.rightCols(D);
-    c = betaB.cwiseProduct(Q.transpose() * betaA);
+    offDiagonalSums(aXi, tb.zetaScaled, u, w, betaA, betaB, derivs, sums, E);
   } else {
-    Mat& Omega = Q;
-    Omega.array() *= weights->array();
-    if (!derivs) {
-      out.value = Omega.sum();
-      return out;
-    }
-    Mat rhs(tb.zetaScaled.rows(), D + 1);
-    rhs.col(0).setOnes();
-    rhs.rightCols(D) = tb.zetaScaled;
-    const Mat prod = Omega * rhs;
-    r = prod.col(0);
-    out.value = r.sum();
-    OmegaB = prod.rightCols(D);
-    c = r;  // Omega is symmetric on the diagonal pair
+    diagonalSums(aXi, tb.zetaScaled, u, w, *weights, derivs, sums, E);
   }
+  PairTerms out;
+  out.value = sums.value;
+  if (!derivs) return out;
+  const Vec& r = sums.r;
+  const Vec& c = sums.c;
   // y rows: zs R^{-1}; every sum below is a D x D product of n x D factors.
   const Mat AtRA = ta.zetaScaled.transpose() * r.asDiagonal() * ta.zetaScaled;
   const Mat BtCB = tb.zetaScaled.transpose() * c.asDiagonal() * tb.zetaScaled;
-  const Mat AtOB = ta.zetaScaled.transpose() * OmegaB;
+  const Mat AtOB = ta.zetaScaled.transpose() * sums.OmegaB;
   out.dm = Rinv.transpose() * (ta.zetaScaled.transpose() * r + tb.zetaScaled.transpose() * c);
   const Mat cross = Rinv.transpose() * AtOB * Rinv;
   out.ds = 0.5 * (Rinv.transpose() * (AtRA + BtCB) * Rinv + cross + cross.transpose());
@@ -271,7 +325,7 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs)
   const Index pairWork = out_.front().centres.rows() * out_.back().centres.rows();
 #pragma omp parallel if (numPairs > 1 && pairWork >= 64 * 64)
   {
-    Mat Q;
+    Mat block;  // per-thread buffer for a block of kernel terms
 #pragma omp for schedule(dynamic, 1)
     for (Index k = 0; k < numPairs; ++k) {
       const auto [a, b] = index[static_cast<std::size_t>(k)];
@@ -281,7 +335,7 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs)
       try {
         pairs[static_cast<std::size_t>(k)] =
             pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)],
-                       oa.beta, ob.beta, weights, s, d, Q);
+                       oa.beta, ob.beta, weights, s, d, block);
       } catch (const std::exception& e) {
 #pragma omp critical
         failure = e.what();
