@@ -10,6 +10,8 @@ function(pilco_module name)
   target_link_libraries(pilco_${name} PUBLIC ${ARG_DEPS} PRIVATE pilco_options)
   target_compile_features(pilco_${name} PUBLIC cxx_std_20)
   set_target_properties(pilco_${name} PROPERTIES LINKER_LANGUAGE CXX)
+  # Eigen dominates the compile time of every source file.
+  target_precompile_headers(pilco_${name} PRIVATE <Eigen/Dense> <vector> <string>)
 endfunction()
 
 pilco_module(core DEPS Eigen3::Eigen spdlog::spdlog OpenMP::OpenMP_CXX)

@@ -5,6 +5,9 @@ include(Catch)
 add_library(pilco_test_support STATIC support/catch_main.cpp support/reference.cpp)
 target_include_directories(pilco_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pilco_test_support PUBLIC Catch2::Catch2 pilco_core yaml-cpp PRIVATE pilco_options)
+# Catch2 and Eigen dominate the compile time of every test file: precompile them once.
+set_source_files_properties(support/catch_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+target_precompile_headers(pilco_test_support PRIVATE <catch2/catch.hpp> <Eigen/Dense> <yaml-cpp/yaml.h> <vector> <string>)
 target_compile_definitions(pilco_test_support PUBLIC
   PILCO_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/reference")
 
@@ -16,6 +19,7 @@ function(pilco_module_tests module)
   endif()
   add_executable(test_${module} ${sources})
   target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+  target_precompile_headers(test_${module} REUSE_FROM pilco_test_support)
   target_link_libraries(test_${module} PRIVATE pilco_test_support ${ARGN} pilco_options)
   catch_discover_tests(test_${module} TEST_PREFIX "${module}: " PROPERTIES LABELS "${module}")
 endfunction()

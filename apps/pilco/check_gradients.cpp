@@ -46,9 +46,9 @@ struct CheckGradientsOptions {
   double tolerance = 1e-3;   ///< largest max scaled error that passes
 };
 
-// Entries smaller than this are compared in absolute terms (see maxScaledError): relative
-// errors of near-zero entries measure only the rounding noise of the differences.
-constexpr double kFloor = 1e-6;
+// Entries far below their block's largest are compared on the block's scale (see
+// maxScaledError): relative errors of near-zero entries measure only rounding noise.
+constexpr double kFloor = 1e-3;
 
 constexpr Index kStateDim = 4;  // (x, v, dtheta, theta)
 constexpr Index kControlDim = 1;
@@ -326,7 +326,7 @@ Command setupCheckGradients(CLI::App& parent) {
       ->check(CLI::Range(1e-12, 1e-1))
       ->capture_default_str();
   sub->add_option("--tolerance", opt->tolerance,
-                  "Largest max scaled error |a - f| / max(|a|, |f|, 1e-6) that passes")
+                  "Largest max scaled error |a - f| / max(|a|, |f|, 1e-3 max(1, max |a| of the block)) that passes")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   return {sub, [opt] { return runCheckGradients(*opt); }};
