@@ -1,6 +1,5 @@
 # One library per concept; dependencies only point down:
 #   core <- moments <- gp <- policy ; moments <- cost ; {gp, policy, cost} <- propagation
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 function(pilco_module name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
@@ -14,7 +13,7 @@ function(pilco_module name)
   target_precompile_headers(pilco_${name} PRIVATE <Eigen/Dense> <vector> <string>)
 endfunction()
 
-pilco_module(core DEPS Eigen3::Eigen spdlog::spdlog OpenMP::OpenMP_CXX)
+pilco_module(core DEPS Eigen3::Eigen spdlog::spdlog Threads::Threads)
 # Threads are spent on independent GP output pairs; Eigen's own GEMM threading would only add
 # fork/join overhead on the small products of the chain rule.
 target_compile_definitions(pilco_core PUBLIC EIGEN_DONT_PARALLELIZE)

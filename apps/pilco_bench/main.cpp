@@ -6,18 +6,18 @@
 //
 // The GP has n training points, 6 inputs (x, v, dtheta, sin theta, cos theta, u) and 4
 // outputs; the policy is a squashed RBF network on 5 inputs with 10 or 100 basis functions.
-#include <omp.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "pilco/core/parallel.hpp"
 #include "pilco/core/random.hpp"
 #include "pilco/cost/distance_cost.hpp"
 #include "pilco/gp/moment_matching.hpp"
@@ -112,12 +112,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (threads > 0) omp_set_num_threads(threads);
+  // The thread pool reads PILCO_THREADS when it starts, on first use.
+  if (threads > 0) setenv("PILCO_THREADS", std::to_string(threads).c_str(), 1);
   const double budget = quick ? 0.3 : 2.0;
   const int H = 40;
 
   std::printf("pilco_bench: median wall-clock time per call (threads: %d, hardware: %u)\n",
-              omp_get_max_threads(), std::thread::hardware_concurrency());
+              parallelThreads(), std::thread::hardware_concurrency());
   std::printf("GP: 6 inputs, 4 outputs; policy: squashed RBF on 5 inputs; horizon H = %d\n\n", H);
   std::printf("%-44s %6s %6s %12s\n", "call", "n", "basis", "median [ms]");
 

@@ -7,6 +7,7 @@
 #include "pilco/core/cholesky.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/core/fast_exp.hpp"
+#include "pilco/core/parallel.hpp"
 #include "pilco/core/vectorize.hpp"
 
 namespace pilco {
@@ -320,29 +321,24 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs)
     for (Index b = 0; b <= a; ++b) index.emplace_back(a, b);
 
   const bool meanOnly = kind_ == GpKind::MeanOnly;
-  std::string failure;
-  // Threads pay off only once the pairs' n x n terms outweigh the fork and join.
+  const auto pairTask = [&](Index k) {
+    thread_local Mat block;  // per-thread buffer for a block of kernel terms
+    const auto [a, b] = index[static_cast<std::size_t>(k)];
+    const Output& oa = out_[static_cast<std::size_t>(a)];
+    const Output& ob = out_[static_cast<std::size_t>(b)];
+    const Mat* weights = (a == b && !meanOnly) ? &diagWeights_[static_cast<std::size_t>(a)] : nullptr;
+    pairs[static_cast<std::size_t>(k)] =
+        pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)], oa.beta,
+                   ob.beta, weights, s, d, block);
+  };
+  // Threads pay off only once the pairs' n x n terms outweigh handing out the tasks.
   const Index pairWork = out_.front().centres.rows() * out_.back().centres.rows();
-#pragma omp parallel if (numPairs > 1 && pairWork >= 64 * 64)
-  {
-    Mat block;  // per-thread buffer for a block of kernel terms
-#pragma omp for schedule(dynamic, 1)
-    for (Index k = 0; k < numPairs; ++k) {
-      const auto [a, b] = index[static_cast<std::size_t>(k)];
-      const Output& oa = out_[static_cast<std::size_t>(a)];
-      const Output& ob = out_[static_cast<std::size_t>(b)];
-      const Mat* weights = (a == b && !meanOnly) ? &diagWeights_[static_cast<std::size_t>(a)] : nullptr;
-      try {
-        pairs[static_cast<std::size_t>(k)] =
-            pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)],
-                       oa.beta, ob.beta, weights, s, d, block);
-      } catch (const std::exception& e) {
-#pragma omp critical
-        failure = e.what();
-      }
-    }
+  if (pairWork >= 64 * 64) {
+    parallelFor(numPairs, pairTask);
+  } else {
+    for (Index k = 0; k < numPairs; ++k) pairTask(k);
   }
-  if (!failure.empty()) throw NumericalError("GP prediction: " + failure);
+
 
   for (Index k = 0; k < numPairs; ++k) {
     const auto [a, b] = index[static_cast<std::size_t>(k)];

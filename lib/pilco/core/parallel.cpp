@@ -1,0 +1,121 @@
+#include "pilco/core/parallel.hpp"
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace pilco {
+namespace {
+
+class Pool {
+ public:
+  explicit Pool(int threads) {
+    for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
+  }
+  ~Pool() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (auto& w : workers_) w.join();
+  }
+  Pool(const Pool&) = delete;
+  Pool& operator=(const Pool&) = delete;
+
+  [[nodiscard]] int size() const { return static_cast<int>(workers_.size()) + 1; }
+
+  void run(Index count, const std::function<void(Index)>& task) {
+    std::unique_lock<std::mutex> runLock(runMutex_);  // one parallel loop at a time
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      task_ = &task;
+      count_ = count;
+      next_.store(0);
+      done_.store(0);
+      error_ = nullptr;
+      ++generation_;
+    }
+    wake_.notify_all();
+    work();
+    std::unique_lock<std::mutex> lock(mutex_);
+    finished_.wait(lock, [&] { return done_.load() == count_; });
+    task_ = nullptr;
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  void work() {
+    for (;;) {
+      const Index k = next_.fetch_add(1);
+      if (k >= count_) return;
+      try {
+        (*task_)(k);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+      }
+      if (done_.fetch_add(1) + 1 == count_) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        finished_.notify_all();
+      }
+    }
+  }
+
+  void workerLoop() {
+    std::uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || (generation_ != seen && task_ != nullptr); });
+        if (stop_) return;
+        seen = generation_;
+      }
+      work();
+    }
+  }
+
+  std::vector<std::thread> workers_;
+  std::mutex runMutex_;
+  std::mutex mutex_;
+  std::condition_variable wake_, finished_;
+  const std::function<void(Index)>* task_ = nullptr;
+  Index count_ = 0;
+  std::atomic<Index> next_{0}, done_{0};
+  std::exception_ptr error_;
+  std::uint64_t generation_ = 0;
+  bool stop_ = false;
+};
+
+int defaultThreads() {
+  if (const char* env = std::getenv("PILCO_THREADS")) {
+    const int n = std::atoi(env);
+    if (n >= 1) return n;
+  }
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw == 0 ? 1 : static_cast<int>(hw);
+}
+
+Pool& pool() {
+  static Pool instance(defaultThreads());
+  return instance;
+}
+
+}  // namespace
+
+int parallelThreads() { return pool().size(); }
+
+void parallelFor(Index count, const std::function<void(Index)>& task) {
+  if (count <= 0) return;
+  if (count == 1 || pool().size() == 1) {
+    for (Index k = 0; k < count; ++k) task(k);
+    return;
+  }
+  pool().run(count, task);
+}
+
+}  // namespace pilco
