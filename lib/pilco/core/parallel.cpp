@@ -11,6 +11,8 @@
 namespace pilco {
 namespace {
 
+thread_local bool insideTask = false;  // nested loops run serially instead of deadlocking
+
 class Pool {
  public:
   explicit Pool(int threads) {
@@ -54,8 +56,11 @@ class Pool {
       const Index k = next_.fetch_add(1);
       if (k >= count_) return;
       try {
+        insideTask = true;
         (*task_)(k);
+        insideTask = false;
       } catch (...) {
+        insideTask = false;
         std::lock_guard<std::mutex> lock(mutex_);
         if (!error_) error_ = std::current_exception();
       }
@@ -111,7 +116,7 @@ int parallelThreads() { return pool().size(); }
 
 void parallelFor(Index count, const std::function<void(Index)>& task) {
   if (count <= 0) return;
-  if (count == 1 || pool().size() == 1) {
+  if (count == 1 || insideTask || pool().size() == 1) {
     for (Index k = 0; k < count; ++k) task(k);
     return;
   }
