@@ -22,113 +22,213 @@
 //   w' (dK/dlog ell_d) beta = sum_p w_p (x_pd^2 B0_p - 2 x_pd B1_pd + B2_pd) / lambda_d,
 //   w' (dK/dx_pd) beta = -(w_p (x_pd B0_p - B1_pd) + beta_p (x_pd (Kse w)_p - (Kse (w o x_d))_p))
 //                        / lambda_d,
-// and the direct derivatives of F_ab reduce to products of L = diag(beta_a) Q_ab diag(beta_b)
-// with n x D matrices, i.e. O(n^2 D) per pair of outputs:
+// where Kse w = g - sn^2 w (since Kse K^{-1} = I - sn^2 K^{-1}), and the direct derivatives of
+// F_ab reduce to products of L = diag(beta_a) Q_ab diag(beta_b) with n x D matrices, i.e.
+// O(n^2 D) per pair of outputs:
 //   dF/d log ell_ad = (1/lambda_ad) sum_pr L_pr (Psi_dd + (zeta_pd - y_prd)^2)   (b: zeta_rd),
 //   dF/d x_p = Lambda_a^{-1} sum_r L_pr (y_pr - zeta_p) + Lambda_b^{-1} sum_r L_rp (y_rp - zeta_p).
+//
+// Everything that depends on the model alone (the predictor, Kse, K^{-1},
+// B0 and the n x D combinations of B1, B2) is computed once per model and kept in a small
+// per-thread cache keyed by the model's values, so the many predictions of one policy
+// evaluation (one per time step) share it; any change of the values recomputes it.
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <vector>
 
 #include "pilco/core/check.hpp"
 #include "pilco/core/cholesky.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/core/fast_exp.hpp"
 #include "pilco/core/vectorize.hpp"
 #include "pilco/gp/moment_matching.hpp"
 
 namespace pilco {
 namespace {
 
-/// Quantities of one output that the derivatives need.
-struct OutputTerms {
-  Vec lambda;     ///< squared length-scales, D
+/// Quantities of one output that depend on the model only.
+struct ModelTerms {
+  Vec lambda;        ///< squared length-scales, D
   double sf2 = 0;
   double sn2 = 0;
-  Mat A;          ///< (s + Lambda)^{-1}, D x D
-  Mat t;          ///< n x D, row p = (A zeta_p)'
-  Vec q;          ///< n
-  Vec beta;       ///< n
-  Mat kse;        ///< n x n SE kernel matrix without noise
+  Vec beta;          ///< n, the predictor's K^{-1} y
+  Mat kse;           ///< n x n SE kernel matrix without noise
+  Mat invK;          ///< n x n, K^{-1} of K = Kse + sn^2 I (from its Cholesky factor)
+  double jitter = 0;  ///< jitter the factorisation of K needed (0: none)
+  Vec B0;            ///< Kse beta
+  Mat xB;            ///< n x D, x_pd B0_p - B1_pd
+  Mat H;             ///< n x D, x_pd^2 B0_p - 2 x_pd B1_pd + B2_pd
 };
 
-/// Column layout of dXdp: [vec(hyp), vec(inputs), vec(targets)].
-struct ParamLayout {
-  Index D, E, n;
-  [[nodiscard]] Index hyp(Index row, Index a) const { return row + a * (D + 2); }
-  [[nodiscard]] Index input(Index p, Index d) const { return (D + 2) * E + p + d * n; }
-  [[nodiscard]] Index target(Index p, Index a) const { return (D + 2) * E + n * D + p + a * n; }
-  [[nodiscard]] Index size() const { return (D + 2) * E + n * D + n * E; }
+/// The model-only part of the computation, with the values it was computed from.
+struct ModelCache {
+  Mat hyp, inputs, targets;
+  std::vector<Mat> induce;
+  std::unique_ptr<GpPredictor> predictor;
+  std::vector<ModelTerms> terms;
 };
 
-OutputTerms outputTerms(const GpModel& model, const GpPredictor::Output& po, Index a,
-                        const Mat& zeta, const Mat& s) {
+bool sameValues(const Mat& a, const Mat& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         (a.size() == 0 ||
+          std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0);
+}
+
+bool sameModel(const ModelCache& c, const GpModel& model) {
+  if (!c.predictor || c.induce.size() != model.induce.size()) return false;
+  for (std::size_t i = 0; i < c.induce.size(); ++i) {
+    if (!sameValues(c.induce[i], model.induce[i])) return false;
+  }
+  return sameValues(c.hyp, model.hyp) && sameValues(c.inputs, model.inputs) &&
+         sameValues(c.targets, model.targets);
+}
+
+ModelTerms modelTerms(const GpModel& model, const GpPredictor::Output& po, Index a) {
   const Index D = model.inputDim();
-  OutputTerms o;
+  const Mat& X = model.inputs;
+  ModelTerms o;
   o.lambda = (2.0 * model.hyp.col(a).head(D)).array().exp();
   o.sf2 = std::exp(2.0 * model.hyp(D, a));
   o.sn2 = std::exp(2.0 * model.hyp(D + 1, a));
+  o.beta = po.beta;
+  o.kse = seArdKernel(X, X, model.hyp.col(a));
+  Mat kn = o.kse;
+  kn.diagonal().array() += o.sn2;
+  const RobustCholesky chol = robustCholesky(kn);
+  o.invK = symmetricPart(chol.llt.solve(Mat::Identity(kn.rows(), kn.cols())));
+  o.jitter = chol.jitter;
+  o.B0.noalias() = o.kse * o.beta;
+  Mat B1(X.rows(), D), B2(X.rows(), D);
+  B1.noalias() = o.kse * (X.array().colwise() * o.beta.array()).matrix();
+  B2.noalias() = o.kse * (X.array().square().colwise() * o.beta.array()).matrix();
+  o.xB = (X.array().colwise() * o.B0.array()).matrix() - B1;
+  o.H = (X.array().square().colwise() * o.B0.array()).matrix() - 2.0 * (X.array() * B1.array()).matrix() + B2;
+  return o;
+}
+
+/// The cached model-only terms for `model`, recomputed when its values differ from the cached
+/// ones. Per thread, so concurrent predictions (also of different models) never share state;
+/// the reference stays valid until the next call on the same thread.
+const ModelCache& modelCache(const GpModel& model) {
+  thread_local ModelCache cache;
+  if (sameModel(cache, model)) return cache;
+  cache.predictor.reset();  // invalid until complete (construction may throw)
+  model.validate();
+  auto predictor = std::make_unique<GpPredictor>(model, GpKind::MeanOnly);
+  const auto& outs = predictor->outputs();
+  if (static_cast<Index>(outs.size()) != model.outputDim()) {
+    throw NumericalError("mean-only GP: predictor has an unexpected number of outputs");
+  }
+  std::vector<ModelTerms> terms;
+  terms.reserve(outs.size());
+  for (Index a = 0; a < model.outputDim(); ++a) {
+    terms.push_back(modelTerms(model, outs[static_cast<std::size_t>(a)], a));
+  }
+  cache.hyp = model.hyp;
+  cache.inputs = model.inputs;
+  cache.targets = model.targets;
+  cache.induce = model.induce;
+  cache.terms = std::move(terms);
+  cache.predictor = std::move(predictor);
+  return cache;
+}
+
+/// Quantities of one output at the input distribution.
+struct InputTerms {
+  Mat A;   ///< (s + Lambda)^{-1}, D x D
+  Mat t;   ///< n x D, row p = (A zeta_p)'
+  Vec q;   ///< n
+  Vec bq;  ///< n, beta o q
+};
+
+InputTerms inputTerms(const ModelTerms& o, const Mat& zeta, const Mat& s) {
+  const Index D = s.rows();
+  InputTerms it;
   Mat sl = s;
   sl.diagonal() += o.lambda;
   const Eigen::LLT<Mat> llt(sl);  // s + Lambda is positive definite since Lambda is
-  o.A = llt.solve(Mat::Identity(D, D));
-  o.A = symmetricPart(o.A);
+  it.A = symmetricPart(llt.solve(Mat::Identity(D, D)));
   const double logDet = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
   const double c = o.sf2 * std::exp(0.5 * (o.lambda.array().log().sum() - logDet));
-  o.t = zeta * o.A;
-  o.q = c * (-0.5 * (zeta.array() * o.t.array()).rowwise().sum()).exp();
-  o.beta = po.beta;
-  o.kse = seArdKernel(model.inputs, model.inputs, model.hyp.col(a));
-  return o;
+  it.t.noalias() = zeta * it.A;
+  it.q = c * (-0.5 * (zeta.array() * it.t.array()).rowwise().sum()).exp();
+  it.bq = o.beta.cwiseProduct(it.q);
+  return it;
 }
 
 /// F_ab = beta_a' Q_ab beta_b and its direct derivatives (beta fixed).
 struct PairTerms {
-  Mat Q;          ///< n x n
   double F = 0;
-  Mat dFdX;       ///< n x D
-  Vec dFdEllA;    ///< D, w.r.t. log ell_a
-  Vec dFdEllB;    ///< D, w.r.t. log ell_b
+  Mat dFdX;     ///< n x D
+  Vec dFdEllA;  ///< D, w.r.t. log ell_a
+  Vec dFdEllB;  ///< D, w.r.t. log ell_b
+  Vec Qbb;      ///< Q beta_b
+  Vec Qtba;     ///< Q' beta_a
 };
 
-PairTerms pairTerms(const OutputTerms& oa, const OutputTerms& ob, const Mat& zeta, const Mat& s) {
-  const Index D = s.rows();
+PairTerms pairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat& zeta, const Mat& s) {
+  const Index D = s.rows(), n = zeta.rows();
+  const bool same = &oa == &ob;  // a == b: Q is symmetric, and the b-side terms equal the a-side
   const Vec iLa = oa.lambda.cwiseInverse();
   const Vec iLb = ob.lambda.cwiseInverse();
-  const Mat R = s * (iLa + iLb).asDiagonal() + Mat::Identity(D, D);
+  Mat R = s * (iLa + iLb).asDiagonal();
+  R.diagonal().array() += 1.0;
   const Eigen::PartialPivLU<Mat> lu(R);
   const Mat psi = symmetricPart(lu.solve(s));
   const double detR = lu.determinant();
 
   const Mat za = zeta * iLa.asDiagonal();  // rows Lambda_a^{-1} zeta_p
-  const Mat zb = zeta * iLb.asDiagonal();
   const Mat U = za * psi;                  // y_pr = U_p + W_r (as rows)
-  const Mat W = zb * psi;
   const Vec ea = -0.5 * (zeta.array() * za.array()).rowwise().sum() +
                  0.5 * (za.array() * U.array()).rowwise().sum();
-  const Vec eb = -0.5 * (zeta.array() * zb.array()).rowwise().sum() +
-                 0.5 * (zb.array() * W.array()).rowwise().sum();
+  Mat zbOwn, WOwn;
+  Vec ebOwn;
+  if (!same) {
+    zbOwn = zeta * iLb.asDiagonal();
+    WOwn = zbOwn * psi;
+    ebOwn = -0.5 * (zeta.array() * zbOwn.array()).rowwise().sum() +
+            0.5 * (zbOwn.array() * WOwn.array()).rowwise().sum();
+  }
+  const Mat& zb = same ? za : zbOwn;
+  const Mat& W = same ? U : WOwn;
+  const Vec& eb = same ? ea : ebOwn;
 
-  // Q is the only n x n matrix: built in place, and L = diag(beta_a) Q diag(beta_b) is only
-  // used through products with Q.
-  PairTerms pt;
-  pt.Q.noalias() = U * zb.transpose();
-  pt.Q.colwise() += ea;
-  pt.Q.rowwise() += (eb.array() + std::log(oa.sf2 * ob.sf2 / std::sqrt(detR))).matrix().transpose();
-  pt.Q.array() = pt.Q.array().exp();
+  // Q is the only n x n matrix; L = diag(beta_a) Q diag(beta_b) is only used through products
+  // with Q.
+  Mat Q(n, n);
+  Q.noalias() = U * zb.transpose();
+  const Vec ebc = (eb.array() + std::log(oa.sf2 * ob.sf2 / std::sqrt(detR))).matrix();
+  expWithOffsetsInPlace(Q, ea, ebc);
+
   const Vec& ba = oa.beta;
   const Vec& bb = ob.beta;
-  const Vec l1 = ba.cwiseProduct(pt.Q * bb);                // L 1
-  const Vec l1t = bb.cwiseProduct(pt.Q.transpose() * ba);   // L' 1
+  PairTerms pt;
+  pt.Qbb.noalias() = Q * bb;
+  if (same) {
+    pt.Qtba = pt.Qbb;
+  } else {
+    pt.Qtba.noalias() = Q.transpose() * ba;
+  }
+  const Vec l1 = ba.cwiseProduct(pt.Qbb);    // L 1
+  const Vec l1t = bb.cwiseProduct(pt.Qtba);  // L' 1
   pt.F = l1.sum();
-  const Mat LW = (pt.Q * (W.array().colwise() * bb.array()).matrix()).array().colwise() * ba.array();
-  const Mat LZ =
-      (pt.Q * (zeta.array().colwise() * bb.array()).matrix()).array().colwise() * ba.array();
-  const Mat LtU = (pt.Q.transpose() * (U.array().colwise() * ba.array()).matrix()).array().colwise() *
-                  bb.array();
+  // LZ = L zeta, LW = L W = LZ Lambda_b^{-1} Psi (W = zeta Lambda_b^{-1} Psi), LtU = L' U;
+  // with a == b, L is symmetric and LtU = LW.
+  Mat LZ(n, D);
+  LZ.noalias() = Q * (zeta.array().colwise() * bb.array()).matrix();
+  LZ = LZ.array().colwise() * ba.array();
+  Mat LW(n, D);
+  LW.noalias() = LZ * (iLb.asDiagonal() * psi);
+  Mat LtUOwn;
+  if (!same) {
+    LtUOwn.noalias() = Q.transpose() * (U.array().colwise() * ba.array()).matrix();
+    LtUOwn = LtUOwn.array().colwise() * bb.array();
+  }
+  const Mat& LtU = same ? LW : LtUOwn;
 
-  pt.dFdX = ((U - zeta).array().colwise() * l1.array()).matrix() * iLa.asDiagonal() +
-            LW * iLa.asDiagonal() +
-            ((W - zeta).array().colwise() * l1t.array()).matrix() * iLb.asDiagonal() +
-            LtU * iLb.asDiagonal();
+  pt.dFdX = ((U - zeta).array().colwise() * l1.array() + LW.array()).matrix() * iLa.asDiagonal() +
+            ((W - zeta).array().colwise() * l1t.array() + LtU.array()).matrix() * iLb.asDiagonal();
 
   pt.dFdEllA.resize(D);
   pt.dFdEllB.resize(D);
@@ -152,28 +252,23 @@ PairTerms pairTerms(const OutputTerms& oa, const OutputTerms& ob, const Mat& zet
 
 GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Vec& m,
                                                   const Mat& s) {
-  model.validate();
+  const ModelCache& cache = modelCache(model);  // validates the model when it is new
   requireVectorSize(m, model.inputDim(), "mean-only GP: input mean");
   requireGaussian(m, s, "mean-only GP: input");
 
-  const GpPredictor predictor(model, GpKind::MeanOnly);
-  GaussianMap g = predictor.predict(m, s, Derivatives::Input);
+  GaussianMap g = cache.predictor->predict(m, s, Derivatives::Input);
 
   const Index D = model.inputDim(), E = model.outputDim(), n = model.size();
-  const ParamLayout lay{D, E, n};
-  const Index P = lay.size();
+  const Index hypCols = (D + 2) * E, inputCol0 = hypCols, targetCol0 = hypCols + n * D;
+  const Index P = targetCol0 + n * E;
+  const auto hypCol = [&](Index row, Index a) { return row + a * (D + 2); };
   const Mat& X = model.inputs;
   const Mat zeta = X.rowwise() - m.transpose();
-  const auto& outs = predictor.outputs();
-  if (static_cast<Index>(outs.size()) != E) {
-    throw NumericalError("mean-only GP: predictor has an unexpected number of outputs");
-  }
+  const std::vector<ModelTerms>& terms = cache.terms;
 
-  std::vector<OutputTerms> terms;
-  terms.reserve(static_cast<std::size_t>(E));
-  for (Index a = 0; a < E; ++a) {
-    terms.push_back(outputTerms(model, outs[static_cast<std::size_t>(a)], a, zeta, s));
-  }
+  std::vector<InputTerms> in;
+  in.reserve(static_cast<std::size_t>(E));
+  for (Index a = 0; a < E; ++a) in.push_back(inputTerms(terms[static_cast<std::size_t>(a)], zeta, s));
 
   Mat dMdp = Mat::Zero(E, P);
   Mat dSdp = Mat::Zero(E * E, P);
@@ -182,113 +277,124 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
 
   // Gradients of every output quantity with respect to beta_a: columns [M_a, V(:, a), S(a, :)].
   const Index K = 1 + D + E;
-  std::vector<Mat> G(static_cast<std::size_t>(E), Mat::Zero(n, K));
+  std::vector<Mat> G(static_cast<std::size_t>(E), Mat(n, K));
 
   // Direct parts of M and V.
   for (Index a = 0; a < E; ++a) {
-    const OutputTerms& o = terms[static_cast<std::size_t>(a)];
-    const Vec bq = o.beta.cwiseProduct(o.q);
+    const ModelTerms& o = terms[static_cast<std::size_t>(a)];
+    const InputTerms& it = in[static_cast<std::size_t>(a)];
+    const Vec& bq = it.bq;
     M(a) = bq.sum();
-    const Vec V = o.t.transpose() * bq;
+    const Vec V = it.t.transpose() * bq;
     // d log q_p / d log ell_d = 1 - lambda_d A_dd + lambda_d t_pd^2
-    Mat gl = o.t.array().square().matrix() * o.lambda.asDiagonal();
-    gl.rowwise() += (Vec::Ones(D) - o.lambda.cwiseProduct(o.A.diagonal())).transpose();
+    Mat gl = it.t.array().square().matrix() * o.lambda.asDiagonal();
+    gl.rowwise() += (Vec::Ones(D) - o.lambda.cwiseProduct(it.A.diagonal())).transpose();
 
     const RowVec dMdEll = bq.transpose() * gl;
-    const Mat dVdEll = o.t.transpose() * bq.asDiagonal() * gl;
+    const Mat dVdEll = it.t.transpose() * (gl.array().colwise() * bq.array()).matrix();
     for (Index d = 0; d < D; ++d) {
-      dMdp(a, lay.hyp(d, a)) = dMdEll(d);
+      dMdp(a, hypCol(d, a)) = dMdEll(d);
       for (Index i = 0; i < D; ++i) {
-        dCdp(i + a * D, lay.hyp(d, a)) = dVdEll(i, d) - 2.0 * o.lambda(d) * o.A(i, d) * V(d);
+        dCdp(i + a * D, hypCol(d, a)) = dVdEll(i, d) - 2.0 * o.lambda(d) * it.A(i, d) * V(d);
       }
     }
-    dMdp(a, lay.hyp(D, a)) = 2.0 * M(a);
-    for (Index i = 0; i < D; ++i) dCdp(i + a * D, lay.hyp(D, a)) = 2.0 * V(i);
+    dMdp(a, hypCol(D, a)) = 2.0 * M(a);
+    for (Index i = 0; i < D; ++i) dCdp(i + a * D, hypCol(D, a)) = 2.0 * V(i);
 
     for (Index d = 0; d < D; ++d) {
       for (Index p = 0; p < n; ++p) {
-        const Index col = lay.input(p, d);
-        dMdp(a, col) = -bq(p) * o.t(p, d);
-        for (Index i = 0; i < D; ++i) {
-          dCdp(i + a * D, col) = bq(p) * (o.A(i, d) - o.t(p, i) * o.t(p, d));
-        }
+        const Index col = inputCol0 + p + d * n;
+        const double btd = bq(p) * it.t(p, d);
+        dMdp(a, col) = -btd;
+        for (Index i = 0; i < D; ++i) dCdp(i + a * D, col) = bq(p) * it.A(i, d) - btd * it.t(p, i);
       }
     }
-    G[static_cast<std::size_t>(a)].col(0) = o.q;
-    for (Index i = 0; i < D; ++i) {
-      G[static_cast<std::size_t>(a)].col(1 + i) = o.q.cwiseProduct(o.t.col(i));
-    }
+    Mat& Ga = G[static_cast<std::size_t>(a)];
+    Ga.col(0) = it.q;
+    Ga.middleCols(1, D) = it.t.array().colwise() * it.q.array();
   }
 
   // Direct parts of S_ab = F_ab - M_a M_b, both rows (a, b) and (b, a).
   for (Index a = 0; a < E; ++a) {
     for (Index b = 0; b <= a; ++b) {
-      const OutputTerms& oa = terms[static_cast<std::size_t>(a)];
-      const OutputTerms& ob = terms[static_cast<std::size_t>(b)];
+      const ModelTerms& oa = terms[static_cast<std::size_t>(a)];
+      const ModelTerms& ob = terms[static_cast<std::size_t>(b)];
       const PairTerms pt = pairTerms(oa, ob, zeta, s);
       RowVec row = -M(b) * dMdp.row(a) - M(a) * dMdp.row(b);
       for (Index d = 0; d < D; ++d) {
-        row(lay.hyp(d, a)) += pt.dFdEllA(d);
-        row(lay.hyp(d, b)) += pt.dFdEllB(d);
-        for (Index p = 0; p < n; ++p) row(lay.input(p, d)) += pt.dFdX(p, d);
+        row(hypCol(d, a)) += pt.dFdEllA(d);
+        row(hypCol(d, b)) += pt.dFdEllB(d);
+        row.segment(inputCol0 + d * n, n) += pt.dFdX.col(d).transpose();
       }
-      row(lay.hyp(D, a)) += 2.0 * pt.F;
-      row(lay.hyp(D, b)) += 2.0 * pt.F;
+      row(hypCol(D, a)) += 2.0 * pt.F;
+      row(hypCol(D, b)) += 2.0 * pt.F;
       dSdp.row(a + b * E) = row;
       dSdp.row(b + a * E) = row;
 
+      const Vec& qa = in[static_cast<std::size_t>(a)].q;
+      const Vec& qb = in[static_cast<std::size_t>(b)].q;
       if (a == b) {
-        G[static_cast<std::size_t>(a)].col(1 + D + a) = 2.0 * (pt.Q * oa.beta - oa.q * M(a));
+        G[static_cast<std::size_t>(a)].col(1 + D + a) = 2.0 * (pt.Qbb - qa * M(a));
       } else {
-        G[static_cast<std::size_t>(a)].col(1 + D + b) = pt.Q * ob.beta - oa.q * M(b);
-        G[static_cast<std::size_t>(b)].col(1 + D + a) = pt.Q.transpose() * oa.beta - ob.q * M(a);
+        G[static_cast<std::size_t>(a)].col(1 + D + b) = pt.Qbb - qa * M(b);
+        G[static_cast<std::size_t>(b)].col(1 + D + a) = pt.Qtba - qb * M(a);
       }
     }
   }
 
   // Parts through beta_a: dX = w' (dy_a - dK_a beta_a), w = K_a^{-1} dX/dbeta_a.
   for (Index a = 0; a < E; ++a) {
-    const OutputTerms& o = terms[static_cast<std::size_t>(a)];
-    Mat kn = o.kse;
-    kn.diagonal().array() += o.sn2;
-    const RobustCholesky chol = robustCholesky(kn);
-    const Mat Wt = chol.llt.solve(G[static_cast<std::size_t>(a)]);  // n x K
-
-    const Vec B0 = o.kse * o.beta;
-    const Mat B1 = o.kse * (X.array().colwise() * o.beta.array()).matrix();
-    const Mat B2 = o.kse * (X.array().square().colwise() * o.beta.array()).matrix();
-    const Mat H = (X.array().square().colwise() * B0.array()).matrix() -
-                  2.0 * (X.array() * B1.array()).matrix() + B2;
-    const Mat WtH = Wt.transpose() * H;  // K x D
-    const Mat KW = o.kse * Wt;            // n x K
-    Mat WX(n, K * D);                     // [Wt o x_1, ..., Wt o x_D]
+    const ModelTerms& o = terms[static_cast<std::size_t>(a)];
+    const Mat& Ga = G[static_cast<std::size_t>(a)];
+    Mat Wt(n, K);  // K^{-1} G: one product with the cached inverse instead of two solves
+    Wt.noalias() = o.invK * Ga;
+    Mat WtH(K, D);
+    WtH.noalias() = Wt.transpose() * o.H;
+    Mat KW(n, K);  // Kse Wt
+    if (o.jitter == 0.0) {
+      KW = Ga - o.sn2 * Wt;
+    } else {
+      KW.noalias() = o.kse * Wt;
+    }
+    Mat WX(n, K * D);  // [Wt o x_1, ..., Wt o x_D]
     for (Index d = 0; d < D; ++d) {
       WX.middleCols(d * K, K) = Wt.array().colwise() * X.col(d).array();
     }
-    const Mat KWX = o.kse * WX;  // n x KD
-    const Mat xB = (X.array().colwise() * B0.array()).matrix() - B1;  // x_pd B0_p - B1_pd
+    Mat KWX(n, K * D);
+    KWX.noalias() = o.kse * WX;
+    const Vec WtB0 = Wt.transpose() * o.B0;
+    const Vec WtBeta = Wt.transpose() * o.beta;
 
     for (Index k = 0; k < K; ++k) {
-      RowVec c = RowVec::Zero(P);
-      for (Index p = 0; p < n; ++p) c(lay.target(p, a)) = Wt(p, k);
-      for (Index d = 0; d < D; ++d) c(lay.hyp(d, a)) = -WtH(k, d) / o.lambda(d);
-      c(lay.hyp(D, a)) = -2.0 * Wt.col(k).dot(B0);
-      c(lay.hyp(D + 1, a)) = -2.0 * o.sn2 * Wt.col(k).dot(o.beta);
-      for (Index d = 0; d < D; ++d) {
-        for (Index p = 0; p < n; ++p) {
-          c(lay.input(p, d)) =
-              (Wt(p, k) * xB(p, d) + o.beta(p) * (X(p, d) * KW(p, k) - KWX(p, d * K + k))) /
-              o.lambda(d);
-        }
-      }
+      // The row(s) of dXdp that quantity k of G feeds: M_a, V(k-1, a) or S(a, b) and S(b, a).
+      Index row0 = 0, row1 = -1;
+      Mat* dst = nullptr;
       if (k == 0) {
-        dMdp.row(a) += c;
+        dst = &dMdp;
+        row0 = a;
       } else if (k <= D) {
-        dCdp.row(k - 1 + a * D) += c;
+        dst = &dCdp;
+        row0 = k - 1 + a * D;
       } else {
         const Index b = k - 1 - D;
-        dSdp.row(a + b * E) += c;
-        if (b != a) dSdp.row(b + a * E) += c;
+        dst = &dSdp;
+        row0 = a + b * E;
+        if (b != a) row1 = b + a * E;
+      }
+      const auto add = [&](Index col, double v) {
+        (*dst)(row0, col) += v;
+        if (row1 >= 0) (*dst)(row1, col) += v;
+      };
+      for (Index p = 0; p < n; ++p) add(targetCol0 + p + a * n, Wt(p, k));
+      for (Index d = 0; d < D; ++d) add(hypCol(d, a), -WtH(k, d) / o.lambda(d));
+      add(hypCol(D, a), -2.0 * WtB0(k));
+      add(hypCol(D + 1, a), -2.0 * o.sn2 * WtBeta(k));
+      for (Index d = 0; d < D; ++d) {
+        const double il = 1.0 / o.lambda(d);
+        for (Index p = 0; p < n; ++p) {
+          add(inputCol0 + p + d * n,
+              (Wt(p, k) * o.xB(p, d) + o.beta(p) * (X(p, d) * KW(p, k) - KWX(p, d * K + k))) * il);
+        }
       }
     }
   }

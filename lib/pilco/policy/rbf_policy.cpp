@@ -1,4 +1,6 @@
 #include <cmath>
+#include <cstring>
+#include <memory>
 
 #include "pilco/core/check.hpp"
 #include "pilco/core/error.hpp"
@@ -12,6 +14,34 @@ namespace {
 // The fixed hyper-parameters of the RBF policy (log signal std, log noise std).
 constexpr double kLogSignalStd = 0.0;
 const double kLogNoiseStd = std::log(0.01);
+
+bool sameValues(const Mat& a, const Mat& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(double)) == 0;
+}
+
+/// The mean-only GP predictor of the last model seen on this thread, with the values it was
+/// built from: consecutive predictions with unchanged parameters (the time steps of one
+/// rollout or policy evaluation) reuse its factorisation; any change of values rebuilds it.
+/// Per thread, so concurrent predictions on a shared const policy never share state.
+const GpPredictor& cachedPredictor(const GpModel& model) {
+  struct Cache {
+    Mat hyp, inputs, targets;
+    std::unique_ptr<GpPredictor> predictor;
+  };
+  thread_local Cache cache;
+  if (cache.predictor && sameValues(cache.hyp, model.hyp) &&
+      sameValues(cache.inputs, model.inputs) && sameValues(cache.targets, model.targets)) {
+    return *cache.predictor;
+  }
+  cache.predictor.reset();  // invalid until complete (construction may throw)
+  auto predictor = std::make_unique<GpPredictor>(model, GpKind::MeanOnly);
+  cache.hyp = model.hyp;
+  cache.inputs = model.inputs;
+  cache.targets = model.targets;
+  cache.predictor = std::move(predictor);
+  return *cache.predictor;
+}
 
 }  // namespace
 
@@ -56,7 +86,7 @@ GpModel RbfPolicy::model() const {
 
 GaussianMap RbfPolicy::doPredict(const Vec& m, const Mat& s, Derivatives derivs) const {
   if (derivs != Derivatives::All) {
-    return GpPredictor(model(), GpKind::MeanOnly).predict(m, s, derivs);
+    return cachedPredictor(model()).predict(m, s, derivs);
   }
   GaussianMap g = meanGpPredictWithParameterDerivatives(model(), m, s);
   // The signal and noise hyper-parameters are fixed: no derivative flows to them.

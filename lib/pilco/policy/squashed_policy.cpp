@@ -9,44 +9,80 @@
 namespace pilco {
 namespace {
 
-/// Derivatives of the joint moments of z = [x; v] with respect to one set of variables.
-struct JointDerivatives {
-  Mat dM;  ///< F x k
-  Mat dS;  ///< F^2 x k
+/// Sensitivities of the saturation's outputs X (r = numel(X) rows), regrouped by what the
+/// inner policy moves. The joint moments of z = [x; v] are
+///   Mj = [m; Mv],  Sj = [[s, s Cv], [Cv' s, Sv]],
+/// so with Ym = dX/dMj (r x F) and Ys = dX/dSj (r x F^2, symmetric form), a perturbation
+/// (dm, ds, dMv, dSv, dCv) moves X by
+///   dx dm + dv dMv + cross vec(dCv) + vv vec(dSv) + xx vec(ds),
+///   dx = Ym(:, x),  dv = Ym(:, v),  vv(:, (e, f)) = Ys(:, (D+e, D+f)),
+///   cross(:, (j, e)) = sum_i Yc(:, (i, e)) s_ij,  Yc(:, (i, e)) = Ys(:, (i, D+e)) + Ys(:, (D+e, i)),
+///   xx(:, (k, l)) = (Ys(:, (k, l)) + Ys(:, (l, k))) / 2
+///                   + sum_e (Yc(:, (k, e)) Cv_le + Yc(:, (l, e)) Cv_ke) / 2,
+/// the last sum being the direct dependence of the cross block s Cv on s (in the symmetric form
+/// ds = (E_kl + E_lk) / 2). This is the chain rule through Sj without forming dSj, whose
+/// F^2 x k columns are mostly zeros or copies. z = [dv, cross, vv] multiplies the stacked
+/// inner derivatives [dMv; dCv; dSv].
+struct Sensitivity {
+  Mat dx;  ///< r x D
+  Mat z;   ///< r x (E + DE + E^2)
+  Mat xx;  ///< r x D^2
 };
 
-/// Joint mean [m; Mv] and covariance [[s, s Cv], [Cv' s, Sv]] differentiated along k variables,
-/// given the inner policy's derivatives dMv, dSv, dCv along them. `wrt` says whether the
-/// variables are m (identity in the x block of the mean), s (identity in the x block of the
-/// covariance, and ds Cv in the cross block) or parameters (neither).
-enum class Wrt { Mean, Covariance, Params };
-
-JointDerivatives jointDerivatives(Wrt wrt, const Mat& s, const Mat& Cv, const Mat& dMv,
-                                  const Mat& dSv, const Mat& dCv) {
-  const Index D = s.rows(), E = Cv.cols(), F = D + E, k = dMv.cols();
-  JointDerivatives j{Mat::Zero(F, k), Mat::Zero(F * F, k)};
-  j.dM.bottomRows(E) = dMv;
-  if (wrt == Wrt::Mean) j.dM.topRows(D).setIdentity();
-
-  for (Index c = 0; c < k; ++c) {
-    // Cross block q = s Cv: dq = s dCv (+ ds Cv for the covariance, ds = (E_kl + E_lk) / 2).
-    Mat dq = s * unvec(dCv.col(c), D, E);
-    if (wrt == Wrt::Covariance) {
-      const Index kk = c % D, ll = c / D;
-      dq.row(kk) += 0.5 * Cv.row(ll);
-      dq.row(ll) += 0.5 * Cv.row(kk);
-      j.dS(vecIndex(kk, ll, F), c) += 0.5;
-      j.dS(vecIndex(ll, kk, F), c) += 0.5;
+Sensitivity sensitivity(const Mat& Ym, const Mat& Ys, const Mat& s, const Mat& Cv) {
+  const Index D = s.rows(), E = Cv.cols(), F = D + E, r = Ym.rows();
+  Sensitivity y;
+  y.dx = Ym.leftCols(D);
+  y.z.resize(r, E + D * E + E * E);
+  y.z.leftCols(E) = Ym.rightCols(E);
+  Mat Yc(r, D * E);
+  for (Index e = 0; e < E; ++e) {
+    for (Index i = 0; i < D; ++i) {
+      Yc.col(vecIndex(i, e, D)) = Ys.col(vecIndex(i, D + e, F)) + Ys.col(vecIndex(D + e, i, F));
     }
-    for (Index e = 0; e < E; ++e) {
-      for (Index i = 0; i < D; ++i) {
-        j.dS(vecIndex(i, D + e, F), c) = dq(i, e);
-        j.dS(vecIndex(D + e, i, F), c) = dq(i, e);
-      }
-      for (Index f = 0; f < E; ++f) j.dS(vecIndex(D + e, D + f, F), c) = dSv(vecIndex(e, f, E), c);
+    y.z.middleCols(E + e * D, D).noalias() = Yc.middleCols(e * D, D) * s;
+    for (Index f = 0; f < E; ++f) {
+      y.z.col(E + D * E + vecIndex(e, f, E)) = Ys.col(vecIndex(D + e, D + f, F));
     }
   }
-  return j;
+  y.xx.resize(r, D * D);
+  for (Index l = 0; l < D; ++l) {
+    for (Index k = 0; k < D; ++k) {
+      auto col = y.xx.col(vecIndex(k, l, D));
+      col = 0.5 * (Ys.col(vecIndex(k, l, F)) + Ys.col(vecIndex(l, k, F)));
+      for (Index e = 0; e < E; ++e) {
+        col += 0.5 * (Cv(l, e) * Yc.col(vecIndex(k, e, D)) + Cv(k, e) * Yc.col(vecIndex(l, e, D)));
+      }
+    }
+  }
+  return y;
+}
+
+/// T Y for the map T: vec(dR) -> vec(dR(x, :) + Cv dR(v, :)) of an F x E matrix dR, applied to
+/// the rows of a derivative block Y (FE x k), giving DE x k.
+Mat projectRows(const Mat& Y, const Mat& Cv) {
+  const Index D = Cv.rows(), E = Cv.cols(), F = D + E;
+  Mat out(D * E, Y.cols());
+  for (Index e = 0; e < E; ++e) {
+    out.middleRows(e * D, D) = Y.middleRows(e * F, D);
+    out.middleRows(e * D, D).noalias() += Cv * Y.middleRows(e * F + D, E);
+  }
+  return out;
+}
+
+/// [dM; dS; dC] = z [dMv; dCv; dSv] (z: r x q, r = E + E^2 + DE) without forming the stacked
+/// operands. The inner dimension q is tiny while k can be large, so the product is taken
+/// transposed (k x r, long columns) and split into the three blocks afterwards.
+void chainProduct(const Mat& z, const Mat& dMv, const Mat& dSv, const Mat& dCv, Mat& dM,
+                  Mat& dS, Mat& dC) {
+  const Index E = dMv.rows(), EE = dSv.rows(), DE = dCv.rows();
+  Mat t(dMv.cols(), z.rows());
+  t.noalias() = dMv.transpose() * z.leftCols(E).transpose();
+  t.noalias() += dCv.transpose() * z.middleCols(E, DE).transpose();
+  t.noalias() += dSv.transpose() * z.rightCols(EE).transpose();
+  dM = t.leftCols(E).transpose();
+  dS = t.middleCols(E, EE).transpose();
+  dC = t.rightCols(DE).transpose();
 }
 
 }  // namespace
@@ -70,10 +106,9 @@ GaussianMap SquashedPolicy::doPredict(const Vec& m, const Mat& s, Derivatives de
   Vec Mj(F);
   Mj << m, v.M;
   Mat Sj(F, F);
-  const Mat q = s * v.C;
   Sj.topLeftCorner(D, D) = s;
-  Sj.topRightCorner(D, E) = q;
-  Sj.bottomLeftCorner(E, D) = q.transpose();
+  Sj.topRightCorner(D, E).noalias() = s * v.C;
+  Sj.bottomLeftCorner(E, D) = Sj.topRightCorner(D, E).transpose();
   Sj.bottomRightCorner(E, E) = v.S;
   std::vector<Index> idx(static_cast<std::size_t>(E));
   for (Index e = 0; e < E; ++e) idx[static_cast<std::size_t>(e)] = D + e;
@@ -87,29 +122,36 @@ GaussianMap SquashedPolicy::doPredict(const Vec& m, const Mat& s, Derivatives de
   GaussianMap g;
   g.M = u.M;
   g.S = u.S;
-  g.C = R.topRows(D) + v.C * R.bottomRows(E);
+  g.C = R.topRows(D);
+  g.C.noalias() += v.C * R.bottomRows(E);
   if (!input) return g;
 
-  // Chain rule through the joint moments; dC = [I Cv] dR + dCv R_v.
-  const auto chain = [&](const JointDerivatives& j, const Mat& dCv, Mat& dM, Mat& dS, Mat& dC) {
-    dM = u.dMdm * j.dM + u.dMds * j.dS;
-    dS = u.dSdm * j.dM + u.dSds * j.dS;
-    const Mat dR = u.dCdm * j.dM + u.dCds * j.dS;
-    dC.resize(D * E, j.dM.cols());
-    for (Index c = 0; c < j.dM.cols(); ++c) {
-      const Mat dRc = unvec(dR.col(c), F, E);
-      const Mat dCc =
-          dRc.topRows(D) + v.C * dRc.bottomRows(E) + unvec(dCv.col(c), D, E) * R.bottomRows(E);
-      dC.col(c) = vec(dCc);
+  // Chain rule through the joint moments, for the three outputs at once (rows [M (E); S (E^2);
+  // C (DE)]). dC = [I Cv] dR + dCv R_v: the first term is the chain rule for T dR
+  // (projectRows); the second, vec(dCv R_v) (block e' of rows gets sum_e R_v(e, e') dCv(block
+  // e)), is linear in dCv and joins the cross columns of z.
+  Mat Ym(E + E * E + D * E, F), Ys(Ym.rows(), F * F);
+  Ym << u.dMdm, u.dSdm, projectRows(u.dCdm, v.C);
+  Ys << u.dMds, u.dSds, projectRows(u.dCds, v.C);
+  Sensitivity y = sensitivity(Ym, Ys, s, v.C);
+  const Index rowC = E + E * E;
+  for (Index e2 = 0; e2 < E; ++e2) {
+    for (Index e = 0; e < E; ++e) {
+      y.z.block(rowC + e2 * D, E + e * D, D, D).diagonal().array() += R(D + e, e2);
     }
+  }
+  // Direct dependence on m and s through the x blocks of the joint moments.
+  const auto addDirect = [&](const Mat& direct, Mat& dM, Mat& dS, Mat& dC) {
+    dM += direct.topRows(E);
+    dS += direct.middleRows(E, E * E);
+    dC += direct.bottomRows(D * E);
   };
-  chain(jointDerivatives(Wrt::Mean, s, v.C, v.dMdm, v.dSdm, v.dCdm), v.dCdm, g.dMdm, g.dSdm,
-        g.dCdm);
-  chain(jointDerivatives(Wrt::Covariance, s, v.C, v.dMds, v.dSds, v.dCds), v.dCds, g.dMds,
-        g.dSds, g.dCds);
+  chainProduct(y.z, v.dMdm, v.dSdm, v.dCdm, g.dMdm, g.dSdm, g.dCdm);
+  addDirect(y.dx, g.dMdm, g.dSdm, g.dCdm);
+  chainProduct(y.z, v.dMds, v.dSds, v.dCds, g.dMds, g.dSds, g.dCds);
+  addDirect(y.xx, g.dMds, g.dSds, g.dCds);
   if (derivs == Derivatives::All) {
-    chain(jointDerivatives(Wrt::Params, s, v.C, v.dMdp, v.dSdp, v.dCdp), v.dCdp, g.dMdp,
-          g.dSdp, g.dCdp);
+    chainProduct(y.z, v.dMdp, v.dSdp, v.dCdp, g.dMdp, g.dSdp, g.dCdp);
   }
   return g;
 }
