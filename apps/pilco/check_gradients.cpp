@@ -32,18 +32,16 @@ namespace pilco::app {
 
 namespace {
 
-// Defaults from a study over seeds at the default sizes: the truncation error (~h^2) and the
-// rounding error (~1e-16 |f| cond / h) of central differences balance near h = 3e-5, where the
-// largest max scaled error over 150 seeds was 2.1e-4 (over 40 seeds: 1.4e-4 at h = 1e-4,
-// 3.1e-4 at 1e-5, 2.3e-3 at 1e-6). A wrong derivative term gives errors of order 1e-2 to 1.
-// Larger, ill-conditioned problems (n = 200, nc = 100) need a larger step (3e-4).
+// Defaults from a study over seeds: with the block-scaled error measure (see kFloor) and
+// h = 3e-5, the largest error over 30 seeds at the default sizes was 3.7e-6, and 4.6e-6 at
+// n = 200, nc = 100. A wrong derivative term gives errors of order 1e-2 to 1.
 struct CheckGradientsOptions {
   std::uint64_t seed = 1;
   int trainPoints = 40;      ///< n, GP training points
   int basisFunctions = 10;   ///< nc, RBF policy centres
   int horizon = 10;          ///< H, steps of the value check
   double step = 3e-5;        ///< h, central-difference step
-  double tolerance = 1e-3;   ///< largest max scaled error that passes
+  double tolerance = 1e-4;   ///< largest max scaled error that passes
 };
 
 // Entries far below their block's largest are compared on the block's scale (see
