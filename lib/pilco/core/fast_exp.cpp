@@ -14,7 +14,7 @@ namespace {
 // exp(x) = 2^k exp(r), k = round(x / ln 2), |r| <= ln(2) / 2, with exp(r) from its Taylor
 // series to degree 12 (truncation below 2e-16 relative); 2^k is assembled in the exponent
 // bits. Four values at a time.
-inline __m256d exp4(__m256d x) {
+inline __attribute__((always_inline)) __m256d exp4(__m256d x) {
   const __m256d lo = _mm256_set1_pd(-708.0);
   const __m256d hi = _mm256_set1_pd(709.0);
   const __m256d shifter = _mm256_set1_pd(6755399441055744.0);  // 1.5 * 2^52
@@ -64,6 +64,21 @@ void expWithOffsetsInPlace(Mat& Q, const Vec& u, const Vec& v) {
 #if defined(__AVX2__) && defined(__FMA__)
     const __m256d vv = _mm256_set1_pd(vj);
     Index i = 0;
+    // Four independent packets per iteration hide the latency of the polynomial's FMA chain.
+    for (; i + 16 <= rows; i += 16) {
+      const __m256d e0 = _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(col + i), _mm256_loadu_pd(u.data() + i)), vv);
+      const __m256d e1 = _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(col + i + 4), _mm256_loadu_pd(u.data() + i + 4)), vv);
+      const __m256d e2 = _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(col + i + 8), _mm256_loadu_pd(u.data() + i + 8)), vv);
+      const __m256d e3 = _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(col + i + 12), _mm256_loadu_pd(u.data() + i + 12)), vv);
+      const __m256d r0 = exp4(e0);
+      const __m256d r1 = exp4(e1);
+      const __m256d r2 = exp4(e2);
+      const __m256d r3 = exp4(e3);
+      _mm256_storeu_pd(col + i, r0);
+      _mm256_storeu_pd(col + i + 4, r1);
+      _mm256_storeu_pd(col + i + 8, r2);
+      _mm256_storeu_pd(col + i + 12, r3);
+    }
     for (; i + 4 <= rows; i += 4) {
       const __m256d e = _mm256_add_pd(_mm256_add_pd(_mm256_loadu_pd(col + i), _mm256_loadu_pd(u.data() + i)), vv);
       _mm256_storeu_pd(col + i, exp4(e));

@@ -40,11 +40,13 @@ TEST_CASE("expInPlace handles the extremes and NaN", "[core]") {
 
 TEST_CASE("expWithOffsetsInPlace adds row and column offsets before the exponential", "[core]") {
   Rng rng(2);
-  const Mat A = rng.normalMatrix(7, 5);
-  const Vec u = rng.normalVector(7);
-  const Vec v = rng.normalVector(5);
-  Mat Q = A;
-  expWithOffsetsInPlace(Q, u, v);
-  for (Index j = 0; j < 5; ++j)
-    for (Index i = 0; i < 7; ++i) CHECK(Q(i, j) == Approx(std::exp(A(i, j) + u(i) + v(j))).epsilon(1e-15));
+  for (Index rows : {Index{3}, Index{7}, Index{16}, Index{37}}) {  // every unrolled path and tail
+    const Mat A = rng.normalMatrix(rows, 5);
+    const Vec u = rng.normalVector(rows);
+    const Vec v = rng.normalVector(5);
+    Mat Q = A;
+    expWithOffsetsInPlace(Q, u, v);
+    for (Index j = 0; j < 5; ++j)
+      for (Index i = 0; i < rows; ++i) CHECK(Q(i, j) == Approx(std::exp(A(i, j) + u(i) + v(j))).epsilon(1e-15));
+  }
 }
