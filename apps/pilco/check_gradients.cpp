@@ -142,35 +142,6 @@ void addRows(std::vector<Row>& rows, const std::string& block,
   for (const auto& e : entries) rows.push_back({block, e.name, e.error});
 }
 
-/// The cost's moments in the GaussianMap shape of the gradient checker (E = 1).
-GaussianMap asGaussianMap(const CostMoments& c) {
-  GaussianMap g;
-  g.M = Vec::Constant(1, c.L);
-  g.S = Mat::Constant(1, 1, c.S);
-  g.C = c.C;
-  g.dMdm = c.dLdm;
-  g.dMds = c.dLds;
-  g.dSdm = c.dSdm;
-  g.dSds = c.dSds;
-  g.dCdm = c.dCdm;
-  g.dCds = c.dCds;
-  return g;
-}
-
-/// A propagation step in the GaussianMap shape (it has no C block).
-GaussianMap asGaussianMap(const StepPrediction& step) {
-  GaussianMap g;
-  g.M = step.M;
-  g.S = step.S;
-  g.dMdm = step.dMdm;
-  g.dSdm = step.dSdm;
-  g.dMds = step.dMds;
-  g.dSds = step.dSds;
-  g.dMdp = step.dMdp;
-  g.dSdp = step.dSdp;
-  return g;
-}
-
 std::string formatError(double e) {
   std::ostringstream out;
   out << std::scientific << std::setprecision(2) << e;

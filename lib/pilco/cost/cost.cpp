@@ -16,4 +16,18 @@ double Cost::pointCost(const Vec& x) const {
   return doEvaluate(x, Mat::Zero(x.size(), x.size()), Derivatives::None).L;
 }
 
+GaussianMap asGaussianMap(const CostMoments& c) {
+  GaussianMap g;
+  g.M = Vec::Constant(1, c.L);
+  g.S = Mat::Constant(1, 1, c.S);
+  g.C = c.C;
+  g.dMdm = c.dLdm;
+  g.dMds = c.dLds;
+  g.dSdm = c.dSdm;
+  g.dSds = c.dSds;
+  g.dCdm = c.dCdm;
+  g.dCds = c.dCds;
+  return g;
+}
+
 }  // namespace pilco

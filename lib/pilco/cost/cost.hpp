@@ -35,4 +35,8 @@ class Cost {
                                                Derivatives derivs) const = 0;
 };
 
+/// The moments as a GaussianMap with E = 1 (M = [L], S = [[S]], C and the derivatives), the
+/// shape the gradient checker takes.
+GaussianMap asGaussianMap(const CostMoments& c);
+
 }  // namespace pilco

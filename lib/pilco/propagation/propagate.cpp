@@ -132,4 +132,17 @@ StepPrediction propagate(const Vec& m, const Mat& s, const StateLayout& layout,
   return out;
 }
 
+GaussianMap asGaussianMap(const StepPrediction& step) {
+  GaussianMap g;
+  g.M = step.M;
+  g.S = step.S;
+  g.dMdm = step.dMdm;
+  g.dSdm = step.dSdm;
+  g.dMds = step.dMds;
+  g.dSds = step.dSds;
+  g.dMdp = step.dMdp;
+  g.dSdp = step.dSdp;
+  return g;
+}
+
 }  // namespace pilco

@@ -41,4 +41,7 @@ StepPrediction propagate(const Vec& m, const Mat& s, const StateLayout& layout,
                          const GpPredictor& dynamics, const Policy& policy,
                          Derivatives derivs = Derivatives::None);
 
+/// The step in the GaussianMap shape of the gradient checker (it has no C block).
+GaussianMap asGaussianMap(const StepPrediction& step);
+
 }  // namespace pilco

@@ -48,17 +48,7 @@ BlockCase stepBlock(const std::string& name, const Pipeline& p, Rng& rng) {
   b.eval = [p](const Vec& m, const Mat& s, const Vec& params, bool d) {
     auto policy = p.policy->clone();
     policy->setParams(params);
-    const StepPrediction r = propagate(m, s, p.layout, *p.gp, *policy, d ? Derivatives::All : Derivatives::None);
-    GaussianMap g;
-    g.M = r.M;
-    g.S = r.S;
-    g.dMdm = r.dMdm;
-    g.dSdm = r.dSdm;
-    g.dMds = r.dMds;
-    g.dSds = r.dSds;
-    g.dMdp = r.dMdp;
-    g.dSdp = r.dSdp;
-    return g;
+    return asGaussianMap(propagate(m, s, p.layout, *p.gp, *policy, d ? Derivatives::All : Derivatives::None));
   };
   return b;
 }

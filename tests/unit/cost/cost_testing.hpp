@@ -19,21 +19,6 @@ namespace pilco::test {
 inline constexpr double kRel = 1e-8;
 inline constexpr double kAbs = 1e-10;
 
-/// CostMoments as a GaussianMap with E = 1: M = [L], S = [[S]], C, and the derivatives.
-inline GaussianMap asGaussianMap(const CostMoments& c) {
-  GaussianMap g;
-  g.M = Vec::Constant(1, c.L);
-  g.S = Mat::Constant(1, 1, c.S);
-  g.C = c.C;
-  g.dMdm = c.dLdm;
-  g.dMds = c.dLds;
-  g.dSdm = c.dSdm;
-  g.dSds = c.dSds;
-  g.dCdm = c.dCdm;
-  g.dCds = c.dCds;
-  return g;
-}
-
 /// The cost as a function of (m, s) for checkBlockGradients (the cost object is shared).
 inline BlockFunction costBlock(std::shared_ptr<const Cost> cost) {
   return [cost](const Vec& m, const Mat& s, const Vec&, bool d) {
