@@ -19,6 +19,7 @@ find_package(Threads REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Odeint
 
 # Warnings and optimisation flags shared by every target of the project.
 add_library(pilco_options INTERFACE)

@@ -1,5 +1,6 @@
 # One library per concept; dependencies only point down:
 #   core <- moments <- gp <- policy ; moments <- cost ; {gp, policy, cost} <- propagation
+#   core <- plant ; core <- io (yaml-cpp) ; {propagation, plant, io} <- scenario
 
 function(pilco_module name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
@@ -22,7 +23,10 @@ pilco_module(gp DEPS pilco_moments)
 pilco_module(policy DEPS pilco_gp pilco_moments)
 pilco_module(cost DEPS pilco_moments)
 pilco_module(propagation DEPS pilco_gp pilco_policy pilco_cost)
+pilco_module(plant DEPS pilco_core Boost::headers)
+pilco_module(io DEPS pilco_core yaml-cpp)
+pilco_module(scenario DEPS pilco_propagation pilco_plant pilco_io yaml-cpp)
 
 # Everything, for the application and the tests.
 add_library(pilco_lib INTERFACE)
-target_link_libraries(pilco_lib INTERFACE pilco_propagation)
+target_link_libraries(pilco_lib INTERFACE pilco_scenario)

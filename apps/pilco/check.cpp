@@ -1,32 +1,44 @@
 // `pilco check SCENARIO`: validates a scenario file (strict keys, file:line:col in every error)
 // and prints it with every default filled in.
-// Planned: in this version it only says that it is not available (exit code 3).
+#include <iostream>
 #include <memory>
 #include <string>
 
 #include "command.hpp"
+#include "logging.hpp"
+#include "pilco/scenario/scenario.hpp"
 
 namespace pilco::app {
 
 namespace {
 
-constexpr const char* kDescription =
-    "Validate a scenario file and print its effective settings";
+constexpr const char* kDescription = "Validate a scenario file and print its effective settings";
 
 struct CheckOptions {
   std::string scenario;  ///< path of the YAML scenario file
+  bool quiet = false;
 };
 
-int runCheck(const CheckOptions& /*options*/) {
-  return reportNotAvailable("check", "scenario files");
+int runCheck(const CheckOptions& options) {
+  const Scenario scenario = loadScenario(options.scenario);
+  logger("check")->info("{}: valid scenario '{}' ({} plant, {} ODE states, {} controls)",
+                        options.scenario, scenario.name, scenario.plantType,
+                        scenario.odeStates.size(), scenario.controls.size());
+  if (!options.quiet) std::cout << effectiveYaml(scenario);
+  return kSuccess;
 }
 
 }  // namespace
 
 Command setupCheck(CLI::App& parent) {
   auto options = std::make_shared<CheckOptions>();
-  auto* sub = parent.add_subcommand("check", plannedDescription(kDescription));
-  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
+  auto* sub = parent.add_subcommand("check", kDescription);
+  sub->description(
+      "Validate a scenario file and print it with every default filled in.\n"
+      "Unknown or missing keys, wrong types, out-of-range values, wrong dimensions and unknown\n"
+      "variable names are errors naming the file, line, column and field (exit code 2).");
+  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  sub->add_flag("-q,--quiet", options->quiet, "Only validate; print nothing on success");
   return {sub, [options] { return runCheck(*options); }};
 }
 

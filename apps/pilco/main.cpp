@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "logging.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/io/io_error.hpp"
 
 #ifndef PILCO_VERSION
 #define PILCO_VERSION "0.1.0"  // keep in step with project(VERSION) in the top CMakeLists.txt
@@ -29,6 +30,10 @@ int runGuarded(const Command& command) {
     return command.run();
   } catch (const pilco::InvalidArgument& e) {
     std::cerr << "pilco " << command.app->get_name() << ": invalid input: " << e.what() << "\n";
+    return kUsage;
+  } catch (const pilco::IoError& e) {
+    // A missing input file or an unwritable output is the user's to fix, like bad input.
+    std::cerr << "pilco " << command.app->get_name() << ": " << e.what() << "\n";
     return kUsage;
   } catch (const pilco::NumericalError& e) {
     std::cerr << "pilco " << command.app->get_name() << ": numerical failure: " << e.what() << "\n";

@@ -1,32 +1,100 @@
-// `pilco rollout SCENARIO`: simulates the plant under the current (or a random) policy and writes
-// the trajectories to the run folder.
-// Planned: in this version it only says that it is not available (exit code 3).
+// `pilco rollout SCENARIO`: one rollout on the simulated plant, with random actions within the
+// control limits, a replayed action sequence or a policy file, written as a trajectory file.
+#include <cstdint>
+#include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "command.hpp"
+#include "logging.hpp"
+#include "pilco/core/error.hpp"
+#include "pilco/io/atomic_file.hpp"
+#include "pilco/io/policy_file.hpp"
+#include "pilco/io/trajectory_file.hpp"
+#include "pilco/plant/rollout.hpp"
+#include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/scenario.hpp"
+#include "pilco/scenario/trajectory.hpp"
 
 namespace pilco::app {
 
 namespace {
 
 constexpr const char* kDescription =
-    "Simulate the plant under the current policy and write the trajectories";
+    "Simulate one rollout (random actions, replayed actions or a policy) and write it";
 
 struct RolloutOptions {
-  std::string scenario;  ///< path of the YAML scenario file
+  std::string scenario;
+  std::optional<std::uint64_t> seed;
+  std::string out = "-";
+  std::vector<double> start;
+  std::string actions;
+  std::string policy;
+  bool noNoise = false;
+  std::optional<Index> horizon;
 };
 
-int runRollout(const RolloutOptions& /*options*/) {
-  return reportNotAvailable("rollout", "scenario files");
+int runRollout(const RolloutOptions& options) {
+  const Scenario scenario = loadScenario(options.scenario);
+  const std::uint64_t seed = options.seed.value_or(scenario.seed);
+  const Index horizon = options.horizon.value_or(scenario.learning.horizon);
+
+  RolloutRequest request;
+  request.seed = seed;
+  request.horizon = horizon;
+  request.noise = !options.noNoise;
+  if (!options.start.empty()) {
+    request.start = Eigen::Map<const Vec>(options.start.data(), static_cast<Index>(options.start.size()));
+  }
+  if (!options.actions.empty() && !options.policy.empty()) {
+    throw InvalidArgument("--actions and --policy exclude each other");
+  }
+  if (!options.actions.empty()) {
+    request.actions = actionSequence(scenario, readCsv(options.actions), options.actions, horizon);
+  }
+  if (!options.policy.empty()) {
+    request.policy = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
+    request.policySource = options.policy;
+  }
+  const ScenarioRollout result = runScenarioRollout(scenario, request);
+  const TrajectoryTable table = trajectoryTable(scenario, result);
+  if (options.out == "-") {
+    std::cout << formatCsv(table);
+  } else {
+    writeCsv(options.out, table);
+  }
+  auto log = logger("rollout");
+  log->info("{} steps of {}{}, total cost {:.6g}{}", result.rollout.steps, horizon,
+            result.rollout.stoppedByConstraint ? " (stopped: a state constraint was violated)" : "",
+            result.rollout.cost.sum(), options.out == "-" ? "" : ", written to " + options.out);
+  return kSuccess;
 }
 
 }  // namespace
 
 Command setupRollout(CLI::App& parent) {
   auto options = std::make_shared<RolloutOptions>();
-  auto* sub = parent.add_subcommand("rollout", plannedDescription(kDescription));
-  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
+  auto* sub = parent.add_subcommand("rollout", kDescription);
+  sub->description(
+      "Simulate the scenario's plant for the horizon from a start state drawn from the start\n"
+      "distribution (or --start), choosing actions uniformly at random within the control\n"
+      "limits, from an action file (--actions) or from a policy file (--policy), and write\n"
+      "the observed states, actions, latent (noise-free) states and costs as CSV.");
+  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  sub->add_option("--seed", options->seed, "Seed of the start state, noise and random actions (default: the scenario's seed)");
+  sub->add_option("-o,--out", options->out, "Trajectory file to write (atomically); - for stdout")
+      ->capture_default_str();
+  sub->add_option("--start", options->start, "Start state (the plant's ODE states, in order) instead of a draw from the start distribution")
+      ->expected(1, -1);
+  sub->add_option("--actions", options->actions, "Replay the actions of this CSV file (columns named as the controls, e.g. u or u1,u2; a trajectory file works)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--policy", options->policy, "Apply the policy in this policy file (YAML) at the observed states")
+      ->check(CLI::ExistingFile);
+  sub->add_flag("--no-noise", options->noNoise, "Observe the states without measurement noise");
+  sub->add_option("--horizon", options->horizon, "Number of steps (default: the scenario's learning.horizon)")
+      ->check(CLI::PositiveNumber);
   return {sub, [options] { return runRollout(*options); }};
 }
 

@@ -1,29 +1,42 @@
-// `pilco schema`: prints the JSON Schema of scenario files, generated from the component registry.
-// Planned: in this version it only says that it is not available (exit code 3).
+// `pilco schema`: prints the JSON Schema of scenario files, generated from the same spec the
+// loader validates against (schemas/scenario.schema.json is this output, checked by a test).
+#include <iostream>
 #include <memory>
 #include <string>
 
 #include "command.hpp"
+#include "pilco/io/atomic_file.hpp"
+#include "pilco/scenario/scenario.hpp"
 
 namespace pilco::app {
 
 namespace {
 
-constexpr const char* kDescription =
-    "Print the JSON Schema of scenario files";
+constexpr const char* kDescription = "Print the JSON Schema of scenario files";
 
 struct SchemaOptions {
+  std::string out;  ///< file to write; empty: stdout
 };
 
-int runSchema(const SchemaOptions& /*options*/) {
-  return reportNotAvailable("schema", "scenario files");
+int runSchema(const SchemaOptions& options) {
+  const std::string schema = scenarioJsonSchema();
+  if (options.out.empty() || options.out == "-") {
+    std::cout << schema;
+  } else {
+    writeFileAtomically(options.out, schema);
+  }
+  return kSuccess;
 }
 
 }  // namespace
 
 Command setupSchema(CLI::App& parent) {
   auto options = std::make_shared<SchemaOptions>();
-  auto* sub = parent.add_subcommand("schema", plannedDescription(kDescription));
+  auto* sub = parent.add_subcommand("schema", kDescription);
+  sub->description(
+      "Print the JSON Schema (draft-07) of scenario files, for editors and validators.\n"
+      "Scenario files point to it with '# yaml-language-server: $schema=<path>'.");
+  sub->add_option("-o,--out", options->out, "Write the schema to this file (atomically) instead of stdout");
   return {sub, [options] { return runSchema(*options); }};
 }
 

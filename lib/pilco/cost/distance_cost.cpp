@@ -1,7 +1,9 @@
 #include "pilco/cost/distance_cost.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
+#include <string>
 
 #include "pilco/core/check.hpp"
 #include "pilco/core/error.hpp"
@@ -79,7 +81,122 @@ Mat DistanceCost::pendulumQ(double length) {
   return q;
 }
 
+namespace {
+
+void requireLengths(double a, double b, const char* what) {
+  if (!std::isfinite(a) || !std::isfinite(b)) {
+    throw InvalidArgument(std::string(what) + ": lengths must be finite");
+  }
+}
+
+// Q = C'C placed on the entries `at` of a dim x dim matrix: the squared norm of C times those
+// entries of (j - j_target).
+Mat gramOn(Index dim, const std::vector<Index>& at, const Mat& c) {
+  const Mat g = c.transpose() * c;
+  Mat q = Mat::Zero(dim, dim);
+  for (std::size_t a = 0; a < at.size(); ++a) {
+    for (std::size_t b = 0; b < at.size(); ++b) {
+      q(at[a], at[b]) += g(static_cast<Index>(a), static_cast<Index>(b));
+    }
+  }
+  return q;
+}
+
+// Positions in the 10-D unicycle state and in its 12-D image y = P x.
+constexpr Index kUniXc = 5, kUniYc = 6, kUniRoll = 7, kUniYaw = 8, kUniPitch = 9;
+constexpr Index kUniSum = 10, kUniDiff = 11;  // theta + psif, psif - theta
+constexpr Index kUniState = 10, kUniMapped = 12;
+// j = (y; sin/cos of roll; of the sum; of the difference; of pitch), in the order of the angles.
+const std::vector<Index> kUniAngles = {kUniRoll, kUniSum, kUniDiff, kUniPitch};
+constexpr Index kUniSinRoll = 12, kUniCosRoll = 13, kUniCosSum = 15, kUniCosDiff = 17,
+                kUniSinPitch = 18;
+
+}  // namespace
+
+Mat DistanceCost::doublePendulumQ(double length1, double length2) {
+  requireLengths(length1, length2, "doublePendulumQ");
+  // j = (dtheta1, dtheta2, theta1, theta2, sin theta1, cos theta1, sin theta2, cos theta2);
+  // rows of C: horizontal and vertical offsets of the outer tip (up to the sign of the first,
+  // which the square does not see).
+  const Mat c = (Mat(2, 4) << length1, 0.0, length2, 0.0, 0.0, length1, 0.0, length2).finished();
+  return gramOn(8, {4, 5, 6, 7}, c);
+}
+
+Mat DistanceCost::cartDoublePendulumQ(double length1, double length2) {
+  requireLengths(length1, length2, "cartDoublePendulumQ");
+  // j = (x, v, dtheta1, dtheta2, theta1, theta2, sin theta1, cos theta1, sin theta2, cos theta2)
+  const Mat c = (Mat(2, 5) << 1.0, -length1, 0.0, -length2, 0.0,  //
+                 0.0, 0.0, length1, 0.0, length2)
+                    .finished();
+  return gramOn(10, {0, 6, 7, 8, 9}, c);
+}
+
+Mat DistanceCost::unicycleMap() {
+  Mat p = Mat::Zero(kUniMapped, kUniState);
+  p.topRows(kUniState).setIdentity();
+  p(kUniSum, kUniRoll) = 1.0;
+  p(kUniSum, kUniPitch) = 1.0;
+  p(kUniDiff, kUniRoll) = -1.0;
+  p(kUniDiff, kUniPitch) = 1.0;
+  return p;
+}
+
+Mat DistanceCost::unicycleQ(double wheelRadius, double rodLength) {
+  requireLengths(wheelRadius, rodLength, "unicycleQ");
+  const double rw = wheelRadius;
+  const double r = rodLength;
+  const Index dim = kUniMapped + 2 * static_cast<Index>(kUniAngles.size());
+  // Height of the rod top, (rw + r cos psif) cos theta, through the cosines of theta and
+  // theta +- psif.
+  Mat q = 8.0 * gramOn(dim, {kUniCosRoll, kUniCosSum, kUniCosDiff},
+                       (Mat(1, 3) << rw, r / 2.0, r / 2.0).finished());
+  // Horizontal offsets of the rod from the origin: pitch moves it along xc, roll along yc.
+  q += 0.5 * gramOn(dim, {kUniXc, kUniSinPitch}, (Mat(1, 2) << 1.0, -r).finished());
+  q += 0.5 * gramOn(dim, {kUniYc, kUniSinRoll}, (Mat(1, 2) << 1.0, -(r + rw)).finished());
+  // Yaw: a full turn costs as much as a distance of 1/2.
+  const double yaw = 1.0 / (4.0 * std::numbers::pi);
+  q(kUniYaw, kUniYaw) = yaw * yaw;
+  return q;
+}
+
+DistanceCost DistanceCost::unicycle(double wheelRadius, double rodLength, std::vector<double> widths,
+                                    double explore) {
+  return onLinearMap(unicycleMap(), Vec::Zero(kUniMapped), kUniAngles,
+                     unicycleQ(wheelRadius, rodLength), std::move(widths), explore);
+}
+
+DistanceCost DistanceCost::onLinearMap(Mat inputMap, Vec target, std::vector<Index> angles, Mat Q,
+                                       std::vector<double> widths, double explore) {
+  DistanceCost cost(std::move(target), std::move(angles), std::move(Q), std::move(widths), explore);
+  if (inputMap.rows() != cost.target_.size() || inputMap.cols() < 1) {
+    std::ostringstream o;
+    o << "DistanceCost input map must be " << cost.target_.size() << " x D with D >= 1, got "
+      << inputMap.rows() << " x " << inputMap.cols();
+    throw InvalidArgument(o.str());
+  }
+  requireFinite(inputMap, "DistanceCost input map");
+  cost.map_ = std::move(inputMap);
+  return cost;
+}
+
 CostMoments DistanceCost::doEvaluate(const Vec& m, const Mat& s, Derivatives derivs) const {
+  if (map_.size() == 0) return distanceMoments(m, s, derivs);
+  // y = P x: cov(y) = P s P' is singular when P has more rows than rank, which the trig and
+  // saturating moments allow (they never invert it).
+  const Mat sy = symmetricPart(map_ * s * map_.transpose());
+  CostMoments out = distanceMoments(map_ * m, sy, derivs);
+  if (derivs == Derivatives::None) return out;
+  const Index dy = map_.rows();
+  const auto back = [&](RowVec& dm, RowVec& ds) {
+    dm = dm * map_;
+    ds = vecRow(map_.transpose() * unvec(ds.transpose(), dy, dy) * map_);
+  };
+  back(out.dLdm, out.dLds);
+  back(out.dSdm, out.dSds);
+  return out;
+}
+
+CostMoments DistanceCost::distanceMoments(const Vec& m, const Mat& s, Derivatives derivs) const {
   const Index d0 = m.size();
   const Index nt = 2 * static_cast<Index>(angles_.size());
   const Index d1 = d0 + nt;

@@ -62,6 +62,20 @@ std::vector<BlockCase> costBlocks() {
                                                         DistanceCost::pendulumQ(1.0),
                                                         std::vector<double>{0.5}),
                          (Vec(2) << 0.7, 2.4).finished(), rng.spdMatrix(2, 0.1)));
+  out.push_back(costCase("loss_pendubot / loss_dp",
+                         std::make_shared<DistanceCost>(Vec::Zero(4), std::vector<Index>{2, 3},
+                                                        DistanceCost::doublePendulumQ(0.5, 0.5),
+                                                        std::vector<double>{0.25, 0.5}, -0.2),
+                         (Vec(4) << 0.3, -0.5, 0.4, -0.2).finished(), rng.spdMatrix(4, 0.05)));
+  out.push_back(costCase("loss_cdp",
+                         std::make_shared<DistanceCost>(Vec::Zero(6), std::vector<Index>{4, 5},
+                                                        DistanceCost::cartDoublePendulumQ(1.0, 1.0),
+                                                        std::vector<double>{0.5}),
+                         (Vec(6) << 0.2, 0.1, -0.3, 0.4, 0.5, -0.4).finished(),
+                         rng.spdMatrix(6, 0.05)));
+  out.push_back(costCase("loss_unicycle",
+                         std::make_shared<const DistanceCost>(DistanceCost::unicycle(0.22, 0.81)),
+                         0.4 * rng.normalVector(10), rng.spdMatrix(10, 0.05)));
   return out;
 }
 

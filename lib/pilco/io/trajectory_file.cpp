@@ -1,0 +1,199 @@
+#include "pilco/io/trajectory_file.hpp"
+
+#include <cmath>
+#include <unordered_set>
+
+#include "pilco/core/error.hpp"
+#include "pilco/io/atomic_file.hpp"
+#include "pilco/io/number_text.hpp"
+
+namespace pilco {
+namespace {
+
+bool isColumnNameCharacter(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
+         c == '(' || c == ')' || c == '[' || c == ']' || c == '-';
+}
+
+std::string inQuotes(std::string_view text) {
+  std::string result = "'";
+  result += text;
+  result += '\'';
+  return result;
+}
+
+/// Checks the names of a header; `where` prefixes the messages.
+void checkColumnNames(const std::vector<std::string_view>& names, const std::string& where) {
+  if (names.empty()) throw InvalidArgument(where + "no columns");
+  std::unordered_set<std::string_view> seen;
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    const std::string column = "column " + std::to_string(j + 1) + ": ";
+    if (!isValidColumnName(names[j])) {
+      throw InvalidArgument(where + column + "invalid column name " + inQuotes(names[j]) + " (allowed: " +
+                            std::string(kColumnNameCharacters) + ")");
+    }
+    if (!seen.insert(names[j]).second) {
+      throw InvalidArgument(where + column + "duplicate column name " + inQuotes(names[j]));
+    }
+  }
+}
+
+std::string formatTable(const TrajectoryTable& table, std::string_view what) {
+  const std::string where = std::string(what) + ": ";
+  checkColumnNames(std::vector<std::string_view>(table.columns.begin(), table.columns.end()), where);
+  if (table.values.cols() != static_cast<Index>(table.columns.size())) {
+    throw InvalidArgument(where + std::to_string(table.columns.size()) + " column names but the values have " +
+                          std::to_string(table.values.cols()) + " columns");
+  }
+  for (Index i = 0; i < table.values.rows(); ++i) {
+    for (Index j = 0; j < table.values.cols(); ++j) {
+      const double value = table.values(i, j);
+      if (!std::isfinite(value)) {
+        throw InvalidArgument(where + "row " + std::to_string(i + 1) + ", column " + std::to_string(j + 1) + " (" +
+                              inQuotes(table.columns[static_cast<std::size_t>(j)]) + "): " + formatShortest(value) +
+                              " is not allowed (values must be finite)");
+      }
+    }
+  }
+
+  std::string text;
+  for (std::size_t c = 0; c < table.comments.size(); ++c) {
+    const std::string& comment = table.comments[c];
+    if (comment.find_first_of("\r\n") != std::string::npos) {
+      throw InvalidArgument(where + "comment " + std::to_string(c + 1) + " contains a line break");
+    }
+    text += comment.empty() ? "#" : "# ";
+    text += comment;
+    text += '\n';
+  }
+  for (std::size_t j = 0; j < table.columns.size(); ++j) {
+    if (j > 0) text += ',';
+    text += table.columns[j];
+  }
+  text += '\n';
+  for (Index i = 0; i < table.values.rows(); ++i) {
+    for (Index j = 0; j < table.values.cols(); ++j) {
+      if (j > 0) text += ',';
+      appendShortest(text, table.values(i, j));
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+bool isSpace(char c) { return c == ' ' || c == '\t'; }
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && isSpace(text.front())) text.remove_prefix(1);
+  while (!text.empty() && isSpace(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
+  fields.clear();
+  for (;;) {
+    const std::size_t comma = line.find(',');
+    fields.push_back(trim(line.substr(0, comma)));
+    if (comma == std::string_view::npos) return;
+    line.remove_prefix(comma + 1);
+  }
+}
+
+std::string plural(std::size_t count, std::string_view noun) {
+  return std::to_string(count) + " " + std::string(noun) + (count == 1 ? "" : "s");
+}
+
+}  // namespace
+
+bool isValidColumnName(std::string_view name) {
+  if (name.empty()) return false;
+  for (char c : name) {
+    if (!isColumnNameCharacter(c)) return false;
+  }
+  return true;
+}
+
+std::string formatCsv(const TrajectoryTable& table) { return formatTable(table, "trajectory table"); }
+
+void writeCsv(const std::filesystem::path& path, const TrajectoryTable& table) {
+  writeFileAtomically(path, formatTable(table, "trajectory file '" + path.string() + "'"));
+}
+
+TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName) {
+  TrajectoryTable table;
+  std::vector<double> rowMajor;
+  std::vector<std::string_view> fields;
+  bool haveHeader = false;
+  std::size_t blankLine = 0;  // the first blank line after the header, 0 if none yet
+  std::size_t lineNumber = 0;
+  std::size_t position = 0;
+  while (position < text.size()) {
+    const std::size_t end = text.find('\n', position);
+    std::string_view line = text.substr(position, end == std::string_view::npos ? std::string_view::npos : end - position);
+    position = end == std::string_view::npos ? text.size() : end + 1;
+    ++lineNumber;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string where = std::string(sourceName) + ":" + std::to_string(lineNumber) + ": ";
+
+    if (trim(line).empty()) {
+      if (haveHeader && blankLine == 0) blankLine = lineNumber;
+      continue;
+    }
+    if (line.front() == '#') {
+      if (haveHeader) throw InvalidArgument(where + "comment lines are only allowed before the header");
+      line.remove_prefix(1);
+      if (!line.empty() && line.front() == ' ') line.remove_prefix(1);
+      table.comments.emplace_back(line);
+      continue;
+    }
+    if (blankLine != 0) {
+      throw InvalidArgument(std::string(sourceName) + ":" + std::to_string(blankLine) +
+                            ": blank line inside the data (more rows follow on line " + std::to_string(lineNumber) +
+                            ")");
+    }
+    splitFields(line, fields);
+    if (!haveHeader) {
+      checkColumnNames(fields, where);
+      table.columns.assign(fields.begin(), fields.end());
+      haveHeader = true;
+      continue;
+    }
+    if (fields.size() != table.columns.size()) {
+      throw InvalidArgument(where + plural(fields.size(), "field") + ", expected " +
+                            std::to_string(table.columns.size()) + " (header has " +
+                            plural(table.columns.size(), "column") + ")");
+    }
+    for (std::size_t j = 0; j < fields.size(); ++j) {
+      const ParsedNumber number = parseNumber(fields[j]);
+      if (number.status == NumberStatus::ok) {
+        rowMajor.push_back(number.value);
+        continue;
+      }
+      const std::string column = where + "column " + std::to_string(j + 1) + " (" + inQuotes(table.columns[j]) + "): ";
+      if (fields[j].empty()) throw InvalidArgument(column + "empty field, expected a number");
+      switch (number.status) {
+        case NumberStatus::out_of_range:
+          throw InvalidArgument(column + inQuotes(fields[j]) + " is out of the range of double");
+        case NumberStatus::not_finite:
+          throw InvalidArgument(column + inQuotes(fields[j]) + " is not allowed (values must be finite)");
+        default:
+          throw InvalidArgument(column + inQuotes(fields[j]) + " is not a number");
+      }
+    }
+  }
+  if (!haveHeader) {
+    throw InvalidArgument(std::string(sourceName) + ": no header line (expected the comma-separated column names)");
+  }
+
+  const auto columns = static_cast<Index>(table.columns.size());
+  const Index rows = static_cast<Index>(rowMajor.size()) / columns;
+  table.values.resize(rows, columns);
+  for (Index i = 0; i < rows; ++i) {
+    for (Index j = 0; j < columns; ++j) table.values(i, j) = rowMajor[static_cast<std::size_t>(i * columns + j)];
+  }
+  return table;
+}
+
+TrajectoryTable readCsv(const std::filesystem::path& path) { return parseCsv(readFile(path), path.string()); }
+
+}  // namespace pilco

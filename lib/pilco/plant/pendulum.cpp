@@ -1,0 +1,51 @@
+#include "pilco/plant/pendulum.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "pilco/core/error.hpp"
+
+namespace pilco {
+namespace {
+
+void requireParameter(bool ok, const char* name, const char* expected, double value) {
+  if (!ok) {
+    std::ostringstream o;
+    o << "PendulumParams: " << name << " must be " << expected << ", got " << value;
+    throw InvalidArgument(o.str());
+  }
+}
+
+void requirePositive(const char* name, double value) {
+  requireParameter(std::isfinite(value) && value > 0.0, name, "positive and finite", value);
+}
+
+void requireNonNegative(const char* name, double value) {
+  requireParameter(std::isfinite(value) && value >= 0.0, name, "non-negative and finite", value);
+}
+
+}  // namespace
+
+Pendulum::Pendulum(PendulumParams params) : params_(params) {
+  requirePositive("mass", params_.mass);
+  requirePositive("length", params_.length);
+  requireNonNegative("friction", params_.friction);
+  requirePositive("gravity", params_.gravity);
+  inertia_ = params_.mass * params_.length * params_.length / 3.0;
+}
+
+void Pendulum::doDerivative(const Eigen::Ref<const Vec>& z, const Eigen::Ref<const Vec>& u,
+                            Eigen::Ref<Vec> dz) const {
+  const auto& p = params_;
+  const double torque =
+      u(0) - p.friction * z(0) - 0.5 * p.mass * p.gravity * p.length * std::sin(z(1));
+  dz(0) = torque / inertia_;
+  dz(1) = z(0);
+}
+
+double Pendulum::doEnergy(const Eigen::Ref<const Vec>& z) const {
+  const auto& p = params_;
+  return 0.5 * inertia_ * z(0) * z(0) - 0.5 * p.mass * p.gravity * p.length * std::cos(z(1));
+}
+
+}  // namespace pilco

@@ -1,0 +1,21 @@
+#pragma once
+// Policies to and from policy files (io/policy_file.hpp), checked against a scenario: the
+// file's inputs must be the scenario's indices.policy_inputs and its outputs its controls.
+#include <memory>
+#include <string>
+
+#include "pilco/io/policy_file.hpp"
+#include "pilco/policy/policy.hpp"
+#include "pilco/scenario/scenario.hpp"
+
+namespace pilco {
+
+/// Builds the policy a file describes (squashed when it has max_control). Throws
+/// InvalidArgument naming `source` when it does not fit the scenario.
+std::unique_ptr<Policy> policyFromFile(const Scenario& scenario, const PolicyFileData& data,
+                                       const std::string& source);
+
+/// The file contents of a linear or RBF policy, squashed or not.
+PolicyFileData policyFileData(const Scenario& scenario, const Policy& policy);
+
+}  // namespace pilco

@@ -1,0 +1,448 @@
+// Every built-in component, registered explicitly: one function per family.
+#include "pilco/scenario/registry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "pilco/core/check.hpp"
+#include "pilco/cost/distance_cost.hpp"
+#include "pilco/plant/cart_double_pendulum.hpp"
+#include "pilco/plant/cart_pole.hpp"
+#include "pilco/plant/double_pendulum.hpp"
+#include "pilco/plant/pendulum.hpp"
+#include "pilco/plant/unicycle.hpp"
+#include "pilco/scenario/cost_geometry.hpp"
+
+namespace pilco {
+
+namespace {
+
+using spec::Range;
+
+constexpr Range kPositive{0.0, std::nullopt, true, false};
+constexpr Range kNonNegative{0.0, std::nullopt, false, false};
+
+// --- plants ----------------------------------------------------------------------------------
+
+/// One physical parameter of a plant: a double member of its parameter struct.
+template <class Params>
+struct PhysicalParameter {
+  const char* name;
+  double Params::*member;
+  const char* description;
+  Range range;
+};
+
+template <class Params>
+Params readParameters(const YAML::Node& block, const std::vector<PhysicalParameter<Params>>& fields,
+                      Params params) {
+  const YAML::Node node = block["parameters"];
+  for (const auto& f : fields) params.*(f.member) = node[f.name].template as<double>();
+  return params;
+}
+
+/// The plant's own keys: its physical parameters (all with defaults, so optional).
+template <class Params>
+spec::NodePtr plantBlock(const std::vector<PhysicalParameter<Params>>& fields, const Params& defaults) {
+  std::vector<spec::Property> props;
+  for (const auto& f : fields) {
+    props.push_back(spec::optional(f.name, spec::number(f.description, f.range, defaults.*(f.member))));
+  }
+  return spec::object("", {spec::optional("parameters",
+                                          spec::defaultedObject("physical parameters (defaults: "
+                                                                "the original package's values)",
+                                                                std::move(props)))});
+}
+
+void registerPlants(PlantRegistry& r) {
+  {
+    const std::vector<PhysicalParameter<PendulumParams>> fields{
+        {"mass", &PendulumParams::mass, "pendulum mass m [kg]", kPositive},
+        {"length", &PendulumParams::length, "pendulum length l [m]", kPositive},
+        {"friction", &PendulumParams::friction, "viscous friction b at the joint [N m s]", kNonNegative},
+        {"gravity", &PendulumParams::gravity, "acceleration of gravity g [m/s^2]", kPositive}};
+    r.add({"pendulum",
+           "pendulum driven by a torque at its joint; state dtheta, theta (from hanging down)",
+           plantBlock(fields, PendulumParams{}),
+           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+             return std::make_shared<Pendulum>(readParameters(b, fields, PendulumParams{}));
+           }});
+  }
+  {
+    const std::vector<PhysicalParameter<CartPoleParams>> fields{
+        {"cart_mass", &CartPoleParams::cart_mass, "cart mass [kg]", kPositive},
+        {"pole_mass", &CartPoleParams::pole_mass, "pole mass [kg]", kPositive},
+        {"pole_length", &CartPoleParams::pole_length, "pole length [m]", kPositive},
+        {"friction", &CartPoleParams::friction, "viscous friction between cart and track [N s/m]", kNonNegative},
+        {"gravity", &CartPoleParams::gravity, "acceleration of gravity [m/s^2]", kPositive}};
+    r.add({"cart_pole",
+           "cart on a track pushed by a force, with a freely swinging pole; state x, v, dtheta, "
+           "theta (from hanging down)",
+           plantBlock(fields, CartPoleParams{}),
+           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+             return std::make_shared<CartPole>(readParameters(b, fields, CartPoleParams{}));
+           }});
+  }
+  {
+    const std::vector<PhysicalParameter<DoublePendulumParams>> fields{
+        {"link1_mass", &DoublePendulumParams::link1_mass, "inner link mass [kg]", kPositive},
+        {"link2_mass", &DoublePendulumParams::link2_mass, "outer link mass [kg]", kPositive},
+        {"link1_length", &DoublePendulumParams::link1_length, "inner link length [m]", kPositive},
+        {"link2_length", &DoublePendulumParams::link2_length, "outer link length [m]", kPositive},
+        {"friction1", &DoublePendulumParams::friction1, "viscous friction at the shoulder [N m s]", kNonNegative},
+        {"friction2", &DoublePendulumParams::friction2, "viscous friction at the elbow [N m s]", kNonNegative},
+        {"gravity", &DoublePendulumParams::gravity, "acceleration of gravity [m/s^2]", kPositive}};
+    r.add({"pendubot",
+           "double pendulum with a torque at the shoulder only; state dtheta1, dtheta2, theta1, "
+           "theta2 (from upright)",
+           plantBlock(fields, DoublePendulumParams{}),
+           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+             return std::make_shared<DoublePendulum>(
+                 readParameters(b, fields, DoublePendulumParams{}), 1);
+           }});
+    r.add({"double_pendulum",
+           "double pendulum with torques at the shoulder and the elbow; state dtheta1, dtheta2, "
+           "theta1, theta2 (from upright)",
+           plantBlock(fields, DoublePendulumParams{}),
+           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+             return std::make_shared<DoublePendulum>(
+                 readParameters(b, fields, DoublePendulumParams{}), 2);
+           }});
+  }
+  {
+    using P = CartDoublePendulumParams;
+    const std::vector<PhysicalParameter<P>> fields{
+        {"cart_mass", &P::cart_mass, "cart mass [kg]", kPositive},
+        {"link1_mass", &P::link1_mass, "inner link mass [kg]", kPositive},
+        {"link2_mass", &P::link2_mass, "outer link mass [kg]", kPositive},
+        {"link1_length", &P::link1_length, "inner link length [m]", kPositive},
+        {"link2_length", &P::link2_length, "outer link length [m]", kPositive},
+        {"friction", &P::friction, "viscous friction between cart and track [N s/m]", kNonNegative},
+        {"gravity", &P::gravity, "acceleration of gravity [m/s^2]", kPositive}};
+    r.add({"cart_double_pendulum",
+           "cart pushed by a force, carrying a double pendulum; state x, v, dtheta1, dtheta2, "
+           "theta1, theta2 (from upright)",
+           plantBlock(fields, P{}),
+           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+             return std::make_shared<CartDoublePendulum>(readParameters(b, fields, P{}));
+           }});
+  }
+  {
+    using P = UnicycleParams;
+    const std::vector<PhysicalParameter<P>> fields{
+        {"wheel_mass", &P::wheel_mass, "wheel mass m_w [kg]", kPositive},
+        {"wheel_radius", &P::wheel_radius, "wheel radius r_w [m]", kPositive},
+        {"wheel_inertia_axial", &P::wheel_inertia_axial, "wheel moment of inertia A_w [kg m^2]", kPositive},
+        {"wheel_inertia_spin", &P::wheel_inertia_spin, "wheel moment of inertia about the axle C_w [kg m^2]", kPositive},
+        {"frame_mass", &P::frame_mass, "frame mass m_f [kg]", kPositive},
+        {"frame_com_to_wheel", &P::frame_com_to_wheel, "frame centre of mass to wheel centre r_f [m]", kPositive},
+        {"frame_inertia_i", &P::frame_inertia_i, "frame moment of inertia A_f [kg m^2]", kPositive},
+        {"frame_inertia_j", &P::frame_inertia_j, "frame moment of inertia B_f [kg m^2]", kPositive},
+        {"frame_inertia_k", &P::frame_inertia_k, "frame moment of inertia C_f [kg m^2]", kPositive},
+        {"turntable_mass", &P::turntable_mass, "turntable mass m_t [kg]", kPositive},
+        {"turntable_to_frame_com", &P::turntable_to_frame_com, "frame centre of mass to turntable r_t [m]", kPositive},
+        {"turntable_inertia_axial", &P::turntable_inertia_axial, "turntable moment of inertia A_t [kg m^2]", kPositive},
+        {"turntable_inertia_spin", &P::turntable_inertia_spin, "turntable moment of inertia about its axis C_t [kg m^2]", kPositive},
+        {"gravity", &P::gravity, "acceleration of gravity [m/s^2]", kPositive}};
+    auto block = std::make_shared<spec::Node>(*plantBlock(fields, P{}));
+    block->properties.push_back(spec::optional(
+        "equations",
+        spec::string("physical: the rigid-body equations (5.17)-(5.19), which conserve energy; "
+                     "original: as the original package's dynamics_unicycle.m, which uses the "
+                     "wheel's inertia C_w in place of the frame's C_f in one term of the frame's "
+                     "angular momentum",
+                     {"physical", "original"}, std::string("physical"))));
+    r.add({"unicycle",
+           "robotic unicycle (wheel, frame, turntable) with turntable and wheel torques ut, uw; "
+           "12 ODE states and 6 derived ones (seed, section 5.6)",
+           block,
+           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+             const UnicycleModel model = b["equations"].Scalar() == "original"
+                                             ? UnicycleModel::Original
+                                             : UnicycleModel::Physical;
+             return std::make_shared<Unicycle>(readParameters(b, fields, P{}), model);
+           }});
+  }
+}
+
+// --- policies --------------------------------------------------------------------------------
+
+Vec readVector(const YAML::Node& node) {
+  Vec v(static_cast<Index>(node.size()));
+  for (std::size_t i = 0; i < node.size(); ++i) v(static_cast<Index>(i)) = node[i].as<double>();
+  return v;
+}
+
+/// Samples from N(mean, cov) (cov positive semi-definite) n times, one sample per row.
+Mat sampleRows(const Vec& mean, const Mat& cov, Index n, Rng& rng) {
+  const Eigen::SelfAdjointEigenSolver<Mat> eig(cov);
+  const Mat root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  Mat out(n, mean.size());
+  for (Index i = 0; i < n; ++i) out.row(i) = (mean + root * rng.normalVector(mean.size())).transpose();
+  return out;
+}
+
+bool isTrigName(const std::string& name) {
+  return name.rfind("sin(", 0) == 0 || name.rfind("cos(", 0) == 0;
+}
+
+std::unique_ptr<Policy> squashed(std::unique_ptr<Policy> inner, const YAML::Node& block,
+                                 const PolicyContext& c) {
+  const Vec maxU = readVector(block["max_control"]);
+  if (maxU.size() != c.controlDim) {
+    throw InvalidArgument("policy.max_control has " + std::to_string(maxU.size()) +
+                          " entries, but the plant has " + std::to_string(c.controlDim) +
+                          " control inputs");
+  }
+  if (!block["squash"].as<bool>()) return inner;
+  return std::make_unique<SquashedPolicy>(std::move(inner), maxU);
+}
+
+std::vector<spec::Property> commonPolicyKeys() {
+  return {spec::required("max_control",
+                         spec::numbers("the control limits u_max, one per control input: random "
+                                       "actions are uniform in [-u_max, u_max] and the policy "
+                                       "output is squashed into that range",
+                                       kPositive, 1)),
+          spec::optional("squash", spec::boolean("squash the policy output into [-u_max, u_max] "
+                                                 "with the saturation sin(x)(9 + ... )/8 (gSat)",
+                                                 true))};
+}
+
+void registerPolicies(PolicyRegistry& r) {
+  {
+    std::vector<spec::Property> keys{
+        spec::optional("basis_functions",
+                       spec::integer("number of Gaussian basis functions (the original's nc)",
+                                     Range{1.0, std::nullopt}, 10)),
+        spec::optional("initial_length_scales",
+                       spec::numbers("initial length-scales, one per policy input (default: 1 for "
+                                     "plain variables, 0.7 for sin/cos ones, as the original)",
+                                     kPositive, 1)),
+        spec::optional("initial_target_std",
+                       spec::number("standard deviation of the random initial targets",
+                                    kNonNegative, 0.1))};
+    for (auto& k : commonPolicyKeys()) keys.push_back(k);
+    r.add({"rbf",
+           "radial-basis-function network (the mean of a GP with a learned pseudo training set, "
+           "the original's congp), squashed; centres start at samples of the start distribution",
+           spec::object("", std::move(keys)),
+           [](const YAML::Node& b, const PolicyContext& c) -> std::unique_ptr<Policy> {
+             const Index n = b["basis_functions"].as<Index>();
+             const Index d = static_cast<Index>(c.inputNames.size());
+             const Index e = c.controlDim;
+             Vec ell(d);
+             if (b["initial_length_scales"]) {
+               ell = readVector(b["initial_length_scales"]);
+               if (ell.size() != d) {
+                 throw InvalidArgument("policy.initial_length_scales has " +
+                                       std::to_string(ell.size()) + " entries, expected " +
+                                       std::to_string(d) + " (one per policy input)");
+               }
+             } else {
+               for (Index i = 0; i < d; ++i) ell(i) = isTrigName(c.inputNames[i]) ? 0.7 : 1.0;
+             }
+             Mat centres = sampleRows(c.inputMean, c.inputCovariance, n, *c.rng);
+             const double targetStd = b["initial_target_std"].as<double>();
+             Mat targets = targetStd * c.rng->normalMatrix(n, e);
+             Mat hyp(d + 2, e);
+             for (Index a = 0; a < e; ++a) {
+               hyp.col(a).head(d) = ell.array().log().matrix();
+               hyp(d, a) = 0.0;
+               hyp(d + 1, a) = std::log(0.01);
+             }
+             return squashed(std::make_unique<RbfPolicy>(std::move(centres), std::move(targets),
+                                                         std::move(hyp)),
+                             b, c);
+           }});
+  }
+  {
+    std::vector<spec::Property> keys{
+        spec::optional("initial_weight_std",
+                       spec::number("standard deviation of the random initial weights (the bias "
+                                    "starts at zero)",
+                                    kNonNegative, 0.01))};
+    for (auto& k : commonPolicyKeys()) keys.push_back(k);
+    r.add({"linear",
+           "affine policy u = W x + b (the original's conlin), squashed",
+           spec::object("", std::move(keys)),
+           [](const YAML::Node& b, const PolicyContext& c) -> std::unique_ptr<Policy> {
+             const Index d = static_cast<Index>(c.inputNames.size());
+             Mat w = b["initial_weight_std"].as<double>() * c.rng->normalMatrix(c.controlDim, d);
+             return squashed(std::make_unique<LinearPolicy>(std::move(w), Vec::Zero(c.controlDim)),
+                             b, c);
+           }});
+  }
+}
+
+// --- costs -----------------------------------------------------------------------------------
+
+std::vector<spec::Property> commonCostKeys() {
+  return {spec::optional("exploration",
+                         spec::number("UCB exploration weight kappa: the cost is E[c] + kappa "
+                                      "sqrt(V[c]); negative values explore (the original's expl)",
+                                      {}, 0.0)),
+          spec::optional("discount",
+                         spec::number("discount factor gamma of the summed costs",
+                                      Range{0.0, 1.0, true, false}, 1.0))};
+}
+
+spec::NodePtr distanceBlock(std::vector<spec::Property> keys, double defaultWidth) {
+  keys.push_back(spec::optional(
+      "width", spec::number("width sigma_c of the saturating cost 1 - exp(-d^2 / (2 sigma_c^2)) [m]",
+                            kPositive, defaultWidth)));
+  for (auto& k : commonCostKeys()) keys.push_back(k);
+  return spec::object("", std::move(keys));
+}
+
+void registerCosts(CostRegistry& r) {
+  r.add({"pendulum_distance",
+         "saturating cost of the distance of the pendulum tip to its upright position (the "
+         "original's loss_pendulum); needs dtheta, theta (an angle)",
+         distanceBlock({spec::optional("length", spec::number("pendulum length [m]", kPositive, 1.0))}, 0.5),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           return pendulumDistanceCost(c, b["length"].as<double>(), b["width"].as<double>(),
+                                       b["exploration"].as<double>());
+         }});
+  r.add({"cart_pole_distance",
+         "saturating cost of the distance of the pole tip to its upright position above the "
+         "track's centre (the original's loss_cp); needs x, theta (an angle)",
+         distanceBlock({spec::optional("pole_length", spec::number("pole length [m]", kPositive, 0.5))}, 0.25),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           return cartPoleDistanceCost(c, b["pole_length"].as<double>(), b["width"].as<double>(),
+                                       b["exploration"].as<double>());
+         }});
+  const auto links = [](double l1, double l2) {
+    YAML::Node def(YAML::NodeType::Sequence);
+    def.push_back(spec::formatNumber(l1));
+    def.push_back(spec::formatNumber(l2));
+    return spec::array("link lengths [m], inner then outer", spec::number("", kPositive), 2, 2, def);
+  };
+  r.add({"double_pendulum_distance",
+         "saturating cost of the distance of the outer tip of a double pendulum to its upright "
+         "position (the original's loss_pendubot and loss_dp); needs theta1, theta2 (angles)",
+         distanceBlock({spec::optional("link_lengths", links(0.5, 0.5))}, 0.5),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           return doublePendulumDistanceCost(c, b["link_lengths"][0].as<double>(),
+                                             b["link_lengths"][1].as<double>(),
+                                             b["width"].as<double>(), b["exploration"].as<double>());
+         }});
+  r.add({"cart_double_pendulum_distance",
+         "saturating cost of the distance of the outer tip of the cart's double pendulum to its "
+         "upright position above the track's centre (the original's loss_cdp); needs x, theta1, "
+         "theta2 (angles)",
+         distanceBlock({spec::optional("link_lengths", links(1.0, 1.0))}, 0.5),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           return cartDoublePendulumDistanceCost(c, b["link_lengths"][0].as<double>(),
+                                                 b["link_lengths"][1].as<double>(),
+                                                 b["width"].as<double>(),
+                                                 b["exploration"].as<double>());
+         }});
+  r.add({"unicycle_distance",
+         "saturating cost of the unicycle's distance from upright at the origin (the original's "
+         "loss_unicycle); needs its predicted state",
+         distanceBlock({spec::optional("wheel_radius", spec::number("wheel radius [m]", kPositive, 0.22)),
+                        spec::optional("rod_length", spec::number("length of the rod to the top [m]", kPositive, 0.81))},
+                       1.0),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           return unicycleDistanceCost(c, b["wheel_radius"].as<double>(), b["rod_length"].as<double>(),
+                                       b["width"].as<double>(), b["exploration"].as<double>());
+         }});
+  r.add({"saturating",
+         "saturating cost 1 - exp(-(j - t)' Q (j - t) / (2 sigma_c^2)) of the state j augmented "
+         "with sin and cos of its angles (the original's lossSat with the scenario geometry as "
+         "Q); for a new system",
+         distanceBlock({spec::required("target", spec::numbers("target state, one value per "
+                                                               "indices.state variable", {}, 1)),
+                        spec::required("weights", spec::matrix("Q, symmetric positive semi-definite, "
+                                                               "over [state; sin and cos of each "
+                                                               "angle, in indices.angles order]"))},
+                       1.0),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           const Vec target = readVector(b["target"]);
+           const YAML::Node rows = b["weights"];
+           Mat q(static_cast<Index>(rows.size()), rows.size() ? static_cast<Index>(rows[0].size()) : 0);
+           for (std::size_t i = 0; i < rows.size(); ++i) {
+             if (static_cast<Index>(rows[i].size()) != q.cols()) {
+               throw InvalidArgument("cost.weights: row " + std::to_string(i + 1) + " has " +
+                                     std::to_string(rows[i].size()) + " numbers, expected " +
+                                     std::to_string(q.cols()));
+             }
+             for (std::size_t j = 0; j < rows[i].size(); ++j) {
+               q(static_cast<Index>(i), static_cast<Index>(j)) = rows[i][j].as<double>();
+             }
+           }
+           return saturatingStateCost(c, target, q, b["width"].as<double>(),
+                                      b["exploration"].as<double>());
+         }});
+}
+
+// --- dynamics models -------------------------------------------------------------------------
+
+void registerDynamicsModels(DynamicsModelRegistry& r) {
+  r.add({"gp",
+         "Gaussian process per predicted variable, SE-ARD kernel, trained by penalised evidence "
+         "maximisation; FITC sparse approximation once the data outgrow the inducing inputs",
+         spec::object(
+             "",
+             {spec::optional("inducing_points",
+                             spec::integer("number of FITC inducing inputs; the full GP is used "
+                                           "while the training set is at most this large",
+                                           Range{1.0, std::nullopt}, 300)),
+              spec::optional("full_iterations",
+                             spec::integer("maximum optimiser iterations when training the full GP",
+                                           Range{1.0, std::nullopt}, 300)),
+              spec::optional("sparse_iterations",
+                             spec::integer("maximum optimiser iterations when training the sparse GP",
+                                           Range{1.0, std::nullopt}, 500)),
+              spec::optional("signal_to_noise",
+                             spec::number("signal-to-noise ratio above which the hyper-parameter "
+                                          "penalty sets in (hypCurb's snr)",
+                                          kPositive, 1000.0)),
+              spec::optional("length_scale_ratio",
+                             spec::number("length-scale to data-spread ratio above which the "
+                                          "penalty sets in (hypCurb's ls)",
+                                          kPositive, 100.0))}),
+         [](const YAML::Node&, const NoContext&) { return 0; }});
+}
+
+}  // namespace
+
+const PlantRegistry& plants() {
+  static const PlantRegistry registry = [] {
+    PlantRegistry r("plant");
+    registerPlants(r);
+    return r;
+  }();
+  return registry;
+}
+
+const PolicyRegistry& policies() {
+  static const PolicyRegistry registry = [] {
+    PolicyRegistry r("policy");
+    registerPolicies(r);
+    return r;
+  }();
+  return registry;
+}
+
+const CostRegistry& costs() {
+  static const CostRegistry registry = [] {
+    CostRegistry r("cost");
+    registerCosts(r);
+    return r;
+  }();
+  return registry;
+}
+
+const DynamicsModelRegistry& dynamicsModels() {
+  static const DynamicsModelRegistry registry = [] {
+    DynamicsModelRegistry r("dynamics model");
+    registerDynamicsModels(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace pilco

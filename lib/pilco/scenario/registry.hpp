@@ -1,0 +1,102 @@
+#pragma once
+// The component registries: plants, policies, costs and dynamics models, chosen in a scenario
+// file by their `type:` key. Every entry describes itself (name, description, the spec of its
+// parameters with types, defaults and bounds), which feeds the loader, `pilco list` and the
+// JSON Schema. All entries are registered explicitly in registry.cpp, one function per family
+// (no static self-registration, which a static library would silently drop).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "pilco/core/random.hpp"
+#include "pilco/core/types.hpp"
+#include "pilco/cost/cost.hpp"
+#include "pilco/plant/dynamics.hpp"
+#include "pilco/policy/policy.hpp"
+#include "pilco/scenario/spec.hpp"
+
+namespace pilco {
+
+/// What a policy is built from: its inputs (names and their Gaussian distribution at the start
+/// state, from which the original initialises RBF centres), the number of controls, and the
+/// random generator for the initial parameters.
+struct PolicyContext {
+  std::vector<std::string> inputNames;
+  Vec inputMean;
+  Mat inputCovariance;
+  Index controlDim = 0;
+  Rng* rng = nullptr;
+};
+
+/// What a cost is built from: the names of the state it takes (the predicted state, in order)
+/// and which of them are angles.
+struct CostContext {
+  std::vector<std::string> stateNames;
+  std::vector<std::string> angleNames;
+};
+
+template <class Product, class Context>
+struct ComponentEntry {
+  std::string type;
+  std::string description;
+  /// The keys of the component's block besides `type` (an object spec).
+  spec::NodePtr block;
+  /// Builds the component from its validated block (defaults filled in).
+  std::function<Product(const YAML::Node& block, const Context& context)> build;
+};
+
+template <class Product, class Context>
+class Registry {
+ public:
+  using Entry = ComponentEntry<Product, Context>;
+
+  explicit Registry(std::string family) : family_(std::move(family)) {}
+  void add(Entry entry) { entries_.push_back(std::move(entry)); }
+  [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+  [[nodiscard]] const std::string& family() const { return family_; }
+  /// The entry of `type`; throws InvalidArgument listing the known types.
+  [[nodiscard]] const Entry& find(const std::string& type) const {
+    std::string known;
+    for (const auto& e : entries_) {
+      if (e.type == type) return e;
+      known += (known.empty() ? "" : ", ") + e.type;
+    }
+    throw InvalidArgument("unknown " + family_ + " type '" + type + "'; known types: " + known);
+  }
+  /// The spec of a block choosing one of the entries by `type`; `common` keys are accepted
+  /// by every type (after the type's own keys).
+  [[nodiscard]] spec::NodePtr choiceSpec(const std::string& description,
+                                         const std::vector<spec::Property>& common = {}) const {
+    std::vector<std::pair<std::string, spec::NodePtr>> alternatives;
+    for (const auto& e : entries_) {
+      auto described = std::make_shared<spec::Node>(*e.block);
+      described->description = e.description;
+      described->properties.insert(described->properties.end(), common.begin(), common.end());
+      alternatives.emplace_back(e.type, described);
+    }
+    return spec::choice(description, std::move(alternatives));
+  }
+
+ private:
+  std::string family_;
+  std::vector<Entry> entries_;
+};
+
+struct NoContext {};
+
+using PlantRegistry = Registry<std::shared_ptr<const Dynamics>, NoContext>;
+using PolicyRegistry = Registry<std::unique_ptr<Policy>, PolicyContext>;
+using CostRegistry = Registry<std::unique_ptr<Cost>, CostContext>;
+/// Dynamics models are configured here and built by the training stage.
+using DynamicsModelRegistry = Registry<int, NoContext>;
+
+/// The registries with every built-in component.
+const PlantRegistry& plants();
+const PolicyRegistry& policies();
+const CostRegistry& costs();
+const DynamicsModelRegistry& dynamicsModels();
+
+}  // namespace pilco

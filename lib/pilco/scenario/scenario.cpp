@@ -1,0 +1,471 @@
+#include "pilco/scenario/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "pilco/core/error.hpp"
+#include "pilco/moments/trig.hpp"
+#include "pilco/scenario/registry.hpp"
+
+namespace pilco {
+
+namespace {
+
+using spec::Range;
+
+constexpr Range kPositive{0.0, std::nullopt, true, false};
+constexpr Range kNonNegative{0.0, std::nullopt, false, false};
+
+spec::NodePtr names(std::string description, std::optional<YAML::Node> def = {}) {
+  return spec::array(std::move(description), spec::string("a variable name"), std::nullopt,
+                     std::nullopt, std::move(def));
+}
+
+YAML::Node emptyList() { return YAML::Node(YAML::NodeType::Sequence); }
+
+spec::NodePtr buildScenarioSpec() {
+  using spec::optional;
+  using spec::required;
+  const std::vector<spec::Property> plantKeys{
+      required("sampling_time", spec::number("sampling time dt [s]: the control is chosen every dt", kPositive)),
+      optional("control_hold",
+               spec::string("how the control acts between samples: zoh (held constant), foh "
+                            "(ramps from the previous control over hold_time), lag (first-order "
+                            "lag with time constant hold_time)",
+                            {"zoh", "foh", "lag"}, std::string("zoh"))),
+      optional("hold_time",
+               spec::number("foh rise time (<= sampling_time) or lag time constant [s]; "
+                            "default: the sampling time",
+                            kPositive)),
+      optional("ode_relative_tolerance",
+               spec::number("relative tolerance of the Dormand-Prince integrator", kPositive, 1e-12)),
+      optional("ode_absolute_tolerance",
+               spec::number("absolute tolerance of the Dormand-Prince integrator", kPositive, 1e-12)),
+      required("measurement_noise_std",
+               spec::numbers("standard deviation of the Gaussian noise on each observed ODE "
+                             "state, in the plant's state order",
+                             kNonNegative, 1)),
+      optional("constraints",
+               spec::array("state bounds; a rollout ends when a state leaves its bounds",
+                           spec::object("a bound on one ODE state",
+                                        {required("state", spec::string("an ODE state name")),
+                                         required("min", spec::number("lower bound")),
+                                         required("max", spec::number("upper bound"))}),
+                           std::nullopt, std::nullopt, emptyList()))};
+
+  const std::vector<spec::Property> properties{
+      optional("name", spec::string("a name for the scenario (default: the file name without extension)")),
+      optional("description", spec::string("free text")),
+      optional("seed", spec::integer("seed of every random draw (start states, noise, random "
+                                     "actions, initial policy); --seed overrides it",
+                                     Range{0.0, 18446744073709551615.0}, 1)),
+      required("plant", plants().choiceSpec("the system to control", plantKeys)),
+      required("indices",
+               spec::object(
+                   "the state variables by name; sin(a) and cos(a) name the sin/cos of an angle a",
+                   {required("state", names("the variables the dynamics model predicts and the "
+                                            "cost sees, in order (the original's dyno)")),
+                    optional("angles", names("which of them are angles, represented by their sin "
+                                             "and cos (the original's angi)",
+                                             emptyList())),
+                    required("dynamics_inputs",
+                             names("inputs of the dynamics model, from the state and the "
+                                   "sin/cos of its angles; the control is appended (dyni)")),
+                    required("policy_inputs", names("inputs of the policy, likewise (poli)")),
+                    required("difference_targets",
+                             names("state variables learned as differences x_{t+1} - x_t (difi)"))})),
+      required("start",
+               spec::object("the start distribution, Gaussian over the ODE states",
+                            {required("mean", spec::numbers("mean, in the plant's state order")),
+                             required("std", spec::numbers("standard deviations (independent)",
+                                                           kNonNegative))})),
+      required("policy", policies().choiceSpec("the controller")),
+      required("cost", costs().choiceSpec("the immediate cost of a state")),
+      required("dynmodel", dynamicsModels().choiceSpec("the learned dynamics model")),
+      required(
+          "learning",
+          spec::object(
+              "the learning loop",
+              {required("horizon", spec::integer("prediction and rollout horizon H in steps "
+                                                 "(the original's T / dt)",
+                                                 Range{1.0, std::nullopt})),
+               optional("random_rollouts",
+                        spec::integer("rollouts with random actions before learning (J)",
+                                      Range{1.0, std::nullopt}, 1)),
+               required("iterations", spec::integer("learning iterations (N)", Range{1.0, std::nullopt})),
+               optional("optimiser",
+                        spec::defaultedObject(
+                            "policy optimisation (Ipopt, limited-memory quasi-Newton)",
+                            {optional("max_iterations",
+                                      spec::integer("maximum iterations per policy optimisation",
+                                                    Range{1.0, std::nullopt}, 150)),
+                             optional("tolerance",
+                                      spec::number("convergence tolerance", kPositive, 1e-6)),
+                             optional("memory",
+                                      spec::integer("number of quasi-Newton updates kept",
+                                                    Range{1.0, std::nullopt}, 10))}))}))};
+  return spec::object("a pilco scenario file", properties);
+}
+
+// --- semantic checks, with positions ---------------------------------------------------------
+
+struct Checker {
+  const std::string& source;
+  const YAML::Node& raw;
+
+  /// The mark of the node at `path` in the file as written (or of its nearest ancestor).
+  [[nodiscard]] YAML::Mark markOf(std::initializer_list<std::string> path,
+                                  std::optional<std::size_t> item = {}) const {
+    YAML::Mark mark = raw.Mark();
+    YAML::Node current = raw;
+    for (const auto& key : path) {
+      if (!current.IsMap() || !current[key]) return mark;
+      current = current[key];
+      mark = current.Mark();
+    }
+    if (item && current.IsSequence() && *item < current.size()) mark = current[*item].Mark();
+    return mark;
+  }
+
+  [[noreturn]] void fail(std::initializer_list<std::string> path, const std::string& field,
+                         const std::string& message, std::optional<std::size_t> item = {}) const {
+    throw spec::InputError(spec::location(source, markOf(path, item)) + ": field '" + field +
+                           "': " + message);
+  }
+};
+
+std::vector<std::string> readNames(const YAML::Node& node) {
+  std::vector<std::string> out;
+  for (const auto& n : node) out.push_back(n.Scalar());
+  return out;
+}
+
+Vec readVector(const YAML::Node& node) {
+  Vec v(static_cast<Index>(node.size()));
+  for (std::size_t i = 0; i < node.size(); ++i) v(static_cast<Index>(i)) = node[i].as<double>();
+  return v;
+}
+
+Index indexOf(const std::vector<std::string>& list, const std::string& name) {
+  const auto it = std::find(list.begin(), list.end(), name);
+  return it == list.end() ? -1 : static_cast<Index>(it - list.begin());
+}
+
+std::string joinNames(const std::vector<std::string>& list) {
+  std::string out;
+  for (const auto& s : list) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+/// Resolves a list of names against `universe`; every name must be there, none twice.
+std::vector<Index> resolve(const Checker& check, const std::vector<std::string>& list,
+                           const std::vector<std::string>& universe, const std::string& key,
+                           const std::string& universeName) {
+  std::vector<Index> out;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string field = "indices." + key + "[" + std::to_string(i) + "]";
+    if (!seen.insert(list[i]).second) {
+      check.fail({"indices", key}, field, "'" + list[i] + "' appears twice", i);
+    }
+    const Index p = indexOf(universe, list[i]);
+    if (p < 0) {
+      check.fail({"indices", key}, field,
+                 "unknown variable '" + list[i] + "'; expected one of " + universeName + ": " +
+                     joinNames(universe),
+                 i);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+const spec::Node& scenarioSpec() {
+  static const spec::NodePtr root = buildScenarioSpec();
+  return *root;
+}
+
+std::string scenarioJsonSchema() {
+  return spec::toJsonSchema(scenarioSpec(), "pilco scenario file",
+                            "https://pilco.invalid/schemas/scenario.schema.json");
+}
+
+Scenario parseScenario(const std::string& text, const std::string& source) {
+  YAML::Node raw;
+  try {
+    raw = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw spec::InputError(spec::location(source, e.mark) + ": malformed YAML: " + e.msg);
+  }
+  if (!raw.IsDefined() || raw.IsNull()) {
+    throw spec::InputError(source + ": the file is empty; expected a scenario (see `pilco schema`)");
+  }
+  YAML::Node eff = spec::validate(raw, scenarioSpec(), source);
+  const Checker check{source, raw};
+
+  Scenario sc;
+  sc.source = source;
+  if (eff["name"]) {
+    sc.name = eff["name"].Scalar();
+  } else {
+    sc.name = std::filesystem::path(source).stem().string();
+    YAML::Node named(YAML::NodeType::Map);
+    named["name"] = sc.name;
+    for (const auto& entry : eff) named[entry.first.Scalar()] = entry.second;
+    eff = named;
+  }
+  sc.seed = eff["seed"].as<std::uint64_t>();
+
+  // Plant.
+  const YAML::Node plant = eff["plant"];
+  sc.plantType = plant["type"].Scalar();
+  try {
+    sc.dynamics = plants().find(sc.plantType).build(plant, NoContext{});
+  } catch (const spec::InputError&) {
+    throw;
+  } catch (const InvalidArgument& e) {
+    check.fail({"plant", "parameters"}, "plant.parameters", e.what());
+  }
+  sc.odeStates = sc.dynamics->stateNames();
+  sc.augmentedStates = sc.dynamics->augmentedNames();
+  sc.fullStates = sc.odeStates;
+  sc.fullStates.insert(sc.fullStates.end(), sc.augmentedStates.begin(), sc.augmentedStates.end());
+  const Index nu = sc.dynamics->controlDim();
+  for (Index i = 0; i < nu; ++i) sc.controls.push_back(nu == 1 ? "u" : "u" + std::to_string(i + 1));
+  const Index nOde = sc.dynamics->stateDim();
+
+  sc.simulator.dt = plant["sampling_time"].as<double>();
+  const std::string hold = plant["control_hold"].Scalar();
+  sc.simulator.hold = hold == "zoh" ? ControlHold::ZeroOrder
+                      : hold == "foh" ? ControlHold::FirstOrder
+                                      : ControlHold::Lag;
+  sc.simulator.tau = plant["hold_time"] ? plant["hold_time"].as<double>() : sc.simulator.dt;
+  if (!plant["hold_time"]) eff["plant"]["hold_time"] = spec::formatNumber(sc.simulator.tau);
+  if (sc.simulator.hold == ControlHold::FirstOrder && sc.simulator.tau > sc.simulator.dt) {
+    check.fail({"plant", "hold_time"}, "plant.hold_time",
+               "the foh rise time must not exceed the sampling time " +
+                   spec::formatNumber(sc.simulator.dt));
+  }
+  sc.simulator.relTol = plant["ode_relative_tolerance"].as<double>();
+  sc.simulator.absTol = plant["ode_absolute_tolerance"].as<double>();
+  sc.noiseStd = readVector(plant["measurement_noise_std"]);
+  if (sc.noiseStd.size() != nOde) {
+    check.fail({"plant", "measurement_noise_std"}, "plant.measurement_noise_std",
+               "has " + std::to_string(sc.noiseStd.size()) + " entries, but the " + sc.plantType +
+                   " plant has " + std::to_string(nOde) + " ODE states (" + joinNames(sc.odeStates) + ")");
+  }
+  const YAML::Node constraints = plant["constraints"];
+  for (std::size_t i = 0; i < constraints.size(); ++i) {
+    const std::string field = "plant.constraints[" + std::to_string(i) + "]";
+    const Index p = indexOf(sc.odeStates, constraints[i]["state"].Scalar());
+    if (p < 0) {
+      check.fail({"plant", "constraints"}, field + ".state",
+                 "unknown ODE state '" + constraints[i]["state"].Scalar() + "'; expected one of: " +
+                     joinNames(sc.odeStates),
+                 i);
+    }
+    const double lo = constraints[i]["min"].as<double>(), hi = constraints[i]["max"].as<double>();
+    if (!(lo < hi)) check.fail({"plant", "constraints"}, field, "min must be below max", i);
+    sc.constraints.push_back({p, lo, hi});
+  }
+
+  // Indices.
+  const YAML::Node idx = eff["indices"];
+  sc.predicted = readNames(idx["state"]);
+  if (sc.predicted.empty()) check.fail({"indices", "state"}, "indices.state", "must name at least one variable");
+  for (const Index p : resolve(check, sc.predicted, sc.fullStates, "state", "the plant's variables")) {
+    sc.predictedInFull.push_back(p);
+  }
+  sc.angles = readNames(idx["angles"]);
+  std::vector<Index> angleIdx = resolve(check, sc.angles, sc.predicted, "angles", "indices.state");
+  sc.augmentedPredicted = sc.predicted;
+  for (const auto& a : sc.angles) {
+    sc.augmentedPredicted.push_back("sin(" + a + ")");
+    sc.augmentedPredicted.push_back("cos(" + a + ")");
+  }
+  sc.dynamicsInputs = readNames(idx["dynamics_inputs"]);
+  sc.policyInputs = readNames(idx["policy_inputs"]);
+  sc.differenceTargets = readNames(idx["difference_targets"]);
+  const std::string augmentedName = "indices.state and the sin/cos of indices.angles";
+  sc.layout.stateDim = static_cast<Index>(sc.predicted.size());
+  sc.layout.angles = angleIdx;
+  sc.layout.dynamicsInputs = resolve(check, sc.dynamicsInputs, sc.augmentedPredicted, "dynamics_inputs", augmentedName);
+  sc.layout.policyInputs = resolve(check, sc.policyInputs, sc.augmentedPredicted, "policy_inputs", augmentedName);
+  sc.layout.differenceTargets = resolve(check, sc.differenceTargets, sc.predicted, "difference_targets", "indices.state");
+  if (sc.policyInputs.empty()) check.fail({"indices", "policy_inputs"}, "indices.policy_inputs", "must name at least one variable");
+
+  // Start distribution.
+  sc.startMean = readVector(eff["start"]["mean"]);
+  sc.startStd = readVector(eff["start"]["std"]);
+  for (const char* key : {"mean", "std"}) {
+    const Index n = std::string(key) == "mean" ? sc.startMean.size() : sc.startStd.size();
+    if (n != nOde) {
+      check.fail({"start", key}, std::string("start.") + key,
+                 "has " + std::to_string(n) + " entries, but the " + sc.plantType + " plant has " +
+                     std::to_string(nOde) + " ODE states (" + joinNames(sc.odeStates) + ")");
+    }
+  }
+
+  // Components.
+  sc.policyBlock = eff["policy"];
+  sc.policyType = sc.policyBlock["type"].Scalar();
+  sc.maxControl = readVector(sc.policyBlock["max_control"]);
+  if (sc.maxControl.size() != nu) {
+    check.fail({"policy", "max_control"}, "policy.max_control",
+               "has " + std::to_string(sc.maxControl.size()) + " entries, but the " + sc.plantType +
+                   " plant has " + std::to_string(nu) + " control input" + (nu == 1 ? "" : "s"));
+  }
+  if (sc.policyBlock["initial_length_scales"] &&
+      sc.policyBlock["initial_length_scales"].size() != sc.policyInputs.size()) {
+    check.fail({"policy", "initial_length_scales"}, "policy.initial_length_scales",
+               "has " + std::to_string(sc.policyBlock["initial_length_scales"].size()) +
+                   " entries, expected " + std::to_string(sc.policyInputs.size()) +
+                   " (one per policy input)");
+  }
+  sc.costBlock = eff["cost"];
+  sc.costType = sc.costBlock["type"].Scalar();
+  sc.dynmodelBlock = eff["dynmodel"];
+  sc.dynmodelType = sc.dynmodelBlock["type"].Scalar();
+
+  // Learning.
+  const YAML::Node learning = eff["learning"];
+  sc.learning.horizon = learning["horizon"].as<Index>();
+  sc.learning.randomRollouts = learning["random_rollouts"].as<Index>();
+  sc.learning.iterations = learning["iterations"].as<Index>();
+  sc.learning.optimiser.maxIterations = learning["optimiser"]["max_iterations"].as<Index>();
+  sc.learning.optimiser.tolerance = learning["optimiser"]["tolerance"].as<double>();
+  sc.learning.optimiser.memory = learning["optimiser"]["memory"].as<Index>();
+  sc.effective = eff;
+
+  // The cost must fit the state it is given: build it once to check.
+  try {
+    (void)buildCost(sc);
+  } catch (const InvalidArgument& e) {
+    check.fail({"cost"}, "cost", e.what());
+  }
+  return sc;
+}
+
+Scenario loadScenario(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw spec::InputError(path.string() + ": cannot open the scenario file (" +
+                           (std::filesystem::exists(path) ? "not readable" : "no such file") + ")");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScenario(text.str(), path.string());
+}
+
+std::string effectiveYaml(const Scenario& scenario) {
+  return "# effective scenario of " + scenario.source + " (every default filled in)\n" +
+         spec::toYaml(scenario.effective);
+}
+
+std::unique_ptr<Cost> buildCost(const Scenario& sc) {
+  CostContext context{sc.predicted, sc.angles};
+  return costs().find(sc.costType).build(sc.costBlock, context);
+}
+
+std::unique_ptr<Policy> buildInitialPolicy(const Scenario& sc, Rng& rng) {
+  // Distribution of the policy inputs at the start: the start distribution of the predicted
+  // variables with their sin/cos (exact moments, as the original) when they are all ODE
+  // states; otherwise estimated from samples of the start distribution.
+  const Index d = static_cast<Index>(sc.predicted.size());
+  const Index nOde = static_cast<Index>(sc.odeStates.size());
+  Vec mean(d);
+  Mat cov = Mat::Zero(d, d);
+  const bool allOde = std::all_of(sc.predictedInFull.begin(), sc.predictedInFull.end(),
+                                  [nOde](Index p) { return p < nOde; });
+  Vec augMean;
+  Mat augCov;
+  if (allOde) {
+    for (Index i = 0; i < d; ++i) {
+      mean(i) = sc.startMean(sc.predictedInFull[static_cast<std::size_t>(i)]);
+      cov(i, i) = std::pow(sc.startStd(sc.predictedInFull[static_cast<std::size_t>(i)]), 2);
+    }
+    const GaussianMap trig = trigAugment(mean, cov, sc.layout.angles);
+    const Index a = trig.M.size();
+    augMean.resize(d + a);
+    augMean << mean, trig.M;
+    augCov.resize(d + a, d + a);
+    const Mat cross = cov * trig.C;
+    augCov << cov, cross, cross.transpose(), trig.S;
+  } else {
+    Rng sampler(sc.seed ^ 0x5eedULL);
+    const Index samples = 10000;
+    Mat rows(samples, static_cast<Index>(sc.augmentedPredicted.size()));
+    for (Index k = 0; k < samples; ++k) {
+      Vec z = sc.startMean + sc.startStd.cwiseProduct(sampler.normalVector(nOde));
+      Vec full(static_cast<Index>(sc.fullStates.size()));
+      full << z, sc.dynamics->augment(z);
+      Vec x(d);
+      for (Index i = 0; i < d; ++i) x(i) = full(sc.predictedInFull[static_cast<std::size_t>(i)]);
+      Vec aug(rows.cols());
+      aug.head(d) = x;
+      for (std::size_t j = 0; j < sc.layout.angles.size(); ++j) {
+        aug(d + 2 * static_cast<Index>(j)) = std::sin(x(sc.layout.angles[j]));
+        aug(d + 2 * static_cast<Index>(j) + 1) = std::cos(x(sc.layout.angles[j]));
+      }
+      rows.row(k) = aug.transpose();
+    }
+    augMean = rows.colwise().mean().transpose();
+    const Mat centred = rows.rowwise() - augMean.transpose();
+    augCov = centred.transpose() * centred / static_cast<double>(samples - 1);
+  }
+  PolicyContext context;
+  context.inputNames = sc.policyInputs;
+  context.controlDim = sc.controlDim();
+  context.rng = &rng;
+  const auto& pi = sc.layout.policyInputs;
+  context.inputMean.resize(static_cast<Index>(pi.size()));
+  context.inputCovariance.resize(static_cast<Index>(pi.size()), static_cast<Index>(pi.size()));
+  for (std::size_t i = 0; i < pi.size(); ++i) {
+    context.inputMean(static_cast<Index>(i)) = augMean(pi[i]);
+    for (std::size_t j = 0; j < pi.size(); ++j) {
+      context.inputCovariance(static_cast<Index>(i), static_cast<Index>(j)) = augCov(pi[i], pi[j]);
+    }
+  }
+  return policies().find(sc.policyType).build(sc.policyBlock, context);
+}
+
+Simulator buildSimulator(const Scenario& sc) { return Simulator(sc.dynamics, sc.simulator); }
+
+RolloutSettings buildRolloutSettings(const Scenario& sc) {
+  RolloutSettings settings;
+  settings.horizon = sc.learning.horizon;
+  settings.noiseCovariance = sc.noiseStd.array().square().matrix().asDiagonal();
+  settings.constraints = sc.constraints;
+  return settings;
+}
+
+StateCost buildStateCost(const Scenario& sc, std::shared_ptr<const Cost> cost) {
+  std::vector<Index> select = sc.predictedInFull;
+  return [cost = std::move(cost), select](const Vec& full) {
+    Vec x(static_cast<Index>(select.size()));
+    for (std::size_t i = 0; i < select.size(); ++i) x(static_cast<Index>(i)) = full(select[i]);
+    return cost->pointCost(x);
+  };
+}
+
+Vec policyInput(const Scenario& sc, const Vec& fullState) {
+  const Index d = static_cast<Index>(sc.predicted.size());
+  Vec aug(static_cast<Index>(sc.augmentedPredicted.size()));
+  for (Index i = 0; i < d; ++i) aug(i) = fullState(sc.predictedInFull[static_cast<std::size_t>(i)]);
+  for (std::size_t j = 0; j < sc.layout.angles.size(); ++j) {
+    aug(d + 2 * static_cast<Index>(j)) = std::sin(aug(sc.layout.angles[j]));
+    aug(d + 2 * static_cast<Index>(j) + 1) = std::cos(aug(sc.layout.angles[j]));
+  }
+  Vec out(static_cast<Index>(sc.layout.policyInputs.size()));
+  for (std::size_t i = 0; i < sc.layout.policyInputs.size(); ++i) {
+    out(static_cast<Index>(i)) = aug(sc.layout.policyInputs[i]);
+  }
+  return out;
+}
+
+}  // namespace pilco

@@ -1,0 +1,113 @@
+#pragma once
+// A scenario: one YAML file describing a learning task (see README, "Scenario files").
+//
+//   name, seed                 identification and the seed of every random draw
+//   plant                      the system: type, physical parameters, sampling time, control
+//                              hold, ODE tolerances, measurement noise, state constraints
+//   indices                    the state variables by name: which are predicted by the
+//                              dynamics model (and seen by the cost), which are angles, which
+//                              feed the dynamics model and the policy, which are learned as
+//                              differences
+//   start                      the start distribution over the plant's ODE states
+//   policy, cost, dynmodel     components chosen by `type:` (see `pilco list`)
+//   learning                   horizon, number of random rollouts and iterations, optimiser
+//
+// Loading is strict: the file is validated against scenarioSpec() (which is also the JSON
+// Schema in schemas/), then every cross-reference and dimension is checked against the plant.
+// Every error names the file, line, column and field.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "pilco/core/random.hpp"
+#include "pilco/cost/cost.hpp"
+#include "pilco/plant/dynamics.hpp"
+#include "pilco/plant/rollout.hpp"
+#include "pilco/plant/simulator.hpp"
+#include "pilco/policy/policy.hpp"
+#include "pilco/propagation/propagate.hpp"
+#include "pilco/scenario/spec.hpp"
+
+namespace pilco {
+
+struct OptimiserSettings {
+  Index maxIterations = 150;
+  double tolerance = 1e-6;
+  Index memory = 10;
+};
+
+struct LearningSettings {
+  Index horizon = 1;         ///< H, prediction and rollout steps
+  Index randomRollouts = 1;  ///< J, rollouts with random actions before learning
+  Index iterations = 1;      ///< N, learning iterations
+  OptimiserSettings optimiser;
+};
+
+struct Scenario {
+  std::string source;  ///< the file it was read from (for messages)
+  std::string name;
+  std::uint64_t seed = 1;
+
+  // The plant.
+  std::string plantType;
+  std::shared_ptr<const Dynamics> dynamics;
+  SimulatorSettings simulator;
+  Vec noiseStd;                        ///< measurement noise std per ODE state
+  std::vector<StateBound> constraints; ///< on ODE states
+
+  // Variables. The full state is the ODE states followed by the plant's augmented ones.
+  std::vector<std::string> odeStates, augmentedStates, fullStates, controls;
+  std::vector<std::string> predicted;          ///< indices.state, in order
+  std::vector<Index> predictedInFull;          ///< their positions in the full state
+  std::vector<std::string> angles;             ///< indices.angles (subset of predicted)
+  std::vector<std::string> augmentedPredicted; ///< predicted, then sin/cos of each angle
+  std::vector<std::string> dynamicsInputs, policyInputs, differenceTargets;
+  StateLayout layout;                          ///< the same, as 0-based index sets
+
+  // The start distribution over the ODE states.
+  Vec startMean, startStd;
+
+  // Components, as validated blocks (defaults filled in).
+  YAML::Node policyBlock, costBlock, dynmodelBlock;
+  std::string policyType, costType, dynmodelType;
+  Vec maxControl;
+
+  LearningSettings learning;
+
+  /// The whole scenario with every default filled in, in the spec's order.
+  YAML::Node effective;
+
+  [[nodiscard]] Index controlDim() const { return static_cast<Index>(controls.size()); }
+};
+
+/// The spec of a scenario file (all blocks and every registered component).
+const spec::Node& scenarioSpec();
+/// The JSON Schema of scenario files (what `pilco schema` prints).
+std::string scenarioJsonSchema();
+
+/// Reads and checks a scenario file. Throws spec::InputError (an InvalidArgument) naming the
+/// file, line, column and field of the first problem, or when the file cannot be read.
+Scenario loadScenario(const std::filesystem::path& path);
+/// The same from text; `source` names it in messages.
+Scenario parseScenario(const std::string& text, const std::string& source);
+
+/// The effective scenario as YAML text, with a header comment.
+std::string effectiveYaml(const Scenario& scenario);
+
+/// Builders of the components a scenario names.
+std::unique_ptr<Cost> buildCost(const Scenario& scenario);
+/// A policy with the scenario's initial parameters, drawn from `rng`.
+std::unique_ptr<Policy> buildInitialPolicy(const Scenario& scenario, Rng& rng);
+Simulator buildSimulator(const Scenario& scenario);
+RolloutSettings buildRolloutSettings(const Scenario& scenario);
+/// The cost of a full (latent) state: the cost of its predicted variables.
+StateCost buildStateCost(const Scenario& scenario, std::shared_ptr<const Cost> cost);
+/// The policy's input vector at a known full state: the predicted variables, their sin/cos,
+/// then the policy inputs selected.
+Vec policyInput(const Scenario& scenario, const Vec& fullState);
+
+}  // namespace pilco

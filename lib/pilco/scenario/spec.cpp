@@ -1,0 +1,578 @@
+#include "pilco/scenario/spec.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+#include <variant>
+
+namespace pilco::spec {
+
+namespace {
+
+std::shared_ptr<Node> make(Kind kind, std::string description) {
+  auto node = std::make_shared<Node>();
+  node->kind = kind;
+  node->description = std::move(description);
+  return node;
+}
+
+std::string fieldName(const std::string& path) {
+  return path.empty() ? std::string("the top level") : "field '" + path + "'";
+}
+
+[[noreturn]] void fail(const std::string& source, const YAML::Mark& mark, const std::string& path,
+                       const std::string& message) {
+  throw InputError(location(source, mark) + ": " + fieldName(path) + ": " + message);
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += separator;
+    out += items[i];
+  }
+  return out;
+}
+
+// Edit distance, to suggest the key the user probably meant.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string suggestion(const std::string& word, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t bestDistance = std::numeric_limits<std::size_t>::max();
+  for (const auto& k : known) {
+    const std::size_t d = editDistance(word, k);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = k;
+    }
+  }
+  if (!best.empty() && bestDistance <= std::max<std::size_t>(2, word.size() / 3)) {
+    return " (did you mean '" + best + "'?)";
+  }
+  return "";
+}
+
+std::string describeValue(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "an empty value";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Scalar: return "'" + node.Scalar() + "'";
+    default: return "nothing";
+  }
+}
+
+bool isPlain(const YAML::Node& node) { return node.Tag() != "!"; }
+
+std::optional<double> parseDouble(const YAML::Node& node) {
+  if (!node.IsScalar() || !isPlain(node)) return std::nullopt;
+  std::string text = node.Scalar();
+  if (!text.empty() && text[0] == '+') text.erase(0, 1);
+  if (text.empty()) return std::nullopt;
+  // from_chars also reads "inf" and "nan"; a scenario wants finite numbers only.
+  const char first = text[0] == '-' ? (text.size() > 1 ? text[1] : '\0') : text[0];
+  if (!(std::isdigit(static_cast<unsigned char>(first)) || first == '.')) return std::nullopt;
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::string rangeText(const Range& r) {
+  std::vector<std::string> parts;
+  if (r.min) parts.push_back((r.exclusiveMin ? "> " : ">= ") + formatNumber(*r.min));
+  if (r.max) parts.push_back((r.exclusiveMax ? "< " : "<= ") + formatNumber(*r.max));
+  return join(parts, " and ");
+}
+
+bool inRange(double v, const Range& r) {
+  if (r.min && (r.exclusiveMin ? !(v > *r.min) : !(v >= *r.min))) return false;
+  if (r.max && (r.exclusiveMax ? !(v < *r.max) : !(v <= *r.max))) return false;
+  return true;
+}
+
+YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::string& source,
+                          const std::string& path) {
+  const auto bad = [&](const std::string& what) {
+    throw InputError(location(source, input.Mark()) + ": " + fieldName(path) + ": expected " +
+                     expected(spec) + ", got " + what);
+  };
+  switch (spec.kind) {
+    case Kind::Number:
+    case Kind::Integer: {
+      if (!input.IsScalar()) bad(describeValue(input));
+      const auto value = parseDouble(input);
+      if (!value) bad(describeValue(input));
+      if (spec.kind == Kind::Integer && std::floor(*value) != *value) bad(describeValue(input));
+      if (!inRange(*value, spec.range)) bad(describeValue(input));
+      return YAML::Node(input.Scalar());
+    }
+    case Kind::Boolean: {
+      if (!input.IsScalar() || !isPlain(input)) bad(describeValue(input));
+      const std::string& t = input.Scalar();
+      if (t == "true" || t == "True") return YAML::Node("true");
+      if (t == "false" || t == "False") return YAML::Node("false");
+      bad(describeValue(input));
+      break;
+    }
+    case Kind::String: {
+      if (!input.IsScalar() || (isPlain(input) && parseDouble(input))) bad(describeValue(input));
+      const std::string& t = input.Scalar();
+      if (!spec.choices.empty() &&
+          std::find(spec.choices.begin(), spec.choices.end(), t) == spec.choices.end()) {
+        fail(source, input.Mark(), path,
+             "unknown value '" + t + "'" + suggestion(t, spec.choices) +
+                 "; expected one of: " + join(spec.choices, ", "));
+      }
+      return YAML::Node(t);
+    }
+    default: break;
+  }
+  return input;
+}
+
+YAML::Node validateObject(const YAML::Node& input, const Node& spec, const std::string& source,
+                          const std::string& path) {
+  if (!input.IsMap()) {
+    fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
+  }
+  std::vector<std::string> known;
+  for (const auto& p : spec.properties) known.push_back(p.name);
+  std::set<std::string> seen;
+  for (const auto& entry : input) {
+    const YAML::Node key = entry.first;
+    const std::string name = key.IsScalar() ? key.Scalar() : std::string("?");
+    const std::string keyPath = path.empty() ? name : path + "." + name;
+    if (!key.IsScalar()) fail(source, key.Mark(), path, "keys must be plain names");
+    if (!seen.insert(name).second) fail(source, key.Mark(), keyPath, "appears twice");
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      fail(source, key.Mark(), keyPath,
+           "unknown field" + suggestion(name, known) + "; allowed here: " + join(known, ", "));
+    }
+  }
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& p : spec.properties) {
+    const std::string childPath = path.empty() ? p.name : path + "." + p.name;
+    const YAML::Node child = input[p.name];
+    if (child.IsDefined()) {
+      if (child.IsNull()) {
+        fail(source, child.Mark(), childPath,
+             "expected " + expected(*p.spec) + ", got an empty value");
+      }
+      out[p.name] = validate(child, *p.spec, source, childPath);
+    } else if (p.spec->defaultValue) {
+      out[p.name] = YAML::Clone(*p.spec->defaultValue);
+    } else if (p.required) {
+      fail(source, input.Mark(), childPath,
+           "missing required field (" + p.spec->description + "; " + expected(*p.spec) + ")");
+    }
+  }
+  return out;
+}
+
+// --- JSON output ---------------------------------------------------------------------------
+
+struct Json;
+using JsonObject = std::vector<std::pair<std::string, Json>>;
+using JsonArray = std::vector<Json>;
+struct Raw {
+  std::string text;  ///< a number or literal, written as is
+};
+struct Json {
+  std::variant<Raw, std::string, JsonArray, JsonObject> value;
+};
+
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default: out += c;
+    }
+  }
+  return out + "\"";
+}
+
+void dump(const Json& json, int indent, std::string& out) {
+  const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
+  const std::string closePad(static_cast<std::size_t>(indent), ' ');
+  if (const auto* raw = std::get_if<Raw>(&json.value)) {
+    out += raw->text;
+  } else if (const auto* str = std::get_if<std::string>(&json.value)) {
+    out += quote(*str);
+  } else if (const auto* arr = std::get_if<JsonArray>(&json.value)) {
+    bool simple = std::all_of(arr->begin(), arr->end(), [](const Json& j) {
+      return std::holds_alternative<Raw>(j.value) || std::holds_alternative<std::string>(j.value);
+    });
+    if (arr->empty()) {
+      out += "[]";
+    } else if (simple) {
+      out += "[";
+      for (std::size_t i = 0; i < arr->size(); ++i) {
+        if (i > 0) out += ", ";
+        dump((*arr)[i], indent, out);
+      }
+      out += "]";
+    } else {
+      out += "[\n";
+      for (std::size_t i = 0; i < arr->size(); ++i) {
+        out += pad;
+        dump((*arr)[i], indent + 2, out);
+        out += i + 1 < arr->size() ? ",\n" : "\n";
+      }
+      out += closePad + "]";
+    }
+  } else if (const auto* obj = std::get_if<JsonObject>(&json.value)) {
+    if (obj->empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    for (std::size_t i = 0; i < obj->size(); ++i) {
+      out += pad + quote((*obj)[i].first) + ": ";
+      dump((*obj)[i].second, indent + 2, out);
+      out += i + 1 < obj->size() ? ",\n" : "\n";
+    }
+    out += closePad + "}";
+  }
+}
+
+Json jsonValue(const YAML::Node& value, const Node& spec) {
+  switch (spec.kind) {
+    case Kind::Number:
+    case Kind::Integer: return {Raw{formatNumber(*parseDouble(value))}};
+    case Kind::Boolean: return {Raw{value.Scalar()}};
+    case Kind::String: return {value.Scalar()};
+    case Kind::Array: {
+      JsonArray arr;
+      for (const auto& item : value) arr.push_back(jsonValue(item, *spec.items));
+      return {arr};
+    }
+    default: return {std::string(toYaml(value))};
+  }
+}
+
+Json schemaOf(const Node& spec);
+
+Json objectSchema(const Node& spec, const std::optional<std::string>& typeConst) {
+  JsonObject out;
+  out.emplace_back("type", Json{std::string("object")});
+  if (!spec.description.empty()) out.emplace_back("description", Json{spec.description});
+  JsonObject props;
+  JsonArray req;
+  if (typeConst) {
+    props.emplace_back("type", Json{JsonObject{{"const", Json{*typeConst}}}});
+    req.push_back(Json{std::string("type")});
+  }
+  for (const auto& p : spec.properties) {
+    props.emplace_back(p.name, schemaOf(*p.spec));
+    if (p.required && !p.spec->defaultValue) req.push_back(Json{p.name});
+  }
+  out.emplace_back("properties", Json{props});
+  if (!req.empty()) out.emplace_back("required", Json{req});
+  out.emplace_back("additionalProperties", Json{Raw{"false"}});
+  return {out};
+}
+
+Json schemaOf(const Node& spec) {
+  JsonObject out;
+  const auto describe = [&] {
+    if (!spec.description.empty()) out.emplace_back("description", Json{spec.description});
+  };
+  const auto withDefault = [&] {
+    if (spec.defaultValue) out.emplace_back("default", jsonValue(*spec.defaultValue, spec));
+  };
+  switch (spec.kind) {
+    case Kind::Number:
+    case Kind::Integer: {
+      out.emplace_back("type", Json{std::string(spec.kind == Kind::Number ? "number" : "integer")});
+      describe();
+      const Range& r = spec.range;
+      if (r.min) out.emplace_back(r.exclusiveMin ? "exclusiveMinimum" : "minimum", Json{Raw{formatNumber(*r.min)}});
+      if (r.max) out.emplace_back(r.exclusiveMax ? "exclusiveMaximum" : "maximum", Json{Raw{formatNumber(*r.max)}});
+      withDefault();
+      return {out};
+    }
+    case Kind::Boolean:
+      out.emplace_back("type", Json{std::string("boolean")});
+      describe();
+      withDefault();
+      return {out};
+    case Kind::String: {
+      out.emplace_back("type", Json{std::string("string")});
+      describe();
+      if (!spec.choices.empty()) {
+        JsonArray e;
+        for (const auto& c : spec.choices) e.push_back(Json{c});
+        out.emplace_back("enum", Json{e});
+      }
+      withDefault();
+      return {out};
+    }
+    case Kind::Array: {
+      out.emplace_back("type", Json{std::string("array")});
+      describe();
+      out.emplace_back("items", schemaOf(*spec.items));
+      if (spec.minItems) out.emplace_back("minItems", Json{Raw{std::to_string(*spec.minItems)}});
+      if (spec.maxItems) out.emplace_back("maxItems", Json{Raw{std::to_string(*spec.maxItems)}});
+      withDefault();
+      return {out};
+    }
+    case Kind::Object: return objectSchema(spec, std::nullopt);
+    case Kind::Choice: {
+      out.emplace_back("type", Json{std::string("object")});
+      describe();
+      JsonArray names;
+      JsonArray cases;
+      for (const auto& [name, alternative] : spec.alternatives) {
+        names.push_back(Json{name});
+        JsonObject condition{{"properties", Json{JsonObject{{"type", Json{JsonObject{{"const", Json{name}}}}}}}}};
+        Node withoutType = *alternative;
+        withoutType.properties.erase(withoutType.properties.begin());  // "type" comes first
+        cases.push_back(Json{JsonObject{{"if", Json{condition}},
+                                        {"then", objectSchema(withoutType, name)}}});
+      }
+      out.emplace_back("properties", Json{JsonObject{{"type", Json{JsonObject{{"enum", Json{names}}}}}}});
+      out.emplace_back("required", Json{JsonArray{Json{std::string("type")}}});
+      out.emplace_back("allOf", Json{cases});
+      return {out};
+    }
+  }
+  return {out};
+}
+
+void emit(YAML::Emitter& e, const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map:
+      e << YAML::BeginMap;
+      for (const auto& entry : node) {
+        e << YAML::Key << entry.first.Scalar() << YAML::Value;
+        emit(e, entry.second);
+      }
+      e << YAML::EndMap;
+      break;
+    case YAML::NodeType::Sequence: {
+      const bool flat = std::all_of(node.begin(), node.end(),
+                                    [](const YAML::Node& n) { return n.IsScalar(); });
+      e << (flat ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
+      for (const auto& item : node) emit(e, item);
+      e << YAML::EndSeq;
+      break;
+    }
+    case YAML::NodeType::Scalar: e << node.Scalar(); break;
+    default: e << YAML::Null; break;
+  }
+}
+
+}  // namespace
+
+NodePtr number(std::string description, Range range, std::optional<double> def) {
+  auto n = make(Kind::Number, std::move(description));
+  n->range = range;
+  if (def) n->defaultValue = YAML::Node(formatNumber(*def));
+  return n;
+}
+
+NodePtr integer(std::string description, Range range, std::optional<long long> def) {
+  auto n = make(Kind::Integer, std::move(description));
+  n->range = range;
+  if (def) n->defaultValue = YAML::Node(std::to_string(*def));
+  return n;
+}
+
+NodePtr boolean(std::string description, std::optional<bool> def) {
+  auto n = make(Kind::Boolean, std::move(description));
+  if (def) n->defaultValue = YAML::Node(*def ? "true" : "false");
+  return n;
+}
+
+NodePtr string(std::string description, std::vector<std::string> choices,
+               std::optional<std::string> def) {
+  auto n = make(Kind::String, std::move(description));
+  n->choices = std::move(choices);
+  if (def) n->defaultValue = YAML::Node(*def);
+  return n;
+}
+
+NodePtr array(std::string description, NodePtr items, std::optional<std::size_t> minItems,
+              std::optional<std::size_t> maxItems, std::optional<YAML::Node> def) {
+  auto n = make(Kind::Array, std::move(description));
+  n->items = std::move(items);
+  n->minItems = minItems;
+  n->maxItems = maxItems;
+  n->defaultValue = std::move(def);
+  return n;
+}
+
+NodePtr numbers(std::string description, Range range, std::optional<std::size_t> minItems,
+                std::optional<YAML::Node> def) {
+  return array(std::move(description), number("", range), minItems, std::nullopt, std::move(def));
+}
+
+NodePtr matrix(std::string description, std::optional<YAML::Node> def) {
+  return array(std::move(description), numbers("a row"), std::nullopt, std::nullopt,
+               std::move(def));
+}
+
+NodePtr object(std::string description, std::vector<Property> properties) {
+  auto n = make(Kind::Object, std::move(description));
+  n->properties = std::move(properties);
+  return n;
+}
+
+NodePtr defaultedObject(std::string description, std::vector<Property> properties) {
+  auto n = make(Kind::Object, std::move(description));
+  YAML::Node def(YAML::NodeType::Map);
+  for (const auto& p : properties) {
+    if (!p.spec->defaultValue) throw std::logic_error("defaultedObject: field without a default");
+    def[p.name] = YAML::Clone(*p.spec->defaultValue);
+  }
+  n->properties = std::move(properties);
+  n->defaultValue = def;
+  return n;
+}
+
+NodePtr choice(std::string description, std::vector<std::pair<std::string, NodePtr>> alternatives) {
+  auto n = make(Kind::Choice, std::move(description));
+  std::vector<std::string> names;
+  for (const auto& a : alternatives) names.push_back(a.first);
+  for (auto& [name, alternative] : alternatives) {
+    auto withType = std::make_shared<Node>(*alternative);
+    withType->properties.insert(withType->properties.begin(),
+                                required("type", string("the component type", names)));
+    n->alternatives.emplace_back(name, withType);
+  }
+  return n;
+}
+
+Property required(std::string name, NodePtr spec) { return {std::move(name), std::move(spec), true}; }
+Property optional(std::string name, NodePtr spec) { return {std::move(name), std::move(spec), false}; }
+
+std::string formatNumber(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string location(const std::string& source, const YAML::Mark& mark) {
+  if (mark.is_null()) return source;
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::string expected(const Node& spec) {
+  switch (spec.kind) {
+    case Kind::Number: {
+      const std::string r = rangeText(spec.range);
+      return r.empty() ? "a number" : "a number " + r;
+    }
+    case Kind::Integer: {
+      const std::string r = rangeText(spec.range);
+      return r.empty() ? "an integer" : "an integer " + r;
+    }
+    case Kind::Boolean: return "true or false";
+    case Kind::String:
+      return spec.choices.empty() ? "a string" : "one of: " + join(spec.choices, ", ");
+    case Kind::Array: {
+      std::string count;
+      if (spec.minItems && spec.maxItems && *spec.minItems == *spec.maxItems) {
+        count = std::to_string(*spec.minItems) + " ";
+      } else if (spec.minItems && *spec.minItems > 0) {
+        count = "at least " + std::to_string(*spec.minItems) + " ";
+      }
+      return "a list of " + count + "items, each " + expected(*spec.items);
+    }
+    case Kind::Object: return "a mapping";
+    case Kind::Choice: return "a mapping with a 'type'";
+  }
+  return "a value";
+}
+
+YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string& source,
+                    const std::string& path) {
+  switch (spec.kind) {
+    case Kind::Array: {
+      if (!input.IsSequence()) {
+        fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
+      }
+      const std::size_t n = input.size();
+      if ((spec.minItems && n < *spec.minItems) || (spec.maxItems && n > *spec.maxItems)) {
+        fail(source, input.Mark(), path,
+             "expected " + expected(spec) + ", got " + std::to_string(n) + " items");
+      }
+      YAML::Node out(YAML::NodeType::Sequence);
+      for (std::size_t i = 0; i < n; ++i) {
+        const YAML::Node item = input[i];
+        const std::string itemPath = path + "[" + std::to_string(i) + "]";
+        if (item.IsNull()) {
+          fail(source, item.Mark(), itemPath, "expected " + expected(*spec.items) + ", got an empty value");
+        }
+        out.push_back(validate(item, *spec.items, source, itemPath));
+      }
+      return out;
+    }
+    case Kind::Object: return validateObject(input, spec, source, path);
+    case Kind::Choice: {
+      if (!input.IsMap()) {
+        fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
+      }
+      const YAML::Node type = input["type"];
+      std::vector<std::string> names;
+      for (const auto& a : spec.alternatives) names.push_back(a.first);
+      const std::string typePath = path.empty() ? "type" : path + ".type";
+      if (!type.IsDefined() || !type.IsScalar()) {
+        fail(source, input.Mark(), typePath,
+             "missing required field (the component type; one of: " + join(names, ", ") + ")");
+      }
+      for (const auto& [name, alternative] : spec.alternatives) {
+        if (name == type.Scalar()) return validateObject(input, *alternative, source, path);
+      }
+      fail(source, type.Mark(), typePath,
+           "unknown type '" + type.Scalar() + "'" + suggestion(type.Scalar(), names) +
+               "; known types: " + join(names, ", "));
+    }
+    default: return validateScalar(input, spec, source, path);
+  }
+}
+
+std::string toJsonSchema(const Node& spec, const std::string& title, const std::string& id) {
+  Json root = schemaOf(spec);
+  auto& obj = std::get<JsonObject>(root.value);
+  obj.insert(obj.begin(), {"title", Json{title}});
+  obj.insert(obj.begin(), {"$id", Json{id}});
+  obj.insert(obj.begin(), {"$schema", Json{std::string("http://json-schema.org/draft-07/schema#")}});
+  std::string out;
+  dump(root, 0, out);
+  return out + "\n";
+}
+
+std::string toYaml(const YAML::Node& node) {
+  YAML::Emitter e;
+  e.SetIndent(2);
+  emit(e, node);
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace pilco::spec

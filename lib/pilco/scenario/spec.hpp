@@ -1,0 +1,100 @@
+#pragma once
+// A declarative description of what a scenario file may contain: one tree of fields with
+// types, bounds, defaults and descriptions. The same tree drives
+//  * the strict loader (validate: unknown keys, missing required keys, wrong types and
+//    out-of-range values are errors naming file:line:column and the field path),
+//  * the effective scenario (validate also fills in every default, in the tree's order),
+//  * the JSON Schema in schemas/ (toJsonSchema), and `pilco list`.
+// Keeping one tree is what keeps the loader, the schema and the documentation in step.
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "pilco/core/error.hpp"
+
+namespace pilco::spec {
+
+/// An error in an input file: "file:line:column: field 'a.b': message".
+class InputError : public InvalidArgument {
+ public:
+  using InvalidArgument::InvalidArgument;
+};
+
+enum class Kind { Number, Integer, Boolean, String, Array, Object, Choice };
+
+struct Node;
+using NodePtr = std::shared_ptr<const Node>;
+
+struct Property {
+  std::string name;
+  NodePtr spec;
+  bool required = false;
+};
+
+/// Bounds of a number; an exclusive bound excludes its value.
+struct Range {
+  std::optional<double> min, max;
+  bool exclusiveMin = false, exclusiveMax = false;
+};
+
+struct Node {
+  Kind kind = Kind::Number;
+  std::string description;
+  std::optional<YAML::Node> defaultValue;  ///< filled in when the field is absent
+  Range range;                             ///< numbers, integers
+  std::vector<std::string> choices;        ///< strings: the allowed values (empty: any)
+  NodePtr items;                           ///< arrays: the element
+  std::optional<std::size_t> minItems, maxItems;
+  std::vector<Property> properties;        ///< objects: the allowed keys, in order
+  /// Choice: an object whose "type" key selects one of these objects (each lists "type").
+  std::vector<std::pair<std::string, NodePtr>> alternatives;
+};
+
+// Builders. Defaults are optional; a field with a default may be omitted from the file.
+NodePtr number(std::string description, Range range = {}, std::optional<double> def = {});
+NodePtr integer(std::string description, Range range = {}, std::optional<long long> def = {});
+NodePtr boolean(std::string description, std::optional<bool> def = {});
+NodePtr string(std::string description, std::vector<std::string> choices = {},
+               std::optional<std::string> def = {});
+NodePtr array(std::string description, NodePtr items, std::optional<std::size_t> minItems = {},
+              std::optional<std::size_t> maxItems = {}, std::optional<YAML::Node> def = {});
+/// A list of numbers (a vector), optionally of fixed length.
+NodePtr numbers(std::string description, Range range = {}, std::optional<std::size_t> minItems = {},
+                std::optional<YAML::Node> def = {});
+/// A list of rows of numbers (a matrix).
+NodePtr matrix(std::string description, std::optional<YAML::Node> def = {});
+NodePtr object(std::string description, std::vector<Property> properties);
+/// An object whose every field has a default, so the whole block may be omitted.
+NodePtr defaultedObject(std::string description, std::vector<Property> properties);
+/// `alternatives`: (type name, object spec without the "type" key; it is added here).
+NodePtr choice(std::string description, std::vector<std::pair<std::string, NodePtr>> alternatives);
+Property required(std::string name, NodePtr spec);
+Property optional(std::string name, NodePtr spec);
+
+/// Formats a double as the shortest text that reads back to the same value.
+std::string formatNumber(double value);
+
+/// Where a node came from, for messages: "file:line:col".
+std::string location(const std::string& source, const YAML::Mark& mark);
+
+/// Validates `input` against `spec` and returns the effective value: defaults filled in,
+/// object keys in the spec's order, scalars as written. Throws InputError for the first
+/// problem found, naming `source`, line, column, the field path and what was expected.
+YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string& source,
+                    const std::string& path = "");
+
+/// A human-readable summary of what a node accepts, e.g. "a number > 0".
+std::string expected(const Node& spec);
+
+/// The JSON Schema (draft-07) of `spec` as pretty-printed JSON text.
+std::string toJsonSchema(const Node& spec, const std::string& title, const std::string& id);
+
+/// Emits a YAML node as block-style YAML text.
+std::string toYaml(const YAML::Node& node);
+
+}  // namespace pilco::spec
