@@ -141,6 +141,8 @@ Mat DistanceCost::unicycleMap() {
   return p;
 }
 
+std::vector<Index> DistanceCost::unicycleAngles() { return kUniAngles; }
+
 Mat DistanceCost::unicycleQ(double wheelRadius, double rodLength) {
   requireLengths(wheelRadius, rodLength, "unicycleQ");
   const double rw = wheelRadius;

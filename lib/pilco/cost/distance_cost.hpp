@@ -69,8 +69,8 @@ class DistanceCost final : public Cost {
   /// so in j = (dtheta, theta, sin theta, cos theta) Q = diag(0, 0, l^2, l^2).
   static Mat pendulumQ(double length);
   /// The Q of the original pendubot and double-pendulum costs (loss_pendubot, loss_dp) for the
-  /// state (dtheta1, dtheta2, theta1, theta2), angles 2 and 3, both measured anti-clockwise
-  /// from upright, link lengths l1, l2. The outer tip sits at
+  /// state (dtheta1, dtheta2, theta1, theta2), angle indices {2, 3} (0-based), both measured
+  /// anti-clockwise from upright, link lengths l1, l2. The outer tip sits at
   ///   p(theta) = (-(l1 sin theta1 + l2 sin theta2), l1 cos theta1 + l2 cos theta2)
   /// and d^2 = |p(theta) - p(target)|^2; the original target is theta = 0, both links upright,
   /// tip at (0, l1 + l2). With j = (dtheta1, dtheta2, theta1, theta2, sin theta1, cos theta1,
@@ -79,8 +79,8 @@ class DistanceCost final : public Cost {
   /// i.e. Q(sin_a, sin_b) = Q(cos_a, cos_b) = l_a l_b, everything else zero.
   static Mat doublePendulumQ(double length1, double length2);
   /// The Q of the original cart-double-pendulum cost (loss_cdp) for the state
-  /// (x, v, dtheta1, dtheta2, theta1, theta2), angles 4 and 5 from upright, link lengths
-  /// l1, l2. The outer tip sits at
+  /// (x, v, dtheta1, dtheta2, theta1, theta2), angle indices {4, 5} (0-based) from upright,
+  /// link lengths l1, l2. The outer tip sits at
   ///   p(x, theta) = (x - l1 sin theta1 - l2 sin theta2, l1 cos theta1 + l2 cos theta2),
   /// the original target is the cart at x = 0 with both links upright, tip at (0, l1 + l2).
   /// In j = (x, v, dtheta1, dtheta2, theta1, theta2, sin theta1, cos theta1, sin theta2,
@@ -108,6 +108,9 @@ class DistanceCost final : public Cost {
                                std::vector<double> widths = {1.0}, double explore = 0.0);
   /// P (12 x 10) with y = P x = (x; theta + psif; psif - theta) for the unicycle state above.
   static Mat unicycleMap();
+  /// The angles of y, in the order of j: theta, theta + psif, psif - theta, psif, i.e.
+  /// {7, 10, 11, 9} (0-based).
+  static std::vector<Index> unicycleAngles();
   /// The unicycle Q (20 x 20) in j = (y; sin/cos of theta; of theta + psif; of psif - theta;
   /// of psif), y as above: 8 c1'c1 on (cos theta, cos(theta + psif), cos(psif - theta)) with
   /// c1 = (rw, r/2, r/2); c2'c2/2 on (xc, sin psif) with c2 = (1, -r); c3'c3/2 on

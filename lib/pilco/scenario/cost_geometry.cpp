@@ -126,7 +126,7 @@ std::unique_ptr<Cost> unicycleDistanceCost(const CostContext& c, double wheelRad
     }
   }
   // Angles of y = map x: roll, roll + pitch, pitch - roll, pitch (DistanceCost::unicycle).
-  const std::vector<Index> angles{7, 10, 11, 9};
+  const std::vector<Index> angles = DistanceCost::unicycleAngles();
   return std::make_unique<DistanceCost>(DistanceCost::onLinearMap(
       map * select, Vec::Zero(map.rows()), angles, DistanceCost::unicycleQ(wheelRadius, rodLength),
       {width}, exploration));

@@ -61,7 +61,7 @@ spec::NodePtr buildScenarioSpec() {
       optional("description", spec::string("free text")),
       optional("seed", spec::integer("seed of every random draw (start states, noise, random "
                                      "actions, initial policy); --seed overrides it",
-                                     Range{0.0, 18446744073709551615.0}, 1)),
+                                     Range{0.0, 9007199254740991.0}, 1)),
       required("plant", plants().choiceSpec("the system to control", plantKeys)),
       required("indices",
                spec::object(
@@ -190,9 +190,69 @@ const spec::Node& scenarioSpec() {
   return *root;
 }
 
+namespace {
+
+std::string jsonList(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + spec::jsonQuote(items[i]);
+  return out + "]";
+}
+
+std::string exactly(std::size_t n) {
+  return "\"minItems\": " + std::to_string(n) + ", \"maxItems\": " + std::to_string(n);
+}
+
+/// What the plant type fixes: the lengths of the per-state and per-control lists and the
+/// variable names the indices may use.
+std::string plantRule(const std::string& type) {
+  YAML::Node block(YAML::NodeType::Map);
+  block["type"] = type;
+  const auto& top = scenarioSpec().properties;
+  const spec::Node& plantSpec = *std::find_if(top.begin(), top.end(), [](const spec::Property& p) {
+                                   return p.name == "plant";
+                                 })->spec;
+  YAML::Node filled;
+  for (const auto& [name, alternative] : plantSpec.alternatives) {
+    if (name == type) {
+      // Only the plant's own keys matter here; the common ones get placeholders.
+      block["sampling_time"] = "1";
+      block["measurement_noise_std"].push_back("0");
+      filled = spec::validate(block, *alternative, "(defaults)");
+    }
+  }
+  const auto dynamics = plants().find(type).build(filled, NoContext{});
+  const std::vector<std::string> ode = dynamics->stateNames();
+  std::vector<std::string> full = ode;
+  for (const auto& a : dynamics->augmentedNames()) full.push_back(a);
+  std::vector<std::string> augmented = full;
+  for (const auto& v : full) {
+    augmented.push_back("sin(" + v + ")");
+    augmented.push_back("cos(" + v + ")");
+  }
+  const std::size_t n = ode.size(), nu = static_cast<std::size_t>(dynamics->controlDim());
+  const auto names = [](const std::vector<std::string>& allowed) {
+    return "{\"uniqueItems\": true, \"items\": {\"enum\": " + jsonList(allowed) + "}}";
+  };
+  return "{\"if\": {\"required\": [\"plant\"], \"properties\": {\"plant\": {\"required\": "
+         "[\"type\"], \"properties\": {\"type\": {\"const\": " + spec::jsonQuote(type) + "}}}}},\n"
+         "   \"then\": {\"properties\": {\n"
+         "     \"plant\": {\"properties\": {\"measurement_noise_std\": {" + exactly(n) +
+         "}, \"constraints\": {\"items\": {\"properties\": {\"state\": {\"enum\": " + jsonList(ode) +
+         "}}}}}},\n"
+         "     \"start\": {\"properties\": {\"mean\": {" + exactly(n) + "}, \"std\": {" + exactly(n) + "}}},\n"
+         "     \"policy\": {\"properties\": {\"max_control\": {" + exactly(nu) + "}}},\n"
+         "     \"indices\": {\"properties\": {\"state\": " + names(full) + ", \"angles\": " + names(full) +
+         ",\n       \"dynamics_inputs\": " + names(augmented) + ",\n       \"policy_inputs\": " +
+         names(augmented) + ",\n       \"difference_targets\": " + names(full) + "}}}}}";
+}
+
+}  // namespace
+
 std::string scenarioJsonSchema() {
+  std::vector<std::string> rules;
+  for (const auto& entry : plants().entries()) rules.push_back(plantRule(entry.type));
   return spec::toJsonSchema(scenarioSpec(), "pilco scenario file",
-                            "https://pilco.invalid/schemas/scenario.schema.json");
+                            "https://pilco.invalid/schemas/scenario.schema.json", rules);
 }
 
 Scenario parseScenario(const std::string& text, const std::string& source) {

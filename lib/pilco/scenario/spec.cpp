@@ -557,9 +557,17 @@ YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string
   }
 }
 
-std::string toJsonSchema(const Node& spec, const std::string& title, const std::string& id) {
+std::string jsonQuote(const std::string& text) { return quote(text); }
+
+std::string toJsonSchema(const Node& spec, const std::string& title, const std::string& id,
+                         const std::vector<std::string>& rules) {
   Json root = schemaOf(spec);
   auto& obj = std::get<JsonObject>(root.value);
+  if (!rules.empty()) {
+    JsonArray all;
+    for (const auto& r : rules) all.push_back(Json{Raw{r}});
+    obj.emplace_back("allOf", Json{all});
+  }
   obj.insert(obj.begin(), {"title", Json{title}});
   obj.insert(obj.begin(), {"$id", Json{id}});
   obj.insert(obj.begin(), {"$schema", Json{std::string("http://json-schema.org/draft-07/schema#")}});

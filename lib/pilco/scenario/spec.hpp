@@ -91,8 +91,13 @@ YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string
 /// A human-readable summary of what a node accepts, e.g. "a number > 0".
 std::string expected(const Node& spec);
 
-/// The JSON Schema (draft-07) of `spec` as pretty-printed JSON text.
-std::string toJsonSchema(const Node& spec, const std::string& title, const std::string& id);
+/// The JSON Schema (draft-07) of `spec` as pretty-printed JSON text. `rules` are further
+/// subschemas (JSON text) the whole document must also satisfy (cross-field conditions).
+std::string toJsonSchema(const Node& spec, const std::string& title, const std::string& id,
+                         const std::vector<std::string>& rules = {});
+
+/// A JSON string literal.
+std::string jsonQuote(const std::string& text);
 
 /// Emits a YAML node as block-style YAML text.
 std::string toYaml(const YAML::Node& node);

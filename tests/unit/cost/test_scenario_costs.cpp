@@ -151,6 +151,7 @@ TEST_CASE("the unicycle map and Q are the documented ones", "[cost][scenario]") 
   CHECK(y.head(10) == x);
   CHECK(y(10) == x(7) + x(9));  // theta + psif
   CHECK(y(11) == x(9) - x(7));  // psif - theta
+  CHECK(DistanceCost::unicycleAngles() == std::vector<Index>{7, 10, 11, 9});
   const Mat q = DistanceCost::unicycleQ(0.22, 0.81);
   REQUIRE(q.rows() == 20);
   CHECK(q == q.transpose());
