@@ -40,12 +40,13 @@ pilco_module_tests(contract pilco_lib)
 # ------------------------------------------------------------------------------------------------
 set(PILCO_CLI_TEST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
 function(pilco_cli_test title)
-  add_test(NAME "cli: ${title}" COMMAND bash ${PILCO_CLI_TEST_SCRIPT} $<TARGET_FILE:pilco> ${ARGN})
+  add_test(NAME "cli: ${title}" COMMAND bash ${PILCO_CLI_TEST_SCRIPT} $<TARGET_FILE:pilco> ${ARGN}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties("cli: ${title}" PROPERTIES LABELS cli)
 endfunction()
 
 pilco_cli_test("--help lists every planned subcommand" help)
-foreach(command check list schema rollout train learn evaluate run)
+foreach(command train learn evaluate run)
   pilco_cli_test("${command} is not available yet and exits 3" unavailable ${command})
 endforeach()
 pilco_cli_test("an unknown option exits 2" unknown-option)
@@ -55,3 +56,37 @@ pilco_cli_test("--version prints the version" version)
 pilco_cli_test("check-gradients --horizon 3 passes" check-gradients)
 pilco_cli_test("check-gradients reports a failed block with exit code 1" check-gradients-fail)
 pilco_cli_test("--log-level controls the messages on stderr" log-level)
+pilco_cli_test("check accepts every config and example and prints the effective scenario" check-scenarios)
+pilco_cli_test("list prints every registered component with its parameters" list)
+pilco_cli_test("the committed JSON Schema is what pilco schema prints" schema)
+pilco_cli_test("rollout: the same seed gives the same file for every config" rollout-reproducible)
+pilco_cli_test("rollout: --no-noise, --start, --actions, --policy, --horizon and bad requests" rollout-options)
+pilco_cli_test("every broken scenario file exits 2 with its message and writes nothing" broken)
+
+# ------------------------------------------------------------------------------------------------
+# Scenario files against the JSON Schema, with a real validator (python3-jsonschema). Label: schema.
+# ------------------------------------------------------------------------------------------------
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+block()
+  file(GLOB pilco_scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/*.yaml
+       ${PROJECT_SOURCE_DIR}/examples/*.yaml)
+  add_test(NAME "schema: every config and example validates"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+                   ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json ${pilco_scenario_files})
+  # The broken files a schema can see (their "# schema: rejects" line); the others break
+  # cross-field rules that only the loader checks (see each file's second line).
+  file(GLOB pilco_broken_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken/*.yaml)
+  set(pilco_schema_broken "")
+  foreach(file ${pilco_broken_files})
+    file(STRINGS ${file} marker REGEX "^# schema: rejects")
+    if(marker)
+      list(APPEND pilco_schema_broken ${file})
+    endif()
+  endforeach()
+  add_test(NAME "schema: the broken files it can see are rejected"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+                   ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json --expect-invalid
+                   ${pilco_schema_broken})
+  set_tests_properties("schema: every config and example validates"
+                       "schema: the broken files it can see are rejected" PROPERTIES LABELS schema)
+endblock()

@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # Command-line tests of the pilco program: exit codes and messages on good and bad input.
 # Usage: cli_test.sh PILCO CASE [ARG]   (one CASE per ctest entry, see tests/CMakeLists.txt)
+# Runs in the project's root directory (configs/, schemas/, tests/data/ are relative to it).
 set -uo pipefail
 
 pilco=$1
 case_name=$2
 arg=${3:-}
 
-planned=(check list schema rollout train learn evaluate run)
+planned=(train learn evaluate run)
+available=(check list schema rollout check-gradients)
 out=$(mktemp)
 err=$(mktemp)
-trap 'rm -f "$out" "$err"' EXIT
+work=$(mktemp -d)
+trap 'rm -rf "$out" "$err" "$work"' EXIT
 
 fail() {
   echo "FAIL: $*" >&2
@@ -39,19 +42,19 @@ case $case_name in
       grep -Eq "^ +$name +.*\(not available yet\)$" "$out" \
         || fail "'$name' is not listed as '(not available yet)' in --help"
     done
-    grep -Eq "^ +check-gradients +[A-Z]" "$out" || fail "'check-gradients' is not listed in --help"
-    if grep -E "^ +check-gradients " "$out" | grep -q "not available"; then
-      fail "check-gradients is marked as not available"
-    fi
+    for name in "${available[@]}"; do
+      grep -Eq "^ +$name +[A-Z]" "$out" || fail "'$name' is not listed in --help"
+      if grep -E "^ +$name " "$out" | grep -q "not available"; then
+        fail "$name is marked as not available"
+      fi
+    done
     ;;
   unavailable)
     # With and without a scenario argument where the subcommand takes one.
-    args=("$arg")
-    case $arg in list | schema) ;; *) args+=(configs/cartpole.yaml) ;; esac
-    run "${args[@]}"
+    run "$arg" configs/cartpole.yaml
     expect_code 3
     [[ -s $out ]] && fail "a subcommand that is not available wrote to stdout"
-    grep -Eq "^pilco $arg: not available in this version; it arrives with (scenario files|GP training|policy learning)$" "$err" \
+    grep -Eq "^pilco $arg: not available in this version; it arrives with (GP training|policy learning)$" "$err" \
       || fail "missing or wrong 'not available' message"
     run "$arg"
     expect_code 3
@@ -112,6 +115,130 @@ case $case_name in
     run check-gradients --horizon 1 --log-level debug
     expect_code 0
     grep -q "\[debug\]" "$err" || fail "--log-level debug shows no debug messages"
+    ;;
+  check-scenarios)
+    # Every shipped scenario is valid, and its effective form (every default filled in) is a
+    # valid scenario that prints the same way again.
+    for file in configs/*.yaml examples/*.yaml; do
+      run check "$file"
+      expect_code 0
+      grep -q "^plant:" "$out" || fail "$file: no effective scenario printed"
+      grep -v "^#" "$out" >"$work/effective.yaml"
+      run check "$work/effective.yaml"
+      expect_code 0
+      diff <(grep -v "^#" "$out") "$work/effective.yaml" >/dev/null \
+        || fail "$file: the effective scenario does not print the same way again"
+      run check --quiet "$file"
+      expect_code 0
+      [[ -s $out ]] && fail "check --quiet printed something"
+    done
+    ;;
+  list)
+    run list
+    expect_code 0
+    for type in pendulum cart_pole pendubot double_pendulum cart_double_pendulum unicycle \
+        rbf linear pendulum_distance cart_pole_distance double_pendulum_distance \
+        cart_double_pendulum_distance unicycle_distance saturating gp; do
+      grep -Eq "^  $type$" "$out" || fail "'$type' is not listed"
+    done
+    grep -q "pole_length (a number > 0), default 0.5" "$out" || fail "no parameter line with bound and default"
+    run list cost
+    expect_code 0
+    grep -q "^  cart_pole$" "$out" && fail "list cost also lists plants"
+    run list nonsense
+    expect_code 2
+    ;;
+  schema)
+    # The committed schema is what the program generates (regenerate with
+    # `pilco schema --out schemas/scenario.schema.json`).
+    run schema
+    expect_code 0
+    diff "$out" schemas/scenario.schema.json >/dev/null \
+      || fail "schemas/scenario.schema.json differs from 'pilco schema'; regenerate it"
+    run schema --out "$work/s.json"
+    expect_code 0
+    cmp -s "$work/s.json" schemas/scenario.schema.json || fail "schema --out wrote something else"
+    ;;
+  rollout-reproducible)
+    # Same scenario and seed, same file; another seed, another file.
+    for file in configs/*.yaml; do
+      run rollout "$file" --seed 1 --out "$work/a.csv"
+      expect_code 0
+      run rollout "$file" --seed 1 --out "$work/b.csv"
+      expect_code 0
+      cmp -s "$work/a.csv" "$work/b.csv" || fail "$file: --seed 1 twice gave different files"
+      run rollout "$file" --seed 2 --out "$work/c.csv"
+      expect_code 0
+      cmp -s "$work/a.csv" "$work/c.csv" && fail "$file: --seed 1 and --seed 2 gave the same file"
+      grep -q "^step,time," "$work/a.csv" || fail "$file: no header row"
+    done
+    ;;
+  rollout-options)
+    # --no-noise: observed columns equal the latent ones.
+    run rollout configs/cartpole.yaml --seed 3 --no-noise --horizon 5 --out "$work/quiet.csv"
+    expect_code 0
+    awk -F, '!/^#/ && NR > 0 && $1 != "step" { if ($3 != $8 || $4 != $9 || $5 != $10 || $6 != $11) bad = 1 }
+             END { exit bad }' "$work/quiet.csv" || fail "--no-noise: observed and latent states differ"
+    [[ $(grep -vc "^#" "$work/quiet.csv") -eq 7 ]] || fail "--horizon 5 did not give a header and 6 rows"
+    # --start and --actions: replaying a rollout's actions from its start reproduces it.
+    run rollout configs/cartpole.yaml --seed 4 --no-noise --start 0 0 0 0 --out "$work/first.csv"
+    expect_code 0
+    grep -q "^0,0,0,0,0,0," "$work/first.csv" || fail "--start 0 0 0 0 is not the first state"
+    run rollout configs/cartpole.yaml --seed 5 --no-noise --start 0 0 0 0 --actions "$work/first.csv" --out "$work/replay.csv"
+    expect_code 0
+    diff <(grep -v "^#" "$work/first.csv") <(grep -v "^#" "$work/replay.csv") >/dev/null \
+      || fail "replaying the actions did not reproduce the rollout"
+    # --policy: a linear policy file; with zero weights and bias every action is 0.
+    cat >"$work/policy.yaml" <<'YAML'
+type: linear
+inputs: [x, v, dtheta, sin(theta), cos(theta)]
+max_control: [10]
+weights: [[0, 0, 0, 0, 0]]
+bias: [0]
+YAML
+    run rollout configs/cartpole.yaml --policy "$work/policy.yaml" --horizon 3 --out "$work/p.csv"
+    expect_code 0
+    awk -F, '!/^#/ && $1 != "step" && $7 != 0 { bad = 1 } END { exit bad }' "$work/p.csv" \
+      || fail "a zero policy applied non-zero actions"
+    # Stdout by default.
+    run rollout configs/pendulum.yaml --horizon 2
+    expect_code 0
+    grep -q "^step,time,dtheta,theta,u,latent.dtheta,latent.theta,cost$" "$out" || fail "no CSV on stdout"
+    # Bad requests: exit 2, a message, nothing written.
+    run rollout configs/cartpole.yaml --start 0 0 0 --out "$work/bad.csv"
+    expect_code 2
+    grep -q "start state has 3 entries" "$err" || fail "no message for a wrong --start"
+    [[ -e $work/bad.csv ]] && fail "a failed rollout wrote its output"
+    run rollout configs/cartpole.yaml --policy "$work/missing.yaml"
+    expect_code 2
+    sed -i 's/sin(theta), cos(theta)/theta, cos(theta)/' "$work/policy.yaml"
+    run rollout configs/cartpole.yaml --policy "$work/policy.yaml" --out "$work/bad.csv"
+    expect_code 2
+    grep -q "indices.policy_inputs" "$err" || fail "no message for a policy with other inputs"
+    [[ -e $work/bad.csv ]] && fail "a failed rollout wrote its output"
+    run rollout no/such/scenario.yaml
+    expect_code 2
+    grep -q "no/such/scenario.yaml" "$err" || fail "the error does not name the missing file"
+    ;;
+  broken)
+    # Every file of the corpus: `check` and `rollout` exit 2 with the message in its
+    # "# expect:" line, at a file:line:column position, and rollout writes nothing.
+    count=0
+    for file in tests/data/broken/*.yaml; do
+      expected=$(sed -n 's/^# expect: //p' "$file")
+      [[ -n $expected ]] || fail "$file has no '# expect:' line"
+      run check "$file"
+      expect_code 2
+      grep -qF -- "$expected" "$err" || fail "$file: the message does not contain '$expected'"
+      if [[ $(basename "$file") != empty_file.yaml ]]; then
+        grep -Eq "$file:[0-9]+:[0-9]+: " "$err" || fail "$file: the message has no file:line:column"
+      fi
+      run rollout "$file" --out "$work/t.csv"
+      expect_code 2
+      [[ -e $work/t.csv ]] && fail "$file: rollout wrote its output"
+      count=$((count + 1))
+    done
+    [[ $count -ge 20 ]] || fail "only $count broken files"
     ;;
   *)
     echo "unknown test case '$case_name'" >&2

@@ -10,6 +10,7 @@
 #include "pilco/plant/cart_double_pendulum.hpp"
 #include "pilco/plant/cart_pole.hpp"
 #include "pilco/plant/double_pendulum.hpp"
+#include "pilco/plant/linear_system.hpp"
 #include "pilco/plant/pendulum.hpp"
 #include "pilco/plant/unicycle.hpp"
 #include "pilco/scenario/cost_geometry.hpp"
@@ -22,6 +23,22 @@ using spec::Range;
 
 constexpr Range kPositive{0.0, std::nullopt, true, false};
 constexpr Range kNonNegative{0.0, std::nullopt, false, false};
+
+Mat readMatrix(const YAML::Node& rows, const std::string& field) {
+  const Index cols = rows.size() ? static_cast<Index>(rows[0].size()) : 0;
+  Mat m(static_cast<Index>(rows.size()), cols);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (static_cast<Index>(rows[i].size()) != cols) {
+      throw InvalidArgument(field + ": row " + std::to_string(i + 1) + " has " +
+                            std::to_string(rows[i].size()) + " numbers, expected " +
+                            std::to_string(cols) + " as the first row");
+    }
+    for (std::size_t j = 0; j < rows[i].size(); ++j) {
+      m(static_cast<Index>(i), static_cast<Index>(j)) = rows[i][j].as<double>();
+    }
+  }
+  return m;
+}
 
 // --- plants ----------------------------------------------------------------------------------
 
@@ -164,6 +181,26 @@ void registerPlants(PlantRegistry& r) {
              return std::make_shared<Unicycle>(readParameters(b, fields, P{}), model);
            }});
   }
+}
+
+void registerLinearSystem(PlantRegistry& r) {
+  const auto names = spec::array("names of the states, in order", spec::string("a variable name"), 1);
+  r.add({"linear_system",
+         "linear time-invariant system dz/dt = A z + B u with named states, described entirely "
+         "in the scenario file (for a new system that is linear)",
+         spec::object("", {spec::required(
+                              "parameters",
+                              spec::object("the system",
+                                           {spec::required("state_names", names),
+                                            spec::required("A", spec::matrix("n x n state matrix, one row per state")),
+                                            spec::required("B", spec::matrix("n x m input matrix, one row per state, one column per control"))}))}),
+         [](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+           const YAML::Node p = b["parameters"];
+           std::vector<std::string> stateNames;
+           for (const auto& n : p["state_names"]) stateNames.push_back(n.Scalar());
+           return std::make_shared<LinearSystem>(std::move(stateNames), readMatrix(p["A"], "A"),
+                                                 readMatrix(p["B"], "B"));
+         }});
 }
 
 // --- policies --------------------------------------------------------------------------------
@@ -361,18 +398,7 @@ void registerCosts(CostRegistry& r) {
                        1.0),
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            const Vec target = readVector(b["target"]);
-           const YAML::Node rows = b["weights"];
-           Mat q(static_cast<Index>(rows.size()), rows.size() ? static_cast<Index>(rows[0].size()) : 0);
-           for (std::size_t i = 0; i < rows.size(); ++i) {
-             if (static_cast<Index>(rows[i].size()) != q.cols()) {
-               throw InvalidArgument("cost.weights: row " + std::to_string(i + 1) + " has " +
-                                     std::to_string(rows[i].size()) + " numbers, expected " +
-                                     std::to_string(q.cols()));
-             }
-             for (std::size_t j = 0; j < rows[i].size(); ++j) {
-               q(static_cast<Index>(i), static_cast<Index>(j)) = rows[i][j].as<double>();
-             }
-           }
+           const Mat q = readMatrix(b["weights"], "cost.weights");
            return saturatingStateCost(c, target, q, b["width"].as<double>(),
                                       b["exploration"].as<double>());
          }});
@@ -413,6 +439,7 @@ const PlantRegistry& plants() {
   static const PlantRegistry registry = [] {
     PlantRegistry r("plant");
     registerPlants(r);
+    registerLinearSystem(r);
     return r;
   }();
   return registry;

@@ -250,7 +250,11 @@ std::string plantRule(const std::string& type) {
 
 std::string scenarioJsonSchema() {
   std::vector<std::string> rules;
-  for (const auto& entry : plants().entries()) rules.push_back(plantRule(entry.type));
+  for (const auto& entry : plants().entries()) {
+    // Plants whose variables come from the file (linear_system) fix nothing in advance.
+    if (!entry.block->properties.empty() && entry.block->properties[0].required) continue;
+    rules.push_back(plantRule(entry.type));
+  }
   return spec::toJsonSchema(scenarioSpec(), "pilco scenario file",
                             "https://pilco.invalid/schemas/scenario.schema.json", rules);
 }
@@ -305,7 +309,15 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                       : hold == "foh" ? ControlHold::FirstOrder
                                       : ControlHold::Lag;
   sc.simulator.tau = plant["hold_time"] ? plant["hold_time"].as<double>() : sc.simulator.dt;
-  if (!plant["hold_time"]) eff["plant"]["hold_time"] = spec::formatNumber(sc.simulator.tau);
+  if (!plant["hold_time"]) {
+    // Its default is the sampling time: fill it in at its place, after control_hold.
+    YAML::Node ordered(YAML::NodeType::Map);
+    for (const auto& entry : plant) {
+      ordered[entry.first.Scalar()] = entry.second;
+      if (entry.first.Scalar() == "control_hold") ordered["hold_time"] = spec::formatNumber(sc.simulator.tau);
+    }
+    eff["plant"] = ordered;
+  }
   if (sc.simulator.hold == ControlHold::FirstOrder && sc.simulator.tau > sc.simulator.dt) {
     check.fail({"plant", "hold_time"}, "plant.hold_time",
                "the foh rise time must not exceed the sampling time " +
