@@ -33,7 +33,7 @@ int runCheck(const CheckOptions& options) {
 Command setupCheck(CLI::App& parent) {
   auto options = std::make_shared<CheckOptions>();
   auto* sub = parent.add_subcommand("check", kDescription);
-  sub->description(
+  sub->footer(
       "Validate a scenario file and print it with every default filled in.\n"
       "Unknown or missing keys, wrong types, out-of-range values, wrong dimensions and unknown\n"
       "variable names are errors naming the file, line, column and field (exit code 2).");

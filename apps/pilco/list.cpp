@@ -67,7 +67,7 @@ int runList(const ListOptions& options) {
 Command setupList(CLI::App& parent) {
   auto options = std::make_shared<ListOptions>();
   auto* sub = parent.add_subcommand("list", kDescription);
-  sub->description(
+  sub->footer(
       "List every registered component with its description and parameters (type, bounds,\n"
       "default). The scenario blocks plant, policy, cost and dynmodel choose one by 'type:'.");
   sub->add_option("FAMILY", options->family, "Only this family")

@@ -77,7 +77,7 @@ int runRollout(const RolloutOptions& options) {
 Command setupRollout(CLI::App& parent) {
   auto options = std::make_shared<RolloutOptions>();
   auto* sub = parent.add_subcommand("rollout", kDescription);
-  sub->description(
+  sub->footer(
       "Simulate the scenario's plant for the horizon from a start state drawn from the start\n"
       "distribution (or --start), choosing actions uniformly at random within the control\n"
       "limits, from an action file (--actions) or from a policy file (--policy), and write\n"

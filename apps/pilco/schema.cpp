@@ -33,7 +33,7 @@ int runSchema(const SchemaOptions& options) {
 Command setupSchema(CLI::App& parent) {
   auto options = std::make_shared<SchemaOptions>();
   auto* sub = parent.add_subcommand("schema", kDescription);
-  sub->description(
+  sub->footer(
       "Print the JSON Schema (draft-07) of scenario files, for editors and validators.\n"
       "Scenario files point to it with '# yaml-language-server: $schema=<path>'.");
   sub->add_option("-o,--out", options->out, "Write the schema to this file (atomically) instead of stdout");
