@@ -20,6 +20,8 @@ find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Odeint
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 # Warnings and optimisation flags shared by every target of the project.
 add_library(pilco_options INTERFACE)

@@ -1,6 +1,7 @@
 # One library per concept; dependencies only point down:
 #   core <- moments <- gp <- policy ; moments <- cost ; {gp, policy, cost} <- propagation
-#   core <- plant ; core <- io (yaml-cpp) ; {propagation, plant, io} <- scenario
+#   core <- plant ; core <- io (yaml-cpp) ; core <- opt (Ipopt) ; {propagation, plant, io} <- scenario
+#   {scenario, opt} <- train (the dynamics model from trajectories)
 
 function(pilco_module name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
@@ -25,8 +26,10 @@ pilco_module(cost DEPS pilco_moments)
 pilco_module(propagation DEPS pilco_gp pilco_policy pilco_cost)
 pilco_module(plant DEPS pilco_core Boost::headers)
 pilco_module(io DEPS pilco_core yaml-cpp)
+pilco_module(opt DEPS pilco_core PkgConfig::IPOPT)
 pilco_module(scenario DEPS pilco_propagation pilco_plant pilco_io yaml-cpp)
+pilco_module(train DEPS pilco_scenario pilco_opt)
 
 # Everything, for the application and the tests.
 add_library(pilco_lib INTERFACE)
-target_link_libraries(pilco_lib INTERFACE pilco_scenario)
+target_link_libraries(pilco_lib INTERFACE pilco_train)

@@ -32,7 +32,9 @@ pilco_module_tests(cost pilco_cost)
 pilco_module_tests(propagation pilco_propagation)
 pilco_module_tests(plant pilco_plant)
 pilco_module_tests(io pilco_io)
+pilco_module_tests(opt pilco_opt)
 pilco_module_tests(scenario pilco_scenario)
+pilco_module_tests(train pilco_train)
 pilco_module_tests(contract pilco_lib)
 
 # ------------------------------------------------------------------------------------------------

@@ -1,0 +1,93 @@
+#include "pilco/train/training_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pilco/core/error.hpp"
+
+namespace pilco {
+
+namespace {
+
+Index column(const TrajectoryTable& table, const std::string& name, const std::string& source) {
+  const auto it = std::find(table.columns.begin(), table.columns.end(), name);
+  if (it == table.columns.end()) {
+    throw InvalidArgument(source + ": no column '" + name +
+                          "' (a trajectory needs the observed variables and the controls)");
+  }
+  return static_cast<Index>(it - table.columns.begin());
+}
+
+}  // namespace
+
+std::vector<std::string> modelInputNames(const Scenario& sc) {
+  std::vector<std::string> names = sc.dynamicsInputs;
+  names.insert(names.end(), sc.controls.begin(), sc.controls.end());
+  return names;
+}
+
+TrainingData trainingData(const Scenario& sc, const TrajectoryTable& table,
+                          const std::string& source) {
+  const Index rows = table.values.rows();
+  if (rows < 2) {
+    throw InvalidArgument(source + ": " + std::to_string(rows) +
+                          " rows; a trajectory needs at least 2 (one transition)");
+  }
+  // The observed predicted variables, then the controls.
+  std::vector<Index> stateCols, controlCols;
+  for (const auto& name : sc.predicted) stateCols.push_back(column(table, name, source));
+  for (const auto& name : sc.controls) controlCols.push_back(column(table, name, source));
+
+  const Index d = static_cast<Index>(sc.predicted.size());
+  const Index nIn = static_cast<Index>(sc.layout.dynamicsInputs.size());
+  const Index nu = sc.controlDim();
+  TrainingData data;
+  data.inputNames = modelInputNames(sc);
+  data.targetNames = sc.predicted;
+  data.inputs.resize(rows - 1, nIn + nu);
+  data.targets.resize(rows - 1, d);
+  std::vector<bool> difference(static_cast<std::size_t>(d), false);
+  for (const Index i : sc.layout.differenceTargets) difference[static_cast<std::size_t>(i)] = true;
+
+  Vec aug(static_cast<Index>(sc.augmentedPredicted.size()));
+  for (Index t = 0; t + 1 < rows; ++t) {
+    for (Index i = 0; i < d; ++i) aug(i) = table.values(t, stateCols[static_cast<std::size_t>(i)]);
+    for (std::size_t j = 0; j < sc.layout.angles.size(); ++j) {
+      aug(d + 2 * static_cast<Index>(j)) = std::sin(aug(sc.layout.angles[j]));
+      aug(d + 2 * static_cast<Index>(j) + 1) = std::cos(aug(sc.layout.angles[j]));
+    }
+    for (Index k = 0; k < nIn; ++k) data.inputs(t, k) = aug(sc.layout.dynamicsInputs[static_cast<std::size_t>(k)]);
+    for (Index k = 0; k < nu; ++k) data.inputs(t, nIn + k) = table.values(t, controlCols[static_cast<std::size_t>(k)]);
+    for (Index i = 0; i < d; ++i) {
+      const double next = table.values(t + 1, stateCols[static_cast<std::size_t>(i)]);
+      data.targets(t, i) = difference[static_cast<std::size_t>(i)] ? next - aug(i) : next;
+    }
+  }
+  return data;
+}
+
+TrainingData trainingData(const Scenario& sc, const std::vector<TrajectoryTable>& tables,
+                          const std::vector<std::string>& sources) {
+  if (tables.empty()) throw InvalidArgument("no trajectories given");
+  if (sources.size() != tables.size()) throw InvalidArgument("trainingData: one source name per table");
+  std::vector<TrainingData> parts;
+  Index n = 0;
+  for (std::size_t k = 0; k < tables.size(); ++k) {
+    parts.push_back(trainingData(sc, tables[k], sources[k]));
+    n += parts.back().inputs.rows();
+  }
+  TrainingData all;
+  all.inputNames = parts.front().inputNames;
+  all.targetNames = parts.front().targetNames;
+  all.inputs.resize(n, parts.front().inputs.cols());
+  all.targets.resize(n, parts.front().targets.cols());
+  Index row = 0;
+  for (const auto& p : parts) {
+    all.inputs.middleRows(row, p.inputs.rows()) = p.inputs;
+    all.targets.middleRows(row, p.targets.rows()) = p.targets;
+    row += p.inputs.rows();
+  }
+  return all;
+}
+
+}  // namespace pilco
