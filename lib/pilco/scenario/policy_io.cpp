@@ -32,7 +32,8 @@ std::unique_ptr<Policy> policyFromFile(const Scenario& scenario, const PolicyFil
   if (inner->outputDim() != scenario.controlDim()) {
     throw InvalidArgument(source + ": the policy has " + std::to_string(inner->outputDim()) +
                           " outputs, but the " + scenario.plantType + " plant has " +
-                          std::to_string(scenario.controlDim()) + " control inputs");
+                          std::to_string(scenario.controlDim()) + " control input" +
+                          (scenario.controlDim() == 1 ? "" : "s"));
   }
   if (data.max_control.size() == 0) return inner;
   return std::make_unique<SquashedPolicy>(std::move(inner), data.max_control);

@@ -416,6 +416,10 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
                              spec::integer("number of FITC inducing inputs; the full GP is used "
                                            "while the training set is at most this large",
                                            Range{1.0, std::nullopt}, 300)),
+              spec::optional("shared_inducing",
+                             spec::boolean("one set of inducing inputs shared by all outputs "
+                                           "(false: one set per output)",
+                                           true)),
               spec::optional("full_iterations",
                              spec::integer("maximum optimiser iterations when training the full GP",
                                            Range{1.0, std::nullopt}, 300)),

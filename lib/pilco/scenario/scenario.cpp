@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pilco/core/error.hpp"
+#include "pilco/io/trajectory_file.hpp"
 #include "pilco/moments/trig.hpp"
 #include "pilco/scenario/registry.hpp"
 
@@ -172,6 +173,18 @@ std::vector<Index> resolve(const Checker& check, const std::vector<std::string>&
       check.fail({"indices", key}, field, "'" + list[i] + "' appears twice", i);
     }
     const Index p = indexOf(universe, list[i]);
+    const std::string& name = list[i];
+    const bool augmentedUniverse = key == "dynamics_inputs" || key == "policy_inputs";
+    if (p < 0 && augmentedUniverse && (name.rfind("sin(", 0) == 0 || name.rfind("cos(", 0) == 0) &&
+        name.back() == ')') {
+      const std::string inner = name.substr(4, name.size() - 5);
+      if (indexOf(universe, inner) >= 0) {
+        check.fail({"indices", key}, field,
+                   "unknown variable '" + name + "': '" + inner +
+                       "' is not among indices.angles, so it has no sin/cos",
+                   i);
+      }
+    }
     if (p < 0) {
       check.fail({"indices", key}, field,
                  "unknown variable '" + list[i] + "'; expected one of " + universeName + ": " +
@@ -262,7 +275,12 @@ std::string scenarioJsonSchema() {
 Scenario parseScenario(const std::string& text, const std::string& source) {
   YAML::Node raw;
   try {
-    raw = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw spec::InputError(spec::location(source, documents[1].Mark()) +
+                             ": a second YAML document; a scenario file holds exactly one");
+    }
+    if (!documents.empty()) raw = documents.front();
   } catch (const YAML::ParserException& e) {
     throw spec::InputError(spec::location(source, e.mark) + ": malformed YAML: " + e.msg);
   }
@@ -301,6 +319,24 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   sc.fullStates.insert(sc.fullStates.end(), sc.augmentedStates.begin(), sc.augmentedStates.end());
   const Index nu = sc.dynamics->controlDim();
   for (Index i = 0; i < nu; ++i) sc.controls.push_back(nu == 1 ? "u" : "u" + std::to_string(i + 1));
+  // Variable names become column names of trajectory files and names in policy files.
+  for (std::size_t k = 0; k < sc.fullStates.size(); ++k) {
+    const std::string& name = sc.fullStates[k];
+    const bool reserved = name == "step" || name == "time" || name == "cost" ||
+                          name.rfind("latent.", 0) == 0 || name.rfind("sin(", 0) == 0 ||
+                          name.rfind("cos(", 0) == 0 ||
+                          std::find(sc.controls.begin(), sc.controls.end(), name) != sc.controls.end();
+    if (!isValidColumnName(name) || reserved) {
+      // Only plants that take their names from the file (linear_system) can get here.
+      check.fail({"plant", "parameters", "state_names"},
+                 "plant.parameters.state_names[" + std::to_string(k) + "]",
+                 "the state name '" + name + "' is " + (reserved ? "reserved" : "not a valid name") +
+                     " (names use " + std::string(kColumnNameCharacters) +
+                     "; step, time, cost, the control names " + joinNames(sc.controls) +
+                     ", latent.* and sin(...)/cos(...) are taken)",
+                 k);
+    }
+  }
   const Index nOde = sc.dynamics->stateDim();
 
   sc.simulator.dt = plant["sampling_time"].as<double>();

@@ -123,8 +123,18 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
       if (!input.IsScalar()) bad(describeValue(input));
       const auto value = parseDouble(input);
       if (!value) bad(describeValue(input));
-      if (spec.kind == Kind::Integer && std::floor(*value) != *value) bad(describeValue(input));
+      if (spec.kind == Kind::Integer) {
+        // Plain decimal digits only (no fraction, exponent or sign other than '-'), and small
+        // enough to be exact in a double and to fit every integer type it is read into.
+        const std::string& t = input.Scalar();
+        const std::size_t start = (!t.empty() && (t[0] == '-' || t[0] == '+')) ? 1 : 0;
+        const bool digits = t.size() > start &&
+                            std::all_of(t.begin() + static_cast<std::ptrdiff_t>(start), t.end(),
+                                        [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+        if (!digits || std::fabs(*value) > 9007199254740991.0) bad(describeValue(input));
+      }
       if (!inRange(*value, spec.range)) bad(describeValue(input));
+      if (spec.kind == Kind::Integer && input.Scalar()[0] == '+') return YAML::Node(input.Scalar().substr(1));
       return YAML::Node(input.Scalar());
     }
     case Kind::Boolean: {
@@ -144,7 +154,9 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
              "unknown value '" + t + "'" + suggestion(t, spec.choices) +
                  "; expected one of: " + join(spec.choices, ", "));
       }
-      return YAML::Node(t);
+      YAML::Node out(t);
+      out.SetTag("!");  // a string: written quoted where it would read as something else
+      return out;
     }
     default: break;
   }
@@ -382,7 +394,18 @@ void emit(YAML::Emitter& e, const YAML::Node& node) {
       e << YAML::EndSeq;
       break;
     }
-    case YAML::NodeType::Scalar: e << node.Scalar(); break;
+    case YAML::NodeType::Scalar: {
+      const std::string& t = node.Scalar();
+      const bool ambiguous = t.empty() || parseDouble(node.Tag() == "!" ? YAML::Node(t) : node) ||
+                             t == "true" || t == "false" || t == "True" || t == "False" ||
+                             t == "null" || t == "~" || t == "yes" || t == "no";
+      if (node.Tag() == "!" && ambiguous) {
+        e << YAML::DoubleQuoted << t;
+      } else {
+        e << t;
+      }
+      break;
+    }
     default: e << YAML::Null; break;
   }
 }

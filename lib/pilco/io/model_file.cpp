@@ -1,0 +1,641 @@
+#include "pilco/io/model_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <system_error>
+#include <unordered_set>
+
+#include "pilco/core/error.hpp"
+#include "pilco/io/atomic_file.hpp"
+#include "pilco/io/number_text.hpp"
+#include "pilco/io/trajectory_file.hpp"
+
+namespace pilco {
+namespace {
+
+constexpr std::array<std::string_view, 8> kKeys = {
+    "inputs",           "outputs",         "hyper_parameters", "training_inputs",
+    "training_targets", "inducing_inputs", "training_seconds", "diagnostics"};
+
+constexpr std::array<std::string_view, 9> kDiagnosticsKeys = {
+    "output",          "noise_std",  "signal_std", "signal_to_noise", "objective_before",
+    "objective_after", "iterations", "status",     "seconds"};
+
+/// The numeric members of a diagnostics entry, in file order.
+struct DiagnosticsNumber {
+  std::string_view key;
+  double ModelOutputDiagnostics::*member;
+  bool nonNegative;  // a std, a ratio or a time; the objectives may have either sign
+};
+const std::array<DiagnosticsNumber, 6> kDiagnosticsNumbers = {{
+    {"noise_std", &ModelOutputDiagnostics::noise_std, true},
+    {"signal_std", &ModelOutputDiagnostics::signal_std, true},
+    {"signal_to_noise", &ModelOutputDiagnostics::signal_to_noise, true},
+    {"objective_before", &ModelOutputDiagnostics::objective_before, false},
+    {"objective_after", &ModelOutputDiagnostics::objective_after, false},
+    {"seconds", &ModelOutputDiagnostics::seconds, true},
+}};
+
+template <std::size_t N>
+bool contains(const std::array<std::string_view, N>& keys, std::string_view key) {
+  for (std::string_view k : keys) {
+    if (k == key) return true;
+  }
+  return false;
+}
+
+template <std::size_t N>
+std::string keyList(const std::array<std::string_view, N>& keys) {
+  std::string list;
+  for (std::string_view key : keys) {
+    if (!list.empty()) list += ", ";
+    list += key;
+  }
+  return list;
+}
+
+std::string inQuotes(std::string_view text) {
+  std::string result = "'";
+  result += text;
+  result += '\'';
+  return result;
+}
+
+std::string count(std::size_t n, std::string_view one, std::string_view many) {
+  return std::to_string(n) + " " + std::string(n == 1 ? one : many);
+}
+std::string count(Index n, std::string_view one, std::string_view many) {
+  return count(static_cast<std::size_t>(n), one, many);
+}
+
+std::string entryText(std::size_t i) { return "entry " + std::to_string(i + 1); }
+std::string rowText(Index i) { return "row " + std::to_string(i + 1); }
+std::string setText(std::size_t s) { return "set " + std::to_string(s + 1); }
+
+/// `prefix` followed by `separator`, or nothing for an empty prefix ("set 2" + ", " + "row 1").
+std::string lead(std::string_view prefix, std::string_view separator) {
+  return prefix.empty() ? std::string() : std::string(prefix) + std::string(separator);
+}
+
+/// The start of a message about `field`. `entry` >= 0 points at that row, set or entry of the
+/// field's list, -1 at the field as a whole; a non-empty `key` at that key of a diagnostics
+/// entry. Used for the position in a file; the writer names only the field.
+using Where = std::function<std::string(std::string_view field, int entry, std::string_view key)>;
+
+int position(std::size_t i) { return static_cast<int>(i); }
+int position(Index i) { return static_cast<int>(i); }
+
+// ------------------------------------------------------------------------------------------
+// The rules on the values, shared by the writer and the reader (the reader checks the syntax
+// and the row lengths while parsing, where it knows the position of every row).
+// ------------------------------------------------------------------------------------------
+
+std::string notFinite(double value) { return formatShortest(value) + " is not allowed (numbers must be finite)"; }
+
+/// `set` >= 0: the matrix is that inducing set (named in messages, and the position).
+void checkFinite(const Mat& a, std::string_view field, int set, const Where& at) {
+  const std::string prefix = set >= 0 ? setText(static_cast<std::size_t>(set)) : std::string();
+  for (Index i = 0; i < a.rows(); ++i) {
+    for (Index j = 0; j < a.cols(); ++j) {
+      if (!std::isfinite(a(i, j))) {
+        throw InvalidArgument(at(field, set >= 0 ? set : position(i), "") + lead(prefix, ", ") + rowText(i) + ", " +
+                              entryText(static_cast<std::size_t>(j)) + ": " + notFinite(a(i, j)));
+      }
+    }
+  }
+}
+
+void checkColumns(const Mat& a, std::string_view field, Index expected, std::string_view reason, int set,
+                  const Where& at) {
+  if (a.rows() > 0 && a.cols() != expected) {
+    const std::string prefix = set >= 0 ? setText(static_cast<std::size_t>(set)) : std::string();
+    throw InvalidArgument(at(field, set >= 0 ? set : 0, "") + lead(prefix, ", ") + "row 1 has " +
+                          count(a.cols(), "number", "numbers") + ", expected " + std::to_string(expected) + " (" +
+                          std::string(reason) + ")");
+  }
+}
+
+void checkRows(const Mat& a, std::string_view field, Index expected, std::string_view reason, const Where& at) {
+  if (a.rows() != expected) {
+    throw InvalidArgument(at(field, -1, "") + count(a.rows(), "row", "rows") + ", expected " +
+                          std::to_string(expected) + " (" + std::string(reason) + ")");
+  }
+}
+
+void checkNames(const std::vector<std::string>& names, std::string_view field, std::string_view noun,
+                const Where& at) {
+  if (names.empty()) throw InvalidArgument(at(field, -1, "") + "at least one " + std::string(noun) + " is required");
+  std::unordered_set<std::string_view> seen;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string where = at(field, position(i), "") + entryText(i) + ": ";
+    if (!isValidColumnName(names[i])) {
+      throw InvalidArgument(where + "invalid name " + inQuotes(names[i]) + " (allowed: " +
+                            std::string(kColumnNameCharacters) + ")");
+    }
+    if (!seen.insert(names[i]).second) throw InvalidArgument(where + "duplicate name " + inQuotes(names[i]));
+  }
+}
+
+void checkInducing(const ModelFileData& d, const Where& at) {
+  const std::size_t sets = d.inducing_inputs.size();
+  const std::size_t E = d.outputs.size();
+  if (sets != 0 && sets != 1 && sets != E) {
+    throw InvalidArgument(at("inducing_inputs", -1, "") + count(sets, "set", "sets") + ", expected " +
+                          (E == 1 ? std::string("0 (full GP) or 1 (sparse GP)")
+                                  : "0 (full GP), 1 (shared by all outputs) or " + std::to_string(E) +
+                                        " (one per output)"));
+  }
+  const auto D = static_cast<Index>(d.inputs.size());
+  for (std::size_t s = 0; s < sets; ++s) {
+    const Mat& set = d.inducing_inputs[s];
+    if (set.rows() == 0) {
+      throw InvalidArgument(at("inducing_inputs", position(s), "") + setText(s) +
+                            ": at least one row is required (one per inducing input)");
+    }
+    checkColumns(set, "inducing_inputs", D, "one per input", position(s), at);
+    if (set.rows() != d.inducing_inputs.front().rows()) {
+      throw InvalidArgument(at("inducing_inputs", position(s), "") + setText(s) + ": " +
+                            count(set.rows(), "row", "rows") + ", expected " +
+                            std::to_string(d.inducing_inputs.front().rows()) +
+                            " (as in set 1: every set has the same number of inducing inputs)");
+    }
+    checkFinite(set, "inducing_inputs", position(s), at);
+  }
+}
+
+/// Empty, or printable ASCII only; returns the offending character's index, or -1 if fine.
+Index badStatusCharacter(const std::string& status) {
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    const auto c = static_cast<unsigned char>(status[i]);
+    if (c < 0x20 || c > 0x7e) return static_cast<Index>(i);
+  }
+  return -1;
+}
+
+void checkDiagnostics(const ModelFileData& d, const Where& at) {
+  if (d.diagnostics.empty()) return;
+  if (d.diagnostics.size() != d.outputs.size()) {
+    throw InvalidArgument(at("diagnostics", -1, "") + count(d.diagnostics.size(), "entry", "entries") +
+                          ", expected 0 or " + std::to_string(d.outputs.size()) + " (one per output)");
+  }
+  for (std::size_t i = 0; i < d.diagnostics.size(); ++i) {
+    const ModelOutputDiagnostics& g = d.diagnostics[i];
+    const std::string entry = entryText(i);
+    const auto where = [&](std::string_view key) {
+      return at("diagnostics", position(i), key) + entry + ", " + std::string(key) + ": ";
+    };
+    if (g.output != d.outputs[i]) {
+      throw InvalidArgument(where("output") + "expected " + inQuotes(d.outputs[i]) + " (" + entry +
+                            " of 'outputs'), got " + inQuotes(g.output));
+    }
+    for (const DiagnosticsNumber& number : kDiagnosticsNumbers) {
+      const double value = g.*number.member;
+      if (!std::isfinite(value)) throw InvalidArgument(where(number.key) + notFinite(value));
+      if (number.nonNegative && value < 0.0) {
+        throw InvalidArgument(where(number.key) + formatShortest(value) + " is negative");
+      }
+    }
+    if (g.iterations < 0) throw InvalidArgument(where("iterations") + std::to_string(g.iterations) + " is negative");
+    if (g.status.empty()) throw InvalidArgument(where("status") + "empty, expected the optimiser's status");
+    const Index bad = badStatusCharacter(g.status);
+    if (bad >= 0) {
+      throw InvalidArgument(where("status") + "character " + std::to_string(bad + 1) +
+                            " is not printable ASCII (allowed: characters ' ' to '~')");
+    }
+  }
+}
+
+void checkData(const ModelFileData& d, const Where& at) {
+  checkNames(d.inputs, "inputs", "input", at);
+  checkNames(d.outputs, "outputs", "output", at);
+  const auto D = static_cast<Index>(d.inputs.size());
+  const auto E = static_cast<Index>(d.outputs.size());
+
+  checkRows(d.hyper_parameters, "hyper_parameters", D + 2,
+            std::to_string(D) + " log length-scales, the log signal std and the log noise std", at);
+  checkColumns(d.hyper_parameters, "hyper_parameters", E, "one per output", -1, at);
+  if (d.training_inputs.rows() == 0) {
+    throw InvalidArgument(at("training_inputs", -1, "") + "at least one row is required (one per training point)");
+  }
+  checkColumns(d.training_inputs, "training_inputs", D, "one per input", -1, at);
+  checkRows(d.training_targets, "training_targets", d.training_inputs.rows(), "one per row of 'training_inputs'", at);
+  checkColumns(d.training_targets, "training_targets", E, "one per output", -1, at);
+  checkFinite(d.hyper_parameters, "hyper_parameters", -1, at);
+  checkFinite(d.training_inputs, "training_inputs", -1, at);
+  checkFinite(d.training_targets, "training_targets", -1, at);
+  checkInducing(d, at);
+
+  if (!std::isfinite(d.training_seconds)) {
+    throw InvalidArgument(at("training_seconds", -1, "") + notFinite(d.training_seconds));
+  }
+  if (d.training_seconds < 0.0) {
+    throw InvalidArgument(at("training_seconds", -1, "") + formatShortest(d.training_seconds) + " is negative");
+  }
+  checkDiagnostics(d, at);
+}
+
+// ------------------------------------------------------------------------------------------
+// Writing (one pass into one string, reserved up front: linear in the size of the file)
+// ------------------------------------------------------------------------------------------
+
+constexpr std::array<std::string_view, 9> kReservedWords = {"true", "false", "yes", "no", "on",
+                                                            "off",  "y",     "n",   "null"};
+
+bool isReservedWord(std::string_view text) {
+  std::string lower;
+  for (char c : text) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return contains(kReservedWords, lower);
+}
+
+bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+
+void appendNumber(std::string& out, double value) {
+  // "-0" would be the integer 0 to a YAML reader that resolves types; keep the sign visible.
+  if (value == 0.0 && std::signbit(value)) {
+    out += "-0.0";
+  } else {
+    appendShortest(out, value);
+  }
+}
+
+/// A plain scalar when no YAML reader could take it for anything but a string (no flow
+/// indicators, not a number, boolean or null); otherwise double-quoted. Valid names contain
+/// neither quotes nor backslashes, so no escaping is needed.
+void appendName(std::string& out, const std::string& name) {
+  if (isLetter(name.front()) && name.find_first_of("[]") == std::string::npos && !isReservedWord(name)) {
+    out += name;
+  } else {
+    out += '"';
+    out += name;
+    out += '"';
+  }
+}
+
+/// A status is printable ASCII: plain when it is a word, otherwise double-quoted with '"' and
+/// '\' escaped (the only characters that need it).
+void appendStatus(std::string& out, const std::string& status) {
+  bool plain = isLetter(status.front()) && !isReservedWord(status);
+  for (char c : status) plain = plain && (isLetter(c) || (c >= '0' && c <= '9'));
+  if (plain) {
+    out += status;
+    return;
+  }
+  out += '"';
+  for (char c : status) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  out += '"';
+}
+
+void appendNames(std::string& out, const std::vector<std::string>& names) {
+  out += '[';
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += ", ";
+    appendName(out, names[i]);
+  }
+  out += "]\n";
+}
+
+void appendRows(std::string& out, const Mat& a, std::string_view indent) {
+  for (Index i = 0; i < a.rows(); ++i) {
+    out += indent;
+    out += "- [";
+    for (Index j = 0; j < a.cols(); ++j) {
+      if (j > 0) out += ", ";
+      appendNumber(out, a(i, j));
+    }
+    out += "]\n";
+  }
+}
+
+void appendDiagnostics(std::string& out, const ModelOutputDiagnostics& g) {
+  out += "  - {output: ";
+  appendName(out, g.output);
+  for (const DiagnosticsNumber& number : kDiagnosticsNumbers) {
+    if (number.key == "seconds") {
+      out += ", iterations: ";
+      out += std::to_string(g.iterations);
+      out += ", status: ";
+      appendStatus(out, g.status);
+    }
+    out += ", ";
+    out += number.key;
+    out += ": ";
+    appendNumber(out, g.*number.member);
+  }
+  out += "}\n";
+}
+
+std::string format(const ModelFileData& d, std::string_view what) {
+  checkData(d, [&](std::string_view field, int, std::string_view) {
+    return std::string(what) + ": field " + inQuotes(field) + ": ";
+  });
+
+  // At most 26 characters per number ("-2.2250738585072014e-308, "), plus the row brackets.
+  Index numbers = d.hyper_parameters.size() + d.training_inputs.size() + d.training_targets.size();
+  Index rows = d.hyper_parameters.rows() + d.training_inputs.rows();
+  for (const Mat& set : d.inducing_inputs) {
+    numbers += set.size();
+    rows += set.rows();
+  }
+  std::string out;
+  out.reserve(static_cast<std::size_t>(26 * numbers + 10 * rows) + 400 * (d.diagnostics.size() + 2));
+
+  out += "# pilco dynamics model\ninputs: ";
+  appendNames(out, d.inputs);
+  out += "outputs: ";
+  appendNames(out, d.outputs);
+  out += "hyper_parameters:\n";
+  appendRows(out, d.hyper_parameters, "  ");
+  out += "training_inputs:\n";
+  appendRows(out, d.training_inputs, "  ");
+  out += "training_targets:\n";
+  appendRows(out, d.training_targets, "  ");
+  if (d.inducing_inputs.empty()) {
+    out += "inducing_inputs: []\n";
+  } else {
+    out += "inducing_inputs:\n";
+    const bool shared = d.inducing_inputs.size() == 1;
+    for (std::size_t s = 0; s < d.inducing_inputs.size(); ++s) {
+      // The comment only helps a human reader; the YAML is the same without it.
+      out += shared ? std::string("  - # shared by all outputs\n") : "  - # output " + d.outputs[s] + "\n";
+      appendRows(out, d.inducing_inputs[s], "    ");
+    }
+  }
+  out += "training_seconds: ";
+  appendNumber(out, d.training_seconds);
+  out += '\n';
+  if (d.diagnostics.empty()) {
+    out += "diagnostics: []\n";
+  } else {
+    out += "diagnostics:\n";
+    for (const ModelOutputDiagnostics& g : d.diagnostics) appendDiagnostics(out, g);
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------------------------------
+// Reading
+// ------------------------------------------------------------------------------------------
+
+class Reader {
+ public:
+  explicit Reader(std::string_view source) : source_(source) {}
+
+  ModelFileData read(std::string_view text);
+
+ private:
+  [[nodiscard]] std::string at(const YAML::Mark& mark) const {
+    if (mark.is_null()) return source_ + ": ";
+    return source_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": ";
+  }
+  [[nodiscard]] std::string at(std::string_view field, const YAML::Node& node) const {
+    return at(node.Mark()) + "field " + inQuotes(field) + ": ";
+  }
+  /// Where for checkData: the position of the field's value, of one of its entries, or of a
+  /// key's value inside that entry. (Marks, not nodes, are carried along: assigning a
+  /// YAML::Node would rebind the node inside the document.)
+  [[nodiscard]] std::string atField(std::string_view field, int entry, std::string_view key) const;
+
+  [[nodiscard]] const YAML::Node* find(const std::string& key) const {
+    const auto found = fields_.find(key);
+    return found == fields_.end() ? nullptr : &found->second;
+  }
+  [[nodiscard]] const YAML::Node& require(const std::string& key, std::string_view why) const {
+    const YAML::Node* value = find(key);
+    if (value == nullptr) throw InvalidArgument(source_ + ": missing key " + inQuotes(key) + std::string(why));
+    return *value;
+  }
+
+  /// `label()` names the number inside the field ("row 2, entry 3"; empty for the field
+  /// itself); it is called only to build an error message, so reading costs no strings.
+  template <class Label>
+  double number(std::string_view field, const YAML::Node& node, const Label& label) const {
+    if (node.IsScalar() && node.Tag() != "!") {
+      const ParsedNumber parsed = parseNumber(node.Scalar());
+      if (parsed.status == NumberStatus::ok) return parsed.value;
+    }
+    throw InvalidArgument(numberError(field, node, label()));
+  }
+  std::string numberError(std::string_view field, const YAML::Node& node, const std::string& what) const;
+  long wholeNumber(std::string_view field, const YAML::Node& node, const std::string& what) const;
+  Mat matrix(std::string_view field, const YAML::Node& node, Index columns, std::string_view reason, int set) const;
+  std::vector<std::string> names(std::string_view field, const YAML::Node& node) const;
+  ModelOutputDiagnostics diagnosticsEntry(const YAML::Node& node, std::size_t i) const;
+
+  std::string source_;
+  std::map<std::string, YAML::Node> fields_;  // the top-level keys' values
+};
+
+std::string Reader::atField(std::string_view field, int entry, std::string_view key) const {
+  const YAML::Node* value = find(std::string(field));
+  if (value == nullptr) return source_ + ": field " + inQuotes(field) + ": ";
+  YAML::Mark mark = value->Mark();
+  if (entry >= 0 && value->IsSequence() && static_cast<std::size_t>(entry) < value->size()) {
+    const YAML::Node item = (*value)[static_cast<std::size_t>(entry)];
+    mark = item.Mark();
+    if (!key.empty() && item.IsMap()) {
+      const YAML::Node keyValue = item[std::string(key)];
+      if (keyValue) mark = keyValue.Mark();
+    }
+  }
+  return at(mark) + "field " + inQuotes(field) + ": ";
+}
+
+std::string Reader::numberError(std::string_view field, const YAML::Node& node, const std::string& what) const {
+  const std::string where = at(field, node) + lead(what, ": ");
+  if (!node.IsScalar()) return where + "expected a number";
+  const std::string& text = node.Scalar();
+  if (node.Tag() == "!") return where + "expected a number, got the quoted string " + inQuotes(text);
+  const ParsedNumber parsed = parseNumber(text);
+  std::string lower;
+  for (char c : text) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  const bool yamlNonFinite = lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan";
+  if (parsed.status == NumberStatus::not_finite || yamlNonFinite) {
+    return where + inQuotes(text) + " is not allowed (numbers must be finite)";
+  }
+  if (parsed.status == NumberStatus::out_of_range) return where + inQuotes(text) + " is out of the range of double";
+  return where + inQuotes(text) + " is not a number";
+}
+
+long Reader::wholeNumber(std::string_view field, const YAML::Node& node, const std::string& what) const {
+  const std::string where = at(field, node) + what + ": ";
+  if (!node.IsScalar()) throw InvalidArgument(where + "expected a whole number");
+  const std::string& text = node.Scalar();
+  if (node.Tag() == "!") {
+    throw InvalidArgument(where + "expected a whole number, got the quoted string " + inQuotes(text));
+  }
+  long value = 0;
+  const char* end = text.data() + text.size();
+  const auto result = std::from_chars(text.data(), end, value);
+  if (result.ec == std::errc::result_out_of_range) throw InvalidArgument(where + inQuotes(text) + " is out of range");
+  if (result.ec != std::errc() || result.ptr != end) {
+    throw InvalidArgument(where + inQuotes(text) + " is not a whole number");
+  }
+  return value;
+}
+
+/// A list of rows of `columns` numbers each; `set` >= 0: the list is that inducing set.
+Mat Reader::matrix(std::string_view field, const YAML::Node& node, Index columns, std::string_view reason,
+                   int set) const {
+  const std::string prefix = set >= 0 ? setText(static_cast<std::size_t>(set)) : std::string();
+  if (!node.IsSequence()) {
+    throw InvalidArgument(at(field, node) + lead(prefix, ": ") + "expected a list of rows, each a list of numbers");
+  }
+  Mat a(static_cast<Index>(node.size()), columns);
+  Index i = 0;
+  for (const YAML::Node& row : node) {
+    if (!row.IsSequence()) {
+      throw InvalidArgument(at(field, row) + lead(prefix, ", ") + rowText(i) + ": expected a list of numbers");
+    }
+    if (static_cast<Index>(row.size()) != columns) {
+      throw InvalidArgument(at(field, row) + lead(prefix, ", ") + rowText(i) + " has " +
+                            count(row.size(), "number", "numbers") + ", expected " + std::to_string(columns) + " (" +
+                            std::string(reason) + ")");
+    }
+    Index j = 0;
+    for (const YAML::Node& value : row) {
+      a(i, j) = number(field, value, [&] {
+        return lead(prefix, ", ") + rowText(i) + ", " + entryText(static_cast<std::size_t>(j));
+      });
+      ++j;
+    }
+    ++i;
+  }
+  return a;
+}
+
+std::vector<std::string> Reader::names(std::string_view field, const YAML::Node& node) const {
+  if (!node.IsSequence()) throw InvalidArgument(at(field, node) + "expected a list of names");
+  std::vector<std::string> result;
+  for (const YAML::Node& name : node) {
+    if (!name.IsScalar()) throw InvalidArgument(at(field, name) + entryText(result.size()) + ": expected a name");
+    result.push_back(name.Scalar());
+  }
+  return result;
+}
+
+ModelOutputDiagnostics Reader::diagnosticsEntry(const YAML::Node& node, std::size_t i) const {
+  const std::string entry = entryText(i);
+  if (!node.IsMap()) {
+    throw InvalidArgument(at("diagnostics", node) + entry + ": expected a mapping with the keys " +
+                          keyList(kDiagnosticsKeys));
+  }
+  std::map<std::string, YAML::Node, std::less<>> values;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!it->first.IsScalar()) throw InvalidArgument(at("diagnostics", it->first) + entry + ": expected a key name");
+    const std::string key = it->first.Scalar();
+    if (!contains(kDiagnosticsKeys, key)) {
+      throw InvalidArgument(at("diagnostics", it->first) + entry + ": unknown key " + inQuotes(key) +
+                            " (known keys: " + keyList(kDiagnosticsKeys) + ")");
+    }
+    if (!values.emplace(key, it->second).second) {
+      throw InvalidArgument(at("diagnostics", it->first) + entry + ": duplicate key " + inQuotes(key));
+    }
+  }
+  for (std::string_view key : kDiagnosticsKeys) {
+    if (values.find(key) == values.end()) {
+      throw InvalidArgument(at("diagnostics", node) + entry + ": missing key " + inQuotes(key));
+    }
+  }
+
+  ModelOutputDiagnostics g;
+  const YAML::Node& output = values.find("output")->second;
+  if (!output.IsScalar()) throw InvalidArgument(at("diagnostics", output) + entry + ", output: expected a name");
+  g.output = output.Scalar();
+  for (const DiagnosticsNumber& n : kDiagnosticsNumbers) {
+    g.*n.member = number("diagnostics", values.find(n.key)->second, [&] { return entry + ", " + std::string(n.key); });
+  }
+  g.iterations = wholeNumber("diagnostics", values.find("iterations")->second, entry + ", iterations");
+  const YAML::Node& status = values.find("status")->second;
+  if (!status.IsScalar()) throw InvalidArgument(at("diagnostics", status) + entry + ", status: expected a text");
+  g.status = status.Scalar();
+  return g;
+}
+
+ModelFileData Reader::read(std::string_view text) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& e) {
+    throw InvalidArgument(at(e.mark) + "invalid YAML: " + e.msg);
+  }
+  if (documents.empty() || documents[0].IsNull()) {
+    throw InvalidArgument(source_ + ": empty document, expected a mapping with the keys " + keyList(kKeys));
+  }
+  if (documents.size() > 1) throw InvalidArgument(at(documents[1].Mark()) + "more than one YAML document");
+  const YAML::Node& root = documents[0];
+  if (!root.IsMap()) throw InvalidArgument(at(root.Mark()) + "expected a mapping with the keys " + keyList(kKeys));
+
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (!it->first.IsScalar()) throw InvalidArgument(at(it->first.Mark()) + "expected a key name");
+    const std::string key = it->first.Scalar();
+    if (!contains(kKeys, key)) {
+      throw InvalidArgument(at(it->first.Mark()) + "unknown key " + inQuotes(key) + " (known keys: " + keyList(kKeys) +
+                            ")");
+    }
+    if (!fields_.emplace(key, it->second).second) {
+      throw InvalidArgument(at(it->first.Mark()) + "duplicate key " + inQuotes(key));
+    }
+  }
+
+  const Where where = [this](std::string_view field, int entry, std::string_view key) {
+    return atField(field, entry, key);
+  };
+  ModelFileData d;
+  d.inputs = names("inputs", require("inputs", " (the model's input names)"));
+  d.outputs = names("outputs", require("outputs", " (the model's output names)"));
+  // Before the matrices, whose row lengths are checked against the numbers of names.
+  checkNames(d.inputs, "inputs", "input", where);
+  checkNames(d.outputs, "outputs", "output", where);
+  const auto D = static_cast<Index>(d.inputs.size());
+  const auto E = static_cast<Index>(d.outputs.size());
+
+  d.hyper_parameters = matrix("hyper_parameters", require("hyper_parameters", ""), E, "one per output", -1);
+  d.training_inputs = matrix("training_inputs", require("training_inputs", ""), D, "one per input", -1);
+  d.training_targets = matrix("training_targets", require("training_targets", ""), E, "one per output", -1);
+
+  const YAML::Node& inducing = require("inducing_inputs", " (use [] for a full GP)");
+  if (!inducing.IsSequence()) {
+    throw InvalidArgument(at("inducing_inputs", inducing) +
+                          "expected a list of sets of inducing inputs ([] for a full GP)");
+  }
+  for (const YAML::Node& set : inducing) {
+    const int s = position(d.inducing_inputs.size());
+    d.inducing_inputs.push_back(matrix("inducing_inputs", set, D, "one per input", s));
+  }
+
+  if (const YAML::Node* seconds = find("training_seconds")) {
+    d.training_seconds = number("training_seconds", *seconds, [] { return std::string(); });
+  }
+  if (const YAML::Node* list = find("diagnostics")) {
+    if (!list->IsSequence()) {
+      throw InvalidArgument(at("diagnostics", *list) + "expected a list of entries, one per output");
+    }
+    for (const YAML::Node& entry : *list) d.diagnostics.push_back(diagnosticsEntry(entry, d.diagnostics.size()));
+  }
+  checkData(d, where);
+  return d;
+}
+
+}  // namespace
+
+std::string formatModelYaml(const ModelFileData& data) { return format(data, "model data"); }
+
+void writeModelFile(const std::filesystem::path& path, const ModelFileData& data) {
+  writeFileAtomically(path, format(data, "model file '" + path.string() + "'"));
+}
+
+ModelFileData parseModelYaml(std::string_view text, std::string_view sourceName) {
+  return Reader(sourceName).read(text);
+}
+
+ModelFileData readModelFile(const std::filesystem::path& path) { return parseModelYaml(readFile(path), path.string()); }
+
+}  // namespace pilco

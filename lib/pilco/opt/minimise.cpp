@@ -1,0 +1,347 @@
+#include "pilco/opt/minimise.hpp"
+
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpJournalist.hpp>
+#include <coin/IpSolveStatistics.hpp>
+#include <coin/IpTNLP.hpp>
+
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <string_view>
+
+#include "pilco/core/error.hpp"
+
+namespace pilco {
+namespace {
+
+// Ipopt treats bounds at or beyond +-1e19 (nlp_lower/upper_bound_inf) as absent.
+constexpr double kNoBound = 2e19;
+
+// See the header: MUMPS (and Ipopt 3.11) cannot run two solves at once. Held whenever Ipopt code
+// runs, released while the objective runs.
+std::mutex& ipoptMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+const char* statusName(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Status";
+}
+
+/// One evaluation of the objective: value and gradient at one point.
+struct Evaluation {
+  Vec x;
+  Vec gradient;
+  double value = 0;
+  bool ok = false;
+};
+
+/// Calls f at x with the Ipopt mutex released (when a lock is given), so that the objectives of
+/// concurrent minimise calls run in parallel. NumericalError and non-finite results mark the
+/// evaluation failed; any other exception is left to the caller.
+Evaluation evaluate(const ObjectiveFunction& f, const Vec& x,
+                    std::unique_lock<std::mutex>* lock) {
+  Evaluation e;
+  e.x = x;
+  e.gradient = Vec::Zero(x.size());
+  struct Unlocked {
+    std::unique_lock<std::mutex>* lock;
+    explicit Unlocked(std::unique_lock<std::mutex>* l) : lock(l) {
+      if (lock) lock->unlock();
+    }
+    ~Unlocked() {
+      if (lock) lock->lock();
+    }
+    Unlocked(const Unlocked&) = delete;
+    Unlocked& operator=(const Unlocked&) = delete;
+  };
+  try {
+    const Unlocked unlocked(lock);
+    e.value = f(e.x, &e.gradient);
+  } catch (const NumericalError&) {
+    e.ok = false;
+    return e;
+  }
+  if (e.gradient.size() != x.size())
+    throw InvalidArgument("minimise: the objective changed the size of the gradient to " +
+                          std::to_string(e.gradient.size()) + " (expected " +
+                          std::to_string(x.size()) + ")");
+  e.ok = std::isfinite(e.value) && e.gradient.allFinite();
+  return e;
+}
+
+/// The NLP seen by Ipopt: min f(x), lower <= x <= upper, no constraints.
+class ObjectiveNlp final : public Ipopt::TNLP {
+ public:
+  ObjectiveNlp(const ObjectiveFunction& f, Evaluation start, const Vec& lower, const Vec& upper,
+               std::unique_lock<std::mutex>& lock)
+      : f_(f), lower_(lower), upper_(upper), lock_(lock), last_(std::move(start)) {
+    best_ = last_;
+  }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnzJacobian,
+                    Ipopt::Index& nnzHessian, IndexStyleEnum& indexStyle) override {
+    n = static_cast<Ipopt::Index>(best_.x.size());
+    m = 0;
+    nnzJacobian = 0;
+    nnzHessian = 0;  // limited-memory Hessian: Ipopt never asks for eval_h
+    indexStyle = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xLower, Ipopt::Number* xUpper,
+                       Ipopt::Index /*m*/, Ipopt::Number* /*gLower*/,
+                       Ipopt::Number* /*gUpper*/) override {
+    for (Ipopt::Index i = 0; i < n; ++i) {
+      xLower[i] = lower_.size() > 0 ? std::max(lower_(i), -kNoBound) : -kNoBound;
+      xUpper[i] = upper_.size() > 0 ? std::min(upper_(i), kNoBound) : kNoBound;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Ipopt::Index n, bool initX, Ipopt::Number* x, bool initZ,
+                          Ipopt::Number* /*zL*/, Ipopt::Number* /*zU*/, Ipopt::Index /*m*/,
+                          bool initLambda, Ipopt::Number* /*lambda*/) override {
+    if (!initX || initZ || initLambda) return false;  // no warm start: only x is provided
+    for (Ipopt::Index i = 0; i < n; ++i) x[i] = best_.x(i);
+    return true;
+  }
+
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool /*newX*/,
+              Ipopt::Number& value) override {
+    if (!at(n, x)) return false;
+    value = last_.value;
+    return true;
+  }
+
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*newX*/,
+                   Ipopt::Number* gradient) override {
+    if (!at(n, x)) return false;
+    for (Ipopt::Index i = 0; i < n; ++i) gradient[i] = last_.gradient(i);
+    return true;
+  }
+
+  bool eval_g(Ipopt::Index /*n*/, const Ipopt::Number* /*x*/, bool /*newX*/, Ipopt::Index /*m*/,
+              Ipopt::Number* /*g*/) override {
+    return true;
+  }
+
+  bool eval_jac_g(Ipopt::Index /*n*/, const Ipopt::Number* /*x*/, bool /*newX*/,
+                  Ipopt::Index /*m*/, Ipopt::Index /*nnz*/, Ipopt::Index* /*rows*/,
+                  Ipopt::Index* /*cols*/, Ipopt::Number* /*values*/) override {
+    return true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode /*mode*/, Ipopt::Index iteration,
+                             Ipopt::Number /*objective*/, Ipopt::Number /*infPr*/,
+                             Ipopt::Number /*infDu*/, Ipopt::Number /*mu*/,
+                             Ipopt::Number /*dNorm*/, Ipopt::Number /*regularisation*/,
+                             Ipopt::Number /*alphaDu*/, Ipopt::Number /*alphaPr*/,
+                             Ipopt::Index /*lsTrials*/, const Ipopt::IpoptData* /*data*/,
+                             Ipopt::IpoptCalculatedQuantities* /*quantities*/) override {
+    iterations_ = iteration;
+    return !error_;  // false stops Ipopt (User_Requested_Stop)
+  }
+
+  void finalize_solution(Ipopt::SolverReturn /*status*/, Ipopt::Index /*n*/,
+                         const Ipopt::Number* /*x*/, const Ipopt::Number* /*zL*/,
+                         const Ipopt::Number* /*zU*/, Ipopt::Index /*m*/,
+                         const Ipopt::Number* /*g*/, const Ipopt::Number* /*lambda*/,
+                         Ipopt::Number /*objective*/, const Ipopt::IpoptData* /*data*/,
+                         Ipopt::IpoptCalculatedQuantities* /*quantities*/) override {
+    // The result is the best evaluated point, tracked in at(), not Ipopt's final iterate.
+  }
+
+  const Evaluation& best() const { return best_; }
+  Index evaluations() const { return evaluations_; }
+  Index failedEvaluations() const { return failed_; }
+  Index iterations() const { return iterations_; }
+  const std::exception_ptr& error() const { return error_; }
+
+ private:
+  /// Makes last_ the evaluation at x (from the cache when x is the last point) and says whether
+  /// it succeeded. Exceptions never cross Ipopt: a non-numerical one is kept for minimise to
+  /// rethrow, and every later request fails at once so that Ipopt stops.
+  bool at(Ipopt::Index n, const Ipopt::Number* x) {
+    const Eigen::Map<const Vec> point(x, n);
+    if (point == last_.x) return last_.ok;
+    if (error_) return false;
+    try {
+      last_ = evaluate(f_, point, &lock_);
+    } catch (...) {
+      error_ = std::current_exception();
+      last_.ok = false;
+      return false;
+    }
+    ++evaluations_;
+    if (!last_.ok) {
+      ++failed_;
+    } else if (last_.value < best_.value) {
+      best_ = last_;
+    }
+    return last_.ok;
+  }
+
+  const ObjectiveFunction& f_;
+  const Vec& lower_;
+  const Vec& upper_;
+  std::unique_lock<std::mutex>& lock_;
+  Evaluation last_;  // the cache: value and gradient at the last point asked for
+  Evaluation best_;  // lowest finite value so far
+  Index evaluations_ = 1;  // the start point, evaluated before Ipopt runs
+  Index failed_ = 0;
+  Index iterations_ = 0;
+  std::exception_ptr error_;
+};
+
+void validate(const Vec& x0, const MinimiseSettings& s) {
+  constexpr auto kMaxInt = static_cast<Index>(std::numeric_limits<int>::max());
+  if (x0.size() == 0) throw InvalidArgument("minimise: x0 is empty");
+  if (x0.size() > kMaxInt) throw InvalidArgument("minimise: x0 is too large for Ipopt");
+  if (!x0.allFinite()) throw InvalidArgument("minimise: x0 is not finite");
+  if (s.maxIterations < 0 || s.maxIterations > kMaxInt)
+    throw InvalidArgument("minimise: maxIterations must be >= 0 (got " +
+                          std::to_string(s.maxIterations) + ")");
+  if (!(s.tolerance > 0) || !std::isfinite(s.tolerance))
+    throw InvalidArgument("minimise: tolerance must be positive and finite (got " +
+                          std::to_string(s.tolerance) + ")");
+  if (s.memory < 1 || s.memory > kMaxInt)
+    throw InvalidArgument("minimise: memory must be >= 1 (got " + std::to_string(s.memory) + ")");
+  if (!(s.maxCpuSeconds >= 0) || !std::isfinite(s.maxCpuSeconds))
+    throw InvalidArgument("minimise: maxCpuSeconds must be >= 0 and finite (got " +
+                          std::to_string(s.maxCpuSeconds) + ")");
+  if (s.logLevel < 0 || s.logLevel > 12)
+    throw InvalidArgument("minimise: logLevel must be in 0..12 (got " +
+                          std::to_string(s.logLevel) + ")");
+  const auto checkBound = [&](const Vec& bound, std::string_view name) {
+    if (bound.size() != 0 && bound.size() != x0.size())
+      throw InvalidArgument("minimise: " + std::string(name) + " has size " +
+                            std::to_string(bound.size()) + ", x0 has size " +
+                            std::to_string(x0.size()));
+    if (bound.array().isNaN().any())
+      throw InvalidArgument("minimise: " + std::string(name) + " contains NaN");
+  };
+  checkBound(s.lower, "lower");
+  checkBound(s.upper, "upper");
+  for (Index i = 0; i < x0.size(); ++i) {
+    const double lo = s.lower.size() > 0 ? s.lower(i) : -std::numeric_limits<double>::infinity();
+    const double hi = s.upper.size() > 0 ? s.upper(i) : std::numeric_limits<double>::infinity();
+    const auto fail = [&](std::string_view what) {
+      std::ostringstream message;
+      message << "minimise: component " << i << ": " << what << " (x0 = " << x0(i)
+              << ", bounds [" << lo << ", " << hi << "])";
+      throw InvalidArgument(message.str());
+    };
+    if (lo > hi) fail("lower > upper");
+    if (lo == std::numeric_limits<double>::infinity()) fail("lower is +inf");
+    if (hi == -std::numeric_limits<double>::infinity()) fail("upper is -inf");
+    if (x0(i) < lo || x0(i) > hi) fail("x0 lies outside its bounds");
+  }
+}
+
+// Option setters that refuse to let a rejected option pass silently.
+void setOption(Ipopt::OptionsList& options, const std::string& name, const std::string& value) {
+  if (!options.SetStringValue(name, value))
+    throw InvalidArgument("minimise: Ipopt rejected option " + name + " = " + value);
+}
+void setOption(Ipopt::OptionsList& options, const std::string& name, Index value) {
+  if (!options.SetIntegerValue(name, static_cast<Ipopt::Index>(value)))
+    throw InvalidArgument("minimise: Ipopt rejected option " + name + " = " +
+                          std::to_string(value));
+}
+void setOption(Ipopt::OptionsList& options, const std::string& name, double value) {
+  if (!options.SetNumericValue(name, value))
+    throw InvalidArgument("minimise: Ipopt rejected option " + name + " = " +
+                          std::to_string(value));
+}
+
+}  // namespace
+
+MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
+                        const MinimiseSettings& settings) {
+  validate(x0, settings);
+  if (!f) throw InvalidArgument("minimise: the objective is empty");
+
+  // The start point, outside Ipopt: its failure is the caller's problem, not a step to cut back.
+  Evaluation start = evaluate(f, x0, nullptr);
+  if (!start.ok) throw NumericalError("minimise: the objective is not finite at the start point");
+  const double initialValue = start.value;
+
+  // Declared before everything Ipopt owns, so that those are destroyed with the lock still held.
+  std::unique_lock<std::mutex> lock(ipoptMutex());
+
+  // No console journal: Ipopt never writes to stdout, whatever its print level.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  if (settings.log != nullptr) {
+    Ipopt::SmartPtr<Ipopt::StreamJournal> journal =
+        new Ipopt::StreamJournal("pilco_log", static_cast<Ipopt::EJournalLevel>(settings.logLevel));
+    journal->SetOutputStream(settings.log);
+    journal->SetAllPrintLevels(static_cast<Ipopt::EJournalLevel>(settings.logLevel));
+    journal->SetPrintLevel(Ipopt::J_DBG, Ipopt::J_NONE);
+    app->Jnlst()->AddJournal(Ipopt::GetRawPtr(journal));
+  }
+
+  Ipopt::OptionsList& options = *app->Options();
+  setOption(options, "print_level", Index{0});
+  setOption(options, "sb", std::string("yes"));
+  setOption(options, "hessian_approximation", std::string("limited-memory"));
+  setOption(options, "limited_memory_max_history", settings.memory);
+  setOption(options, "max_iter", settings.maxIterations);
+  setOption(options, "tol", settings.tolerance);
+  setOption(options, "acceptable_tol", settings.tolerance);
+  setOption(options, "mu_strategy", std::string("adaptive"));
+  setOption(options, "bound_relax_factor", 0.0);
+  if (settings.maxCpuSeconds > 0) setOption(options, "max_cpu_time", settings.maxCpuSeconds);
+  if (settings.derivativeTest) {
+    setOption(options, "derivative_test", std::string("first-order"));
+    // Check at x0 itself, not at a random point near it.
+    setOption(options, "point_perturbation_radius", 0.0);
+  }
+  // An empty file name: no ipopt.opt from the working directory can change the options.
+  if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded)
+    throw InvalidArgument("minimise: Ipopt rejected its options");
+
+  Ipopt::SmartPtr<ObjectiveNlp> nlp =
+      new ObjectiveNlp(f, std::move(start), settings.lower, settings.upper, lock);
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  if (nlp->error()) std::rethrow_exception(nlp->error());
+
+  MinimiseResult result;
+  result.x = nlp->best().x;
+  result.value = nlp->best().value;
+  result.initialValue = initialValue;
+  result.evaluations = nlp->evaluations();
+  result.failedEvaluations = nlp->failedEvaluations();
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
+  result.iterations = Ipopt::IsValid(statistics) ? statistics->IterationCount() : nlp->iterations();
+  result.status = statusName(status);
+  result.converged =
+      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  return result;
+}
+
+}  // namespace pilco

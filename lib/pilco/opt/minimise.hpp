@@ -1,0 +1,106 @@
+#pragma once
+// Smooth minimisation of f: R^n -> R from a value and gradient, with optional box bounds: a thin,
+// strict adapter over Ipopt (interior point method, limited-memory BFGS Hessian approximation).
+//
+//   minimise f(x)  subject to  lower <= x <= upper   (no other constraints)
+//
+// Ipopt options used (anything Ipopt rejects is an InvalidArgument, never ignored):
+//   hessian_approximation      limited-memory (only f and its gradient are needed)
+//   limited_memory_max_history settings.memory
+//   max_iter, tol              settings.maxIterations, settings.tolerance; acceptable_tol is set to
+//                              the same tolerance, so "Solved_To_Acceptable_Level" means the same
+//                              bar was met by Ipopt's acceptable-point heuristic
+//   max_cpu_time               settings.maxCpuSeconds when > 0
+//   bound_relax_factor         0: the objective is only ever evaluated inside the box
+//   mu_strategy                adaptive
+//   derivative_test            first-order when settings.derivativeTest, at x0 itself
+//                              (point_perturbation_radius 0); its finite-difference points count
+//                              as evaluations and take part in the best-point tracking
+//   print_level 0, sb yes      and no console journal at all: nothing is ever printed on stdout;
+//                              Ipopt's output goes only to settings.log when that is set
+// No options file (ipopt.opt) is read.
+//
+// Evaluation contract:
+//  * f is called once per distinct point (value and gradient together; Ipopt asks for the value
+//    and the gradient at the same x separately, the second request is served from a cache).
+//  * A point where f throws pilco::NumericalError, or returns a non-finite value or gradient, is a
+//    failed evaluation: Ipopt is told the evaluation failed and cuts its step back. Such points
+//    are counted in MinimiseResult::failedEvaluations and never become the result.
+//  * Any other exception from f (or a gradient of the wrong size, reported as InvalidArgument)
+//    stops the optimisation at once and is rethrown from minimise.
+//
+// Thread safety: minimise may be called from several threads at once (with different objectives).
+// Each call has its own Ipopt application and state. However, the linear solver of Debian's
+// Ipopt 3.11, MUMPS 5 (sequential), keeps state in global Fortran module variables during a
+// factorisation, and two concurrent solves crash in its load-balancing setup
+// ("PB allocation in DMUMPS_LOAD_INIT"). Ipopt itself also keeps a few unguarded statics in 3.11.
+// So all Ipopt code of all minimise calls in the process is serialised by one mutex, which is
+// released while the objective runs: the objectives of concurrent calls (the expensive part, e.g.
+// GP marginal likelihoods) still run in parallel; only Ipopt's own bookkeeping and its small
+// linear algebra take turns. Code outside this function that calls Ipopt or MUMPS directly in
+// another thread is not covered by that mutex.
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include "pilco/core/types.hpp"
+
+namespace pilco {
+
+/// f(x) and, when `gradient` is non-null, its gradient into *gradient (already sized like x; it
+/// must keep that size). May throw pilco::NumericalError for x where f is not defined
+/// numerically (e.g. a kernel matrix that cannot be factorised): the optimiser then treats the
+/// point as failed (Ipopt backtracks) instead of crashing.
+using ObjectiveFunction = std::function<double(const Vec& x, Vec* gradient)>;
+
+struct MinimiseSettings {
+  Index maxIterations = 100;  ///< Ipopt max_iter (>= 0; 0 evaluates the start only)
+  double tolerance = 1e-6;    ///< Ipopt tol (> 0): on the scaled KKT error, i.e. essentially the
+                              ///< largest gradient component (projected at active bounds)
+  Index memory = 10;          ///< limited_memory_max_history (>= 1)
+  /// Optional bounds (both empty: unbounded). Either may be empty while the other is not; a
+  /// non-empty one has the size of x0. Entries may be -inf / +inf (no bound for that
+  /// component); lower(i) == upper(i) fixes x(i). x0 must lie within the bounds: a start
+  /// outside them is an InvalidArgument (it is not projected), since it usually means the
+  /// caller's parameters and bounds disagree.
+  Vec lower, upper;
+  /// Ipopt max_cpu_time in seconds (0: no limit). Ipopt 3.11 measures the CPU time of the whole
+  /// process (all threads), so with concurrent work the limit is reached sooner.
+  double maxCpuSeconds = 0;
+  /// Runs Ipopt's first-order derivative checker at the start point; its report goes to `log`
+  /// (set one, or the report is lost). For checking a user's gradient.
+  bool derivativeTest = false;
+  /// Ipopt's own output (iteration table, derivative checker report) when non-null; it must
+  /// outlive the call. Written to only while this call holds the Ipopt mutex.
+  std::ostream* log = nullptr;
+  int logLevel = 5;  ///< Ipopt print level for `log` (0..12; 5 is Ipopt's usual table)
+};
+
+struct MinimiseResult {
+  /// The best point evaluated (lowest finite f over all successful evaluations, the start point
+  /// included), not necessarily Ipopt's last iterate. Whatever Ipopt's status, this is the
+  /// answer to use: result.value <= result.initialValue always. Near a minimum, differences of
+  /// f fall to rounding level (about eps |f|), so when f* is far from zero the lowest computed
+  /// value may belong to a point a little farther from the minimiser than Ipopt's last iterate:
+  /// by about sqrt(eps |f*| / curvature) in x, with the same value up to rounding.
+  Vec x;
+  double value = 0;         ///< f(x)
+  double initialValue = 0;  ///< f(x0)
+  Index iterations = 0;     ///< Ipopt iterations
+  Index evaluations = 0;    ///< calls of f (distinct points), the start point included
+  Index failedEvaluations = 0;  ///< of which failed (NumericalError or non-finite result)
+  /// Ipopt's return status as text, e.g. "Solve_Succeeded", "Solved_To_Acceptable_Level",
+  /// "Maximum_Iterations_Exceeded", "Maximum_CpuTime_Exceeded", "Restoration_Failed".
+  std::string status;
+  bool converged = false;  ///< status is Solve_Succeeded or Solved_To_Acceptable_Level
+};
+
+/// Minimises f from x0. Throws InvalidArgument for an empty or non-finite x0, bounds of the
+/// wrong size, NaN bounds, lower > upper, lower = +inf or upper = -inf, x0 outside the bounds,
+/// or settings out of range; NumericalError("minimise: the objective is not finite at the start
+/// point") when f(x0) throws NumericalError or is not finite (value or gradient); and rethrows
+/// any other exception of f.
+MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
+                        const MinimiseSettings& settings = {});
+
+}  // namespace pilco
