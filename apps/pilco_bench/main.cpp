@@ -2,10 +2,12 @@
 // uncertain input with all derivatives, one propagation step with derivatives, and the
 // horizon value with its gradient. Prints the median wall-clock time per call.
 //
-//   pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain]
+//   pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train]
 //
 // The GP has n training points, 6 inputs (x, v, dtheta, sin theta, cos theta, u) and 4
 // outputs; the policy is a squashed RBF network on 5 inputs with 10 or 100 basis functions.
+// `--call train` times GP training instead (one run each): the full GP on n = 300 points of
+// random-action cart-pole rollouts, and the FITC GP on n = 1000 points with 300 inducing inputs.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +22,9 @@
 #include "pilco/core/parallel.hpp"
 #include "pilco/core/random.hpp"
 #include "pilco/cost/distance_cost.hpp"
+#include "pilco/plant/cart_pole.hpp"
+#include "pilco/plant/rollout.hpp"
+#include "pilco/train/gp_training.hpp"
 #include "pilco/gp/moment_matching.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/propagation/value.hpp"
@@ -89,6 +94,56 @@ double medianMilliseconds(const std::function<void()>& f, double budgetSeconds, 
   return times[times.size() / 2];
 }
 
+/// n transitions of random-action cart-pole rollouts (40 steps from N(0, 0.1^2 I), actions
+/// uniform in [-10, 10], noise 0.01), as the dynamics model's training set.
+TrainingData cartPoleTrainingData(Index n, Rng& rng) {
+  const Simulator sim(std::make_shared<CartPole>(), SimulatorSettings{});
+  RolloutSettings settings;
+  settings.horizon = 40;
+  settings.noiseCovariance = 1e-4 * Mat::Identity(4, 4);
+  TrainingData data;
+  data.inputs.resize(n, 6);
+  data.targets.resize(n, 4);
+  data.targetNames = {"x", "v", "dtheta", "theta"};
+  Index row = 0;
+  while (row < n) {
+    const Vec start = 0.1 * rng.normalVector(4);
+    const Rollout r = rollout(sim, start, [&](const Vec&, Index) { return Vec::Constant(1, rng.uniform(-10, 10)); },
+                              settings, rng);
+    for (Index t = 0; t < r.steps && row < n; ++t, ++row) {
+      const auto x = r.observed.row(t);
+      data.inputs.row(row) << x(0), x(1), x(2), std::sin(x(3)), std::cos(x(3)), r.actions(t, 0);
+      data.targets.row(row) = r.observed.row(t + 1) - x;
+    }
+  }
+  return data;
+}
+
+void benchTraining() {
+  std::printf("GP training (penalised evidence, Ipopt L-BFGS; one run each), cart-pole data\n\n");
+  std::printf("%-44s %6s %8s %12s\n", "model", "n", "inducing", "time [s]");
+  for (const Index n : {Index{300}, Index{1000}}) {
+    Rng rng(static_cast<std::uint64_t>(n));
+    const TrainingData data = cartPoleTrainingData(n, rng);
+    GpTrainingSettings settings;
+    settings.inducingPoints = 300;
+    const auto t0 = std::chrono::steady_clock::now();
+    const GpTrainingResult r = trainDynamicsModel(data, settings);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%-44s %6ld %8s %12.2f\n", r.sparse ? "FITC GP (full GP hyper-parameters first)" : "full GP, 4 outputs",
+                static_cast<long>(n), r.sparse ? "300" : "-", seconds);
+    for (const auto& o : r.outputs) {
+      std::printf("    output %-8s %5ld iterations %8.2f s  %s\n", o.name.c_str(), static_cast<long>(o.iterations),
+                  o.seconds, o.status.c_str());
+    }
+    if (r.sparse) {
+      std::printf("    inducing inputs %5ld iterations  %s  (FITC objective %.6g -> %.6g)\n",
+                  static_cast<long>(r.sparseIterations), r.sparseStatus.c_str(), r.sparseObjectiveBefore,
+                  r.sparseObjectiveAfter);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -108,12 +163,16 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[i], "--basis") == 0 && i + 1 < argc) {
       onlyBasis = std::atol(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain]\n");
+      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train]\n");
       return 2;
     }
   }
   // The thread pool reads PILCO_THREADS when it starts, on first use.
   if (threads > 0) setenv("PILCO_THREADS", std::to_string(threads).c_str(), 1);
+  if (onlyCall == "train") {
+    benchTraining();
+    return 0;
+  }
   const double budget = quick ? 0.3 : 2.0;
   const int H = 40;
 

@@ -226,6 +226,10 @@ void validate(const Vec& x0, const MinimiseSettings& s) {
   if (s.maxIterations < 0 || s.maxIterations > kMaxInt)
     throw InvalidArgument("minimise: maxIterations must be >= 0 (got " +
                           std::to_string(s.maxIterations) + ")");
+  if (!(s.acceptableTolerance >= 0) || !std::isfinite(s.acceptableTolerance) || s.acceptableIterations < 0 ||
+      !(s.objectiveChangeTolerance > 0))
+    throw InvalidArgument("minimise: acceptableTolerance must be >= 0 and finite, acceptableIterations >= 0, "
+                          "objectiveChangeTolerance > 0");
   if (!(s.tolerance > 0) || !std::isfinite(s.tolerance))
     throw InvalidArgument("minimise: tolerance must be positive and finite (got " +
                           std::to_string(s.tolerance) + ")");
@@ -312,7 +316,10 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   setOption(options, "limited_memory_max_history", settings.memory);
   setOption(options, "max_iter", settings.maxIterations);
   setOption(options, "tol", settings.tolerance);
-  setOption(options, "acceptable_tol", settings.tolerance);
+  setOption(options, "acceptable_tol",
+            settings.acceptableTolerance > 0 ? settings.acceptableTolerance : settings.tolerance);
+  setOption(options, "acceptable_iter", settings.acceptableIterations);
+  setOption(options, "acceptable_obj_change_tol", settings.objectiveChangeTolerance);
   setOption(options, "mu_strategy", std::string("adaptive"));
   setOption(options, "bound_relax_factor", 0.0);
   if (settings.maxCpuSeconds > 0) setOption(options, "max_cpu_time", settings.maxCpuSeconds);

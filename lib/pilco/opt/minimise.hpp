@@ -58,6 +58,14 @@ struct MinimiseSettings {
   double tolerance = 1e-6;    ///< Ipopt tol (> 0): on the scaled KKT error, i.e. essentially the
                               ///< largest gradient component (projected at active bounds)
   Index memory = 10;          ///< limited_memory_max_history (>= 1)
+  /// Ipopt's "acceptable" stop: after `acceptableIterations` consecutive iterations with the
+  /// KKT error below acceptableTolerance (0: the tolerance itself) and the relative change of
+  /// the objective below objectiveChangeTolerance. Objectives whose rounding noise keeps the
+  /// gradient above `tolerance` (e.g. a GP evidence of size 1e3) stop here instead of
+  /// spending their remaining iterations in failing line searches.
+  double acceptableTolerance = 0;
+  Index acceptableIterations = 15;
+  double objectiveChangeTolerance = 1e20;
   /// Optional bounds (both empty: unbounded). Either may be empty while the other is not; a
   /// non-empty one has the size of x0. Entries may be -inf / +inf (no bound for that
   /// component); lower(i) == upper(i) fixes x(i). x0 must lie within the bounds: a start

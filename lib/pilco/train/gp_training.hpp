@@ -1,0 +1,71 @@
+#pragma once
+// Training the GP dynamics model (the seed's train.m, section 7.3.1):
+//  1. Full GP, one per output, independently (in parallel): minimise the penalised negative
+//     log marginal likelihood (hypCurb: the evidence of an SE-ARD GP with noise plus penalties
+//     on length-scales far from the input spread and on signal-to-noise ratios above the curb)
+//     with Ipopt's limited-memory quasi-Newton method. Started from the previous model's
+//     hyper-parameters when given, else as train.m: log std of each input, log std of the
+//     target, log of a tenth of it for the noise.
+//  2. FITC sparse GP, when there are more training points than inducing inputs: the
+//     hyper-parameters of the full GP are kept and the inducing inputs (one set shared by the
+//     outputs, or one per output) are optimised on the FITC evidence, started from the
+//     previous model's inducing inputs or from k-means centres of the training inputs (then
+//     with three times the iterations, as the original trains a new set longer).
+// Numerical trouble never ends a run: a start point whose kernel matrix cannot be factorised
+// is retried with ten times the noise (up to three times); failed points during the search are
+// rejected by the optimiser, which keeps the best point it evaluated.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pilco/gp/gp_model.hpp"
+#include "pilco/train/training_data.hpp"
+
+namespace pilco {
+
+struct GpTrainingSettings {
+  Index fullIterations = 300;    ///< optimiser iterations per output, full GP
+  Index sparseIterations = 500;  ///< optimiser iterations, inducing inputs
+  Index inducingPoints = 300;    ///< FITC when there are more training points than this
+  bool sharedInducing = true;    ///< one set of inducing inputs for all outputs
+  double signalToNoise = 1000;   ///< hypCurb's snr
+  double lengthScaleRatio = 100; ///< hypCurb's ls
+  double tolerance = 1e-8;       ///< optimiser convergence tolerance
+  std::uint64_t seed = 1;        ///< k-means initialisation of the inducing inputs
+};
+
+/// What training did for one output.
+struct OutputTraining {
+  std::string name;
+  double objectiveBefore = 0, objectiveAfter = 0;  ///< penalised negative log likelihood
+  double noiseStd = 0, signalStd = 0, signalToNoise = 0;
+  Index iterations = 0;
+  Index restarts = 0;  ///< start points retried with more noise
+  std::string status;
+  double seconds = 0;
+};
+
+struct GpTrainingResult {
+  GpModel model;
+  std::vector<OutputTraining> outputs;
+  bool sparse = false;
+  double sparseObjectiveBefore = 0, sparseObjectiveAfter = 0;  ///< FITC, summed over outputs
+  Index sparseIterations = 0;
+  std::string sparseStatus;
+  double seconds = 0;
+};
+
+/// The train.m initial hyper-parameters for a data set ((D + 2) x E). Zero-spread columns get
+/// a spread of 1 (a constant input carries no information; its length-scale is then 1).
+Mat initialHyperParameters(const Mat& inputs, const Mat& targets);
+
+/// k-means centres (Lloyd's algorithm from a k-means++ start, seeded) of the rows of `points`.
+Mat kMeansCentres(const Mat& points, Index k, std::uint64_t seed, Index iterations = 100);
+
+/// Trains the model on `data`. `previous`, when non-null and of the same input and output
+/// dimensions, provides the start hyper-parameters (and inducing inputs, if it has them of the
+/// right size). Throws InvalidArgument for empty or non-finite data.
+GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSettings& settings,
+                                    const GpModel* previous = nullptr);
+
+}  // namespace pilco
