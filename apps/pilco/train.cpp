@@ -1,32 +1,98 @@
-// `pilco train SCENARIO`: trains the GP dynamics model's hyper-parameters on the run folder's
-// trajectories and writes the model.
-// Planned: in this version it only says that it is not available (exit code 3).
+// `pilco train SCENARIO --data FILE... --out MODEL`: trains the GP dynamics model on
+// trajectory files and writes the model file, with the per-output diagnostics.
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "command.hpp"
+#include "logging.hpp"
+#include "pilco/core/error.hpp"
+#include "pilco/io/model_file.hpp"
+#include "pilco/io/trajectory_file.hpp"
+#include "pilco/scenario/scenario.hpp"
+#include "pilco/train/gp_training.hpp"
+#include "pilco/train/model_io.hpp"
+#include "pilco/train/training_data.hpp"
 
 namespace pilco::app {
 
 namespace {
 
-constexpr const char* kDescription =
-    "Train the GP dynamics model on the recorded trajectories";
+constexpr const char* kDescription = "Train the GP dynamics model on trajectory files";
 
 struct TrainOptions {
-  std::string scenario;  ///< path of the YAML scenario file
+  std::string scenario;
+  std::vector<std::string> data;
+  std::string out;
+  std::string init;
+  std::optional<std::uint64_t> seed;
 };
 
-int runTrain(const TrainOptions& /*options*/) {
-  return reportNotAvailable("train", "GP training");
+int runTrain(const TrainOptions& options) {
+  auto log = logger("train");
+  const Scenario scenario = loadScenario(options.scenario);
+  // Read everything before training, so that a bad file fails fast and nothing is written.
+  std::vector<TrajectoryTable> tables;
+  for (const auto& file : options.data) tables.push_back(readCsv(file));
+  const TrainingData data = trainingData(scenario, tables, options.data);
+  std::optional<GpModel> previous;
+  if (!options.init.empty()) previous = gpModelFromFile(scenario, readModelFile(options.init), options.init);
+
+  GpTrainingSettings settings = trainingSettings(scenario);
+  if (options.seed) settings.seed = *options.seed;
+  log->info("{} transitions from {} file{}; {} inputs, {} outputs; {}", data.inputs.rows(),
+            options.data.size(), options.data.size() == 1 ? "" : "s", data.inputs.cols(),
+            data.targets.cols(),
+            data.inputs.rows() > settings.inducingPoints
+                ? "FITC sparse GP with " + std::to_string(settings.inducingPoints) + " inducing inputs"
+                : std::string("full GP"));
+  const GpTrainingResult result = trainDynamicsModel(data, settings, previous ? &*previous : nullptr);
+
+  for (const auto& o : result.outputs) {
+    log->info("{}: noise std {:.4g}, signal std {:.4g}, signal-to-noise {:.4g}; objective {:.8g} -> {:.8g}; "
+              "{} iterations ({}), {:.2f} s{}",
+              o.name, o.noiseStd, o.signalStd, o.signalToNoise, o.objectiveBefore, o.objectiveAfter,
+              o.iterations, o.status, o.seconds,
+              o.restarts > 0 ? ", " + std::to_string(o.restarts) + " restarts with more noise" : "");
+    if (o.signalToNoise > 500) {
+      log->warn("{}: signal-to-noise ratio {:.4g} is above 500; predictions may be ill-conditioned",
+                o.name, o.signalToNoise);
+    }
+  }
+  if (result.sparse) {
+    log->info("inducing inputs: FITC objective {:.8g} -> {:.8g}, {} iterations ({})",
+              result.sparseObjectiveBefore, result.sparseObjectiveAfter, result.sparseIterations,
+              result.sparseStatus);
+  }
+  log->info("training took {:.2f} s", result.seconds);
+  writeModelFile(options.out, modelFileData(scenario, result));
+  log->info("model written to {}", options.out);
+  return kSuccess;
 }
 
 }  // namespace
 
 Command setupTrain(CLI::App& parent) {
   auto options = std::make_shared<TrainOptions>();
-  auto* sub = parent.add_subcommand("train", plannedDescription(kDescription));
-  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
+  auto* sub = parent.add_subcommand("train", kDescription);
+  sub->footer(
+      "Builds the training set from the trajectory files as the scenario's indices say (inputs:\n"
+      "the dynamics inputs at x_t and the controls u_t; targets: the predicted variables at\n"
+      "x_{t+1}, as differences where marked), trains one GP per output (penalised evidence,\n"
+      "Ipopt L-BFGS, outputs in parallel), switches to FITC above dynmodel.inducing_points,\n"
+      "logs the noise, signal-to-noise ratio and objective of each output, and writes the model\n"
+      "file atomically. A bad trajectory file fails before training and writes nothing.");
+  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  sub->add_option("--data", options->data, "Trajectory files (CSV, as pilco rollout writes them)")
+      ->required()
+      ->expected(1, -1);
+  sub->add_option("-o,--out", options->out, "Model file to write (YAML)")->required();
+  sub->add_option("--init", options->init,
+                  "Start from this model's hyper-parameters (and inducing inputs) instead of train.m's start")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--seed", options->seed, "Seed of the k-means start of the inducing inputs (default: the scenario's)");
   return {sub, [options] { return runTrain(*options); }};
 }
 

@@ -71,7 +71,7 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
       // conditioned. After three tries, keep the start point and say so.
       if (attempt == 3) {
         out.status = "Start_Point_Not_Factorisable";
-        out.objectiveBefore = out.objectiveAfter = std::numeric_limits<double>::quiet_NaN();
+        out.objectiveBefore = out.objectiveAfter = 0.0;  // not evaluated; the status says so
         break;
       }
       start(d + 1) += std::log(10.0);

@@ -1,0 +1,76 @@
+#include "pilco/train/model_io.hpp"
+
+#include "pilco/core/error.hpp"
+#include "pilco/train/training_data.hpp"
+
+namespace pilco {
+
+namespace {
+
+std::string bracketed(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return "[" + out + "]";
+}
+
+}  // namespace
+
+GpTrainingSettings trainingSettings(const Scenario& sc) {
+  const YAML::Node& b = sc.dynmodelBlock;
+  GpTrainingSettings s;
+  s.inducingPoints = b["inducing_points"].as<Index>();
+  s.sharedInducing = b["shared_inducing"].as<bool>();
+  s.fullIterations = b["full_iterations"].as<Index>();
+  s.sparseIterations = b["sparse_iterations"].as<Index>();
+  s.signalToNoise = b["signal_to_noise"].as<double>();
+  s.lengthScaleRatio = b["length_scale_ratio"].as<double>();
+  s.seed = sc.seed;
+  return s;
+}
+
+ModelFileData modelFileData(const Scenario& sc, const GpTrainingResult& r) {
+  ModelFileData f;
+  f.inputs = modelInputNames(sc);
+  f.outputs = sc.predicted;
+  f.hyper_parameters = r.model.hyp;
+  f.training_inputs = r.model.inputs;
+  f.training_targets = r.model.targets;
+  f.inducing_inputs = r.model.induce;
+  f.training_seconds = r.seconds;
+  for (std::size_t a = 0; a < r.outputs.size(); ++a) {
+    const OutputTraining& o = r.outputs[a];
+    ModelOutputDiagnostics d;
+    d.output = sc.predicted[a];
+    d.noise_std = o.noiseStd;
+    d.signal_std = o.signalStd;
+    d.signal_to_noise = o.signalToNoise;
+    d.objective_before = o.objectiveBefore;
+    d.objective_after = o.objectiveAfter;
+    d.iterations = static_cast<long>(o.iterations);
+    d.status = o.status;
+    d.seconds = o.seconds;
+    f.diagnostics.push_back(d);
+  }
+  return f;
+}
+
+GpModel gpModelFromFile(const Scenario& sc, const ModelFileData& f, const std::string& source) {
+  if (f.inputs != modelInputNames(sc)) {
+    throw InvalidArgument(source + ": the model's inputs " + bracketed(f.inputs) +
+                          " are not the scenario's dynamics inputs and controls " +
+                          bracketed(modelInputNames(sc)));
+  }
+  if (f.outputs != sc.predicted) {
+    throw InvalidArgument(source + ": the model's outputs " + bracketed(f.outputs) +
+                          " are not the scenario's indices.state " + bracketed(sc.predicted));
+  }
+  GpModel model;
+  model.hyp = f.hyper_parameters;
+  model.inputs = f.training_inputs;
+  model.targets = f.training_targets;
+  model.induce = f.inducing_inputs;
+  model.validate();
+  return model;
+}
+
+}  // namespace pilco
