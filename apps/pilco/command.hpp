@@ -40,6 +40,7 @@ Command setupList(CLI::App& parent);
 Command setupSchema(CLI::App& parent);
 Command setupRollout(CLI::App& parent);
 Command setupTrain(CLI::App& parent);
+Command setupPredict(CLI::App& parent);
 Command setupLearn(CLI::App& parent);
 Command setupEvaluate(CLI::App& parent);
 Command setupRun(CLI::App& parent);
