@@ -48,7 +48,7 @@ function(pilco_cli_test title)
 endfunction()
 
 pilco_cli_test("--help lists every planned subcommand" help)
-foreach(command train learn evaluate run)
+foreach(command learn evaluate run)
   pilco_cli_test("${command} is not available yet and exits 3" unavailable ${command})
 endforeach()
 pilco_cli_test("an unknown option exits 2" unknown-option)
@@ -64,6 +64,7 @@ pilco_cli_test("the committed JSON Schema is what pilco schema prints" schema)
 pilco_cli_test("rollout: the same seed gives the same file for every config" rollout-reproducible)
 pilco_cli_test("rollout: --no-noise, --start, --actions, --policy, --horizon and bad requests" rollout-options)
 pilco_cli_test("every broken scenario file exits 2 with its message and writes nothing" broken)
+pilco_cli_test("train and predict: model files, diagnostics, held-out errors, bad trajectories" train-predict)
 
 # ------------------------------------------------------------------------------------------------
 # Scenario files against the JSON Schema, with a real validator (python3-jsonschema). Label: schema.

@@ -8,8 +8,8 @@ pilco=$1
 case_name=$2
 arg=${3:-}
 
-planned=(train learn evaluate run)
-available=(check list schema rollout check-gradients)
+planned=(learn evaluate run)
+available=(check list schema rollout train predict check-gradients)
 out=$(mktemp)
 err=$(mktemp)
 work=$(mktemp -d)
@@ -54,7 +54,7 @@ case $case_name in
     run "$arg" configs/cartpole.yaml
     expect_code 3
     [[ -s $out ]] && fail "a subcommand that is not available wrote to stdout"
-    grep -Eq "^pilco $arg: not available in this version; it arrives with (GP training|policy learning)$" "$err" \
+    grep -Eq "^pilco $arg: not available in this version; it arrives with policy learning$" "$err" \
       || fail "missing or wrong 'not available' message"
     run "$arg"
     expect_code 3
@@ -239,6 +239,45 @@ YAML
       count=$((count + 1))
     done
     [[ $count -ge 20 ]] || fail "only $count broken files"
+    ;;
+  train-predict)
+    # Train on three rollouts, predict a fourth; the model file has every part.
+    for seed in 1 2 3 4; do
+      run rollout configs/pendulum.yaml --seed $seed --horizon 30 --out "$work/r$seed.csv"
+      expect_code 0
+    done
+    run train configs/pendulum.yaml --data "$work/r1.csv" "$work/r2.csv" "$work/r3.csv" --out "$work/model.yaml"
+    expect_code 0
+    grep -q "90 transitions from 3 files" "$err" || fail "train does not say what it trained on"
+    grep -Eq "dtheta: noise std [0-9.e-]+, signal std [0-9.e-]+, signal-to-noise [0-9.e+]+" "$err" \
+      || fail "no per-output diagnostics"
+    for key in inputs outputs hyper_parameters training_inputs training_targets inducing_inputs diagnostics; do
+      grep -q "^$key:" "$work/model.yaml" || fail "the model file has no '$key'"
+    done
+    run predict configs/pendulum.yaml --model "$work/model.yaml" --data "$work/r4.csv" --out "$work/pred.csv"
+    expect_code 0
+    grep -Eq "^dtheta +[0-9.e-]+ +[0-9.e-]+ " "$out" || fail "no error line for dtheta"
+    grep -q "^trajectory,step,dtheta.observed,dtheta.mean,dtheta.std,theta.observed,theta.mean,theta.std$" "$work/pred.csv" \
+      || fail "no prediction header"
+    printf 'dtheta,sin(theta),cos(theta),u\n0,0,1,0\n0.5,0.1,0.99,1\n' >"$work/inputs.csv"
+    run predict configs/pendulum.yaml --model "$work/model.yaml" --inputs "$work/inputs.csv"
+    expect_code 0
+    grep -q "^dtheta.mean,dtheta.std,theta.mean,theta.std$" "$out" || fail "no --inputs prediction header"
+    # Bad input: exit 2, a message naming the file, nothing written.
+    sed 's/^3,/3,nan,/' "$work/r1.csv" | sed '6s/,[^,]*$//' >"$work/bad.csv"
+    run train configs/pendulum.yaml --data "$work/r2.csv" "$work/bad.csv" --out "$work/bad-model.yaml"
+    expect_code 2
+    grep -q "bad.csv:" "$err" || fail "the error does not name the bad trajectory file"
+    [[ -e $work/bad-model.yaml ]] && fail "a failed train wrote a model"
+    run train configs/cartpole.yaml --data "$work/r1.csv" --out "$work/bad-model.yaml"
+    expect_code 2
+    grep -q "no column 'x'" "$err" || fail "no message for a trajectory of another plant"
+    [[ -e $work/bad-model.yaml ]] && fail "a failed train wrote a model"
+    run train configs/pendulum.yaml --data "$work/missing.csv" --out "$work/bad-model.yaml"
+    expect_code 2
+    run predict configs/cartpole.yaml --model "$work/model.yaml" --data "$work/r4.csv"
+    expect_code 2
+    grep -q "are not the scenario's" "$err" || fail "no message for a model of another scenario"
     ;;
   *)
     echo "unknown test case '$case_name'" >&2

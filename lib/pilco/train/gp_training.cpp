@@ -54,9 +54,9 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
   ms.tolerance = settings.tolerance;
   // The evidence is a sum of n terms: its rounding noise keeps the gradient from reaching a
   // tight tolerance, so also stop once it is small and the objective no longer moves.
-  ms.acceptableTolerance = 1e-5;
+  ms.acceptableTolerance = 1e-3;
   ms.acceptableIterations = 5;
-  ms.objectiveChangeTolerance = 1e-12;
+  ms.objectiveChangeTolerance = 1e-10;
   for (int attempt = 0;; ++attempt) {
     try {
       const MinimiseResult r = minimise(objective, start, ms);
@@ -215,9 +215,9 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     MinimiseSettings ms;
     ms.maxIterations = iterations;
     ms.tolerance = settings.tolerance;
-    ms.acceptableTolerance = 1e-5;
+    ms.acceptableTolerance = 1e-3;
     ms.acceptableIterations = 5;
-    ms.objectiveChangeTolerance = 1e-12;
+    ms.objectiveChangeTolerance = 1e-10;
     try {
       const MinimiseResult r = minimise(objective, packInducing(inducing), ms);
       inducing = unpackInducing(r.x, m, d, sets);
