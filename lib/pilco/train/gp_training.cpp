@@ -215,9 +215,11 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     MinimiseSettings ms;
     ms.maxIterations = iterations;
     ms.tolerance = settings.tolerance;
+    // Hundreds of inducing inputs improve the evidence by ever smaller steps: stop once five
+    // iterations in a row change it by less than 1e-8 of its size.
     ms.acceptableTolerance = 1e-3;
     ms.acceptableIterations = 5;
-    ms.objectiveChangeTolerance = 1e-10;
+    ms.objectiveChangeTolerance = 1e-8;
     try {
       const MinimiseResult r = minimise(objective, packInducing(inducing), ms);
       inducing = unpackInducing(r.x, m, d, sets);

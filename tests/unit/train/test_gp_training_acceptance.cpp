@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "pilco/core/error.hpp"
@@ -140,32 +141,51 @@ TEST_CASE("explore: trained cart-pole model predicts like the original's", "[gp_
           fantasyMean, H, 10);
 }
 
+int envInt(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::atoi(v) : fallback;
+}
+
 TEST_CASE("explore: FITC", "[gp_training][acceptance][fitc]") {
+  std::setvbuf(stdout, nullptr, _IONBF, 0);
   const Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
-  const TrainingData train = rolloutData(sc, 1, 15, 40);
+  const int rolls = envInt("ROLLS", 15);
+  const Index m = envInt("IND", 300);
+  const TrainingData train = rolloutData(sc, 1, rolls, 40);
   const TrainingData held = rolloutData(sc, 101, 2, 40);
   std::printf("train %ld held %ld\n", static_cast<long>(train.inputs.rows()), static_cast<long>(held.inputs.rows()));
-  GpTrainingSettings sparseSettings;
-  sparseSettings.inducingPoints = 300;
+  GpTrainingSettings fullSettings;
+  fullSettings.inducingPoints = 10000;
+  fullSettings.fullIterations = envInt("FULLIT", 300);
   auto t0 = std::chrono::steady_clock::now();
+  const GpTrainingResult full = trainDynamicsModel(train, fullSettings);
+  std::printf("full training %.2f s\n", since(t0));
+  for (const auto& o : full.outputs)
+    std::printf("  %s: %ld it %s %.2f s  %.6g -> %.6g\n", o.name.c_str(), static_cast<long>(o.iterations),
+                o.status.c_str(), o.seconds, o.objectiveBefore, o.objectiveAfter);
+  GpTrainingSettings sparseSettings;
+  sparseSettings.inducingPoints = m;
+  sparseSettings.fullIterations = fullSettings.fullIterations;
+  sparseSettings.sparseIterations = envInt("SPIT", 500);
+  t0 = std::chrono::steady_clock::now();
   const GpTrainingResult sparse = trainDynamicsModel(train, sparseSettings);
   std::printf("sparse training %.2f s (fitc %ld iterations, %s, %.6g -> %.6g)\n", since(t0),
               static_cast<long>(sparse.sparseIterations), sparse.sparseStatus.c_str(), sparse.sparseObjectiveBefore,
               sparse.sparseObjectiveAfter);
-  for (const auto& o : sparse.outputs)
-    std::printf("  %s: %ld it %s %.2f s  %.6g -> %.6g\n", o.name.c_str(), static_cast<long>(o.iterations),
-                o.status.c_str(), o.seconds, o.objectiveBefore, o.objectiveAfter);
-  GpTrainingSettings fullSettings;
-  fullSettings.inducingPoints = 10000;
-  t0 = std::chrono::steady_clock::now();
-  const GpTrainingResult full = trainDynamicsModel(train, fullSettings);
-  std::printf("full training %.2f s\n", since(t0));
   std::printf("hyp diff %.3e\n", (full.model.hyp - sparse.model.hyp).cwiseAbs().maxCoeff());
+  {
+    t0 = std::chrono::steady_clock::now();
+    const Objective f = fitcNegLogLikelihood(sparse.model.induce, train.inputs, train.targets, sparse.model.hyp);
+    std::printf("one fitc eval %.3f s\n", since(t0));
+    t0 = std::chrono::steady_clock::now();
+    const Objective g = penalisedNegLogLikelihood(train.inputs, train.targets.col(0), sparse.model.hyp.col(0), defaultCurb(train.inputs));
+    std::printf("one full eval %.3f s (%g %g)\n", since(t0), f.value, g.value);
+  }
 
   const Mat ms = GpPredictor(sparse.model, GpKind::Sparse).mean(held.inputs);
   const Mat mf = GpPredictor(full.model, GpKind::Full).mean(held.inputs);
   GpModel untrained = sparse.model;
-  untrained.induce = {kMeansCentres(train.inputs, 300, 1)};
+  untrained.induce = {kMeansCentres(train.inputs, m, 1)};
   const Mat mu = GpPredictor(untrained, GpKind::Sparse).mean(held.inputs);
   const auto rms = [](const Mat& a) { return Mat(a.array().square().colwise().mean().sqrt()); };
   std::cout << "rms targets " << rms(held.targets) << "\n";
@@ -174,7 +194,7 @@ TEST_CASE("explore: FITC", "[gp_training][acceptance][fitc]") {
   std::cout << "rmse sparse " << rms(ms - held.targets) << "\n";
   std::cout << "rmse full " << rms(mf - held.targets) << "\n";
   std::cout << "rmse untrained " << rms(mu - held.targets) << "\n";
-  // predict at zero covariance
+  std::cout << std::flush;
   const Index D = held.inputs.cols();
   const GpPredictor ps(sparse.model, GpKind::Sparse);
   double maxd = 0;
