@@ -39,8 +39,8 @@ Vec positiveSpread(Vec s) {
 }
 
 /// Trains one output from `start`, which it leaves at the trained hyper-parameters.
-OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, const CurbSettings& curb,
-                           const GpTrainingSettings& settings) {
+OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, const Vec& fallback,
+                           const CurbSettings& curb, const GpTrainingSettings& settings) {
   const auto t0 = std::chrono::steady_clock::now();
   const Index d = inputs.cols();
   OutputTraining out;
@@ -67,14 +67,21 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
       start = r.x;
       break;
     } catch (const NumericalError&) {
-      // The start point's kernel matrix cannot be factorised: more noise makes it better
-      // conditioned. After three tries, keep the start point and say so.
+      // The start point's kernel matrix cannot be factorised. First fall back to train.m's
+      // start (a previous model may carry a degenerate noise level), then raise the noise to
+      // where the kernel matrix factorises (noise/signal of about sqrt(n eps)) and beyond.
       if (attempt == 3) {
         out.status = "Start_Point_Not_Factorisable";
         out.objectiveBefore = out.objectiveAfter = 0.0;  // not evaluated; the status says so
         break;
       }
-      start(d + 1) += std::log(10.0);
+      if (attempt == 0 && !start.isApprox(fallback)) {
+        start = fallback;
+      } else {
+        const double floor = start(d) + 0.5 * std::log(static_cast<double>(inputs.rows()) *
+                                                       std::numeric_limits<double>::epsilon());
+        start(d + 1) = std::max(start(d + 1), floor) + std::log(10.0);
+      }
       ++out.restarts;
     }
   }
@@ -164,7 +171,8 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
   if (!x.allFinite() || !y.allFinite()) throw InvalidArgument("GP training: the training data are not finite");
   const Index d = x.cols(), e = y.cols(), n = x.rows();
 
-  Mat start = initialHyperParameters(x, y);
+  const Mat trainStart = initialHyperParameters(x, y);
+  Mat start = trainStart;
   if (previous && previous->hyp.rows() == d + 2 && previous->hyp.cols() == e &&
       previous->hyp.allFinite()) {
     start = previous->hyp;
@@ -180,7 +188,8 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
   parallelFor(e, [&](Index a) {
     // Each output reads and writes only its own column and entry.
     Vec column = start.col(a);
-    OutputTraining o = trainOutput(x, y.col(a), column, curb, settings);
+    const Vec fallback = trainStart.col(a);
+    OutputTraining o = trainOutput(x, y.col(a), column, fallback, curb, settings);
     o.name = a < static_cast<Index>(data.targetNames.size())
                  ? data.targetNames[static_cast<std::size_t>(a)]
                  : "output " + std::to_string(a + 1);

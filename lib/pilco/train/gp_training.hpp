@@ -12,8 +12,9 @@
 //     previous model's inducing inputs or from k-means centres of the training inputs (then
 //     with three times the iterations, as the original trains a new set longer).
 // Numerical trouble never ends a run: a start point whose kernel matrix cannot be factorised
-// is retried with ten times the noise (up to three times); failed points during the search are
-// rejected by the optimiser, which keeps the best point it evaluated.
+// is retried from train.m's start, then with the noise raised to where the kernel matrix
+// factorises (up to three retries); failed points during the search are rejected by the
+// optimiser, which keeps the best point it evaluated.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,10 +38,12 @@ struct GpTrainingSettings {
 /// What training did for one output.
 struct OutputTraining {
   std::string name;
-  double objectiveBefore = 0, objectiveAfter = 0;  ///< penalised negative log likelihood
+  /// Penalised negative log likelihood; both 0 when no start point could be evaluated
+  /// (status Start_Point_Not_Factorisable).
+  double objectiveBefore = 0, objectiveAfter = 0;
   double noiseStd = 0, signalStd = 0, signalToNoise = 0;
   Index iterations = 0;
-  Index restarts = 0;  ///< start points retried with more noise
+  Index restarts = 0;  ///< start points retried (train.m's start, then more noise)
   std::string status;
   double seconds = 0;
 };

@@ -10,7 +10,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <iostream>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -170,8 +169,8 @@ TEST_CASE("GP training: FITC kicks in above the inducing-point count and predict
   // 600 transitions from 15 random-action cart-pole rollouts of 40 steps (seeds 1..15) and 80
   // held-out ones (seeds 101, 102). The inducing inputs get 10 x 3 = 30 optimiser iterations
   // (a new set is trained three times longer): the default 1500 would take about ten minutes
-  // here (0.2 s per FITC evaluation at 600 points and 300 inducing inputs); 30 iterations
-  // exercise the same code in about 15 s.
+  // here (0.2 s per FITC evaluation at 600 points and 300 inducing inputs); with 30 the test
+  // takes about 30 s, most of it the two full-GP trainings on 600 points.
   const Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
   const TrainingData train = rolloutData(sc, 1, 15, 40);
   const TrainingData held = rolloutData(sc, 101, 2, 40);
@@ -254,7 +253,7 @@ TEST_CASE("GP training: shared vs per-output inducing inputs", "[gp_training][ac
   CHECK(perOutput.sparseObjectiveBefore == Approx(shared.sparseObjectiveBefore).epsilon(1e-12));
   for (Index a = 1; a < E; ++a) {
     CHECK((perOutput.model.induce[static_cast<std::size_t>(a)] - perOutput.model.induce[0]).cwiseAbs().maxCoeff() >
-          1e-6);
+          1e-2);  // measured 1.1 to 1.2
   }
   // The reported objective is the FITC objective of the returned sets.
   CHECK(fitcNegLogLikelihood(perOutput.model.induce, data.inputs, data.targets, perOutput.model.hyp).value ==
@@ -301,8 +300,9 @@ TEST_CASE("GP training: training recovers from a start point that cannot be fact
   }
 
   SECTION("noise 1e-9 of the signal: more noise makes it trainable") {
-    // Pivots of the duplicated rows are about sn^2, which must exceed n eps sf^2 (1.3e-14 sf^2
-    // here): sn / sf = 1e-9, 1e-8 and 1e-7 are refused, 1e-6 is accepted after 3 restarts.
+    // Pivots of the duplicated rows are about sn^2, which must exceed about n eps sf^2
+    // (1.3e-14 sf^2 here): sn / sf = 1e-9 and 1e-8 are refused; measured: accepted after 2
+    // restarts, at 1e-7.
     previous.hyp(noise, 0) = previous.hyp(2, 0) + std::log(1e-9);
     CHECK_THROWS_AS(gpNegLogLikelihood(data.inputs, data.targets.col(0), previous.hyp.col(0)), NumericalError);
     GpTrainingResult r;
@@ -369,25 +369,4 @@ TEST_CASE("GP training: training from a previous model starts there", "[gp_train
               .epsilon(1e-12));
     CHECK(again.sparseIterations <= 5);  // not the tripled count of a new set
   }
-}
-
-TEST_CASE("probe", "[probe]") {
-  Rng rng(7);
-  const Mat distinct = rng.normalMatrix(30, 2);
-  TrainingData data;
-  data.inputs.resize(60, 2);
-  data.inputs << distinct, distinct;
-  data.targets.resize(60, 1);
-  for (Index i = 0; i < 60; ++i) data.targets(i, 0) = std::sin(data.inputs(i, 0)) + 0.5 * data.inputs(i, 1) + 0.05 * rng.normal();
-  GpModel previous;
-  previous.inputs = data.inputs;
-  previous.targets = data.targets;
-  previous.hyp = initialHyperParameters(data.inputs, data.targets);
-  previous.hyp(3, 0) = -50.0;
-  const GpTrainingResult r = trainDynamicsModel(data, GpTrainingSettings{}, &previous);
-  std::cout << r.model.hyp.transpose() << " " << r.outputs[0].status << "\n";
-  try { const GpPredictor p(r.model, GpKind::Full); std::cout << "predictor ok " << p.mean(data.inputs.topRows(3)).transpose() << "\n"; }
-  catch (const std::exception& e) { std::cout << "predictor throws: " << e.what() << "\n"; }
-  const GpTrainingResult again = trainDynamicsModel(data, GpTrainingSettings{}, &r.model);
-  std::cout << again.model.hyp.transpose() << " " << again.outputs[0].status << " restarts " << again.outputs[0].restarts << "\n";
 }
