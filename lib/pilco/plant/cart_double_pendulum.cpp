@@ -4,25 +4,14 @@
 #include <sstream>
 
 #include "pilco/core/error.hpp"
+#include "pilco/plant/parameter_checks.hpp"
 
 namespace pilco {
 namespace {
 
-void requireParameter(bool ok, const char* name, const char* expected, double value) {
-  if (!ok) {
-    std::ostringstream o;
-    o << "CartDoublePendulumParams: " << name << " must be " << expected << ", got " << value;
-    throw InvalidArgument(o.str());
-  }
-}
-
-void requirePositive(const char* name, double value) {
-  requireParameter(std::isfinite(value) && value > 0.0, name, "positive and finite", value);
-}
-
-void requireNonNegative(const char* name, double value) {
-  requireParameter(std::isfinite(value) && value >= 0.0, name, "non-negative and finite", value);
-}
+constexpr const char* kParams = "CartDoublePendulumParams";
+void requirePositive(const char* name, double value) { requirePositiveParameter(kParams, name, value); }
+void requireNonNegative(const char* name, double value) { requireNonNegativeParameter(kParams, name, value); }
 
 }  // namespace
 
