@@ -13,6 +13,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/number_text.hpp"
+#include "pilco/io/yaml_text.hpp"
 #include "pilco/io/trajectory_file.hpp"
 
 namespace pilco {
@@ -243,43 +244,12 @@ void checkData(const ModelFileData& d, const Where& at) {
 // Writing (one pass into one string, reserved up front: linear in the size of the file)
 // ------------------------------------------------------------------------------------------
 
-constexpr std::array<std::string_view, 9> kReservedWords = {"true", "false", "yes", "no", "on",
-                                                            "off",  "y",     "n",   "null"};
-
-bool isReservedWord(std::string_view text) {
-  std::string lower;
-  for (char c : text) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  return contains(kReservedWords, lower);
-}
-
 bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-
-void appendNumber(std::string& out, double value) {
-  // "-0" would be the integer 0 to a YAML reader that resolves types; keep the sign visible.
-  if (value == 0.0 && std::signbit(value)) {
-    out += "-0.0";
-  } else {
-    appendShortest(out, value);
-  }
-}
-
-/// A plain scalar when no YAML reader could take it for anything but a string (no flow
-/// indicators, not a number, boolean or null); otherwise double-quoted. Valid names contain
-/// neither quotes nor backslashes, so no escaping is needed.
-void appendName(std::string& out, const std::string& name) {
-  if (isLetter(name.front()) && name.find_first_of("[]") == std::string::npos && !isReservedWord(name)) {
-    out += name;
-  } else {
-    out += '"';
-    out += name;
-    out += '"';
-  }
-}
 
 /// A status is printable ASCII: plain when it is a word, otherwise double-quoted with '"' and
 /// '\' escaped (the only characters that need it).
 void appendStatus(std::string& out, const std::string& status) {
-  bool plain = isLetter(status.front()) && !isReservedWord(status);
+  bool plain = isLetter(status.front()) && !isYamlReservedWord(status);
   for (char c : status) plain = plain && (isLetter(c) || (c >= '0' && c <= '9'));
   if (plain) {
     out += status;
@@ -297,7 +267,7 @@ void appendNames(std::string& out, const std::vector<std::string>& names) {
   out += '[';
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i > 0) out += ", ";
-    appendName(out, names[i]);
+    appendYamlName(out, names[i]);
   }
   out += "]\n";
 }
@@ -308,7 +278,7 @@ void appendRows(std::string& out, const Mat& a, std::string_view indent) {
     out += "- [";
     for (Index j = 0; j < a.cols(); ++j) {
       if (j > 0) out += ", ";
-      appendNumber(out, a(i, j));
+      appendYamlNumber(out, a(i, j));
     }
     out += "]\n";
   }
@@ -316,7 +286,7 @@ void appendRows(std::string& out, const Mat& a, std::string_view indent) {
 
 void appendDiagnostics(std::string& out, const ModelOutputDiagnostics& g) {
   out += "  - {output: ";
-  appendName(out, g.output);
+  appendYamlName(out, g.output);
   for (const DiagnosticsNumber& number : kDiagnosticsNumbers) {
     if (number.key == "seconds") {
       out += ", iterations: ";
@@ -327,7 +297,7 @@ void appendDiagnostics(std::string& out, const ModelOutputDiagnostics& g) {
     out += ", ";
     out += number.key;
     out += ": ";
-    appendNumber(out, g.*number.member);
+    appendYamlNumber(out, g.*number.member);
   }
   out += "}\n";
 }
@@ -369,7 +339,7 @@ std::string format(const ModelFileData& d, std::string_view what) {
     }
   }
   out += "training_seconds: ";
-  appendNumber(out, d.training_seconds);
+  appendYamlNumber(out, d.training_seconds);
   out += '\n';
   if (d.diagnostics.empty()) {
     out += "diagnostics: []\n";

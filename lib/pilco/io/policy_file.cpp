@@ -11,6 +11,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/number_text.hpp"
+#include "pilco/io/yaml_text.hpp"
 #include "pilco/io/trajectory_file.hpp"
 
 namespace pilco {
@@ -170,41 +171,11 @@ void checkData(const PolicyFileData& d, const Where& at) {
 // Writing
 // ------------------------------------------------------------------------------------------
 
-void appendNumber(std::string& out, double value) {
-  // "-0" would be the integer 0 to a YAML reader that resolves types; keep the sign visible.
-  if (value == 0.0 && std::signbit(value)) {
-    out += "-0.0";
-  } else {
-    appendShortest(out, value);
-  }
-}
-
-/// A plain scalar when no YAML reader could take it for anything but a string (no flow
-/// indicators, not a number, boolean or null); otherwise double-quoted. Valid names contain
-/// neither quotes nor backslashes, so no escaping is needed.
-void appendName(std::string& out, const std::string& name) {
-  static const std::array<std::string_view, 9> kReserved = {"true", "false", "yes", "no", "on",
-                                                           "off",  "y",     "n",   "null"};
-  std::string lower;
-  for (char c : name) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  const char first = name.front();
-  bool plain = ((first >= 'a' && first <= 'z') || (first >= 'A' && first <= 'Z') || first == '_') &&
-               name.find_first_of("[]") == std::string::npos;
-  for (std::string_view word : kReserved) plain = plain && lower != word;
-  if (plain) {
-    out += name;
-  } else {
-    out += '"';
-    out += name;
-    out += '"';
-  }
-}
-
 void appendVector(std::string& out, const Vec& v) {
   out += '[';
   for (Index i = 0; i < v.size(); ++i) {
     if (i > 0) out += ", ";
-    appendNumber(out, v(i));
+    appendYamlNumber(out, v(i));
   }
   out += "]\n";
 }
@@ -215,7 +186,7 @@ void appendMatrix(std::string& out, const Mat& a) {
     out += "  - [";
     for (Index j = 0; j < a.cols(); ++j) {
       if (j > 0) out += ", ";
-      appendNumber(out, a(i, j));
+      appendYamlNumber(out, a(i, j));
     }
     out += "]\n";
   }
@@ -226,7 +197,7 @@ std::string format(const PolicyFileData& d, std::string_view what) {
   std::string out = "# pilco policy file\ntype: " + d.type + "\ninputs: [";
   for (std::size_t i = 0; i < d.inputs.size(); ++i) {
     if (i > 0) out += ", ";
-    appendName(out, d.inputs[i]);
+    appendYamlName(out, d.inputs[i]);
   }
   out += "]\nmax_control: ";
   appendVector(out, d.max_control);
