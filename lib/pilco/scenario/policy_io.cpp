@@ -4,22 +4,12 @@
 
 namespace pilco {
 
-namespace {
-
-std::string joinNames(const std::vector<std::string>& list) {
-  std::string out;
-  for (const auto& s : list) out += (out.empty() ? "" : ", ") + s;
-  return "[" + out + "]";
-}
-
-}  // namespace
-
 std::unique_ptr<Policy> policyFromFile(const Scenario& scenario, const PolicyFileData& data,
                                        const std::string& source) {
   if (data.inputs != scenario.policyInputs) {
-    throw InvalidArgument(source + ": the policy's inputs " + joinNames(data.inputs) +
+    throw InvalidArgument(source + ": the policy's inputs [" + spec::joinNames(data.inputs) + "]" +
                           " are not the scenario's indices.policy_inputs " +
-                          joinNames(scenario.policyInputs));
+                          "[" + spec::joinNames(scenario.policyInputs) + "]");
   }
   std::unique_ptr<Policy> inner;
   if (data.type == "linear") {

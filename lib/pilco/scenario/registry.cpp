@@ -205,11 +205,6 @@ void registerLinearSystem(PlantRegistry& r) {
 
 // --- policies --------------------------------------------------------------------------------
 
-Vec readVector(const YAML::Node& node) {
-  Vec v(static_cast<Index>(node.size()));
-  for (std::size_t i = 0; i < node.size(); ++i) v(static_cast<Index>(i)) = node[i].as<double>();
-  return v;
-}
 
 /// Samples from N(mean, cov) (cov positive semi-definite) n times, one sample per row.
 Mat sampleRows(const Vec& mean, const Mat& cov, Index n, Rng& rng) {
@@ -226,7 +221,7 @@ bool isTrigName(const std::string& name) {
 
 std::unique_ptr<Policy> squashed(std::unique_ptr<Policy> inner, const YAML::Node& block,
                                  const PolicyContext& c) {
-  const Vec maxU = readVector(block["max_control"]);
+  const Vec maxU = spec::vectorOf(block["max_control"]);
   if (maxU.size() != c.controlDim) {
     throw InvalidArgument("policy.max_control has " + std::to_string(maxU.size()) +
                           " entries, but the plant has " + std::to_string(c.controlDim) +
@@ -271,7 +266,7 @@ void registerPolicies(PolicyRegistry& r) {
              const Index e = c.controlDim;
              Vec ell(d);
              if (b["initial_length_scales"]) {
-               ell = readVector(b["initial_length_scales"]);
+               ell = spec::vectorOf(b["initial_length_scales"]);
                if (ell.size() != d) {
                  throw InvalidArgument("policy.initial_length_scales has " +
                                        std::to_string(ell.size()) + " entries, expected " +
@@ -397,7 +392,7 @@ void registerCosts(CostRegistry& r) {
                                                                "angle, in indices.angles order]"))},
                        1.0),
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
-           const Vec target = readVector(b["target"]);
+           const Vec target = spec::vectorOf(b["target"]);
            const Mat q = readMatrix(b["weights"], "cost.weights");
            return saturatingStateCost(c, target, q, b["width"].as<double>(),
                                       b["exploration"].as<double>());

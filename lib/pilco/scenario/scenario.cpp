@@ -144,22 +144,12 @@ std::vector<std::string> readNames(const YAML::Node& node) {
   return out;
 }
 
-Vec readVector(const YAML::Node& node) {
-  Vec v(static_cast<Index>(node.size()));
-  for (std::size_t i = 0; i < node.size(); ++i) v(static_cast<Index>(i)) = node[i].as<double>();
-  return v;
-}
 
 Index indexOf(const std::vector<std::string>& list, const std::string& name) {
   const auto it = std::find(list.begin(), list.end(), name);
   return it == list.end() ? -1 : static_cast<Index>(it - list.begin());
 }
 
-std::string joinNames(const std::vector<std::string>& list) {
-  std::string out;
-  for (const auto& s : list) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
 
 /// Resolves a list of names against `universe`; every name must be there, none twice.
 std::vector<Index> resolve(const Checker& check, const std::vector<std::string>& list,
@@ -188,7 +178,7 @@ std::vector<Index> resolve(const Checker& check, const std::vector<std::string>&
     if (p < 0) {
       check.fail({"indices", key}, field,
                  "unknown variable '" + list[i] + "'; expected one of " + universeName + ": " +
-                     joinNames(universe),
+                     spec::joinNames(universe),
                  i);
     }
     out.push_back(p);
@@ -332,7 +322,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
                  "plant.parameters.state_names[" + std::to_string(k) + "]",
                  "the state name '" + name + "' is " + (reserved ? "reserved" : "not a valid name") +
                      " (names use " + std::string(kColumnNameCharacters) +
-                     "; step, time, cost, the control names " + joinNames(sc.controls) +
+                     "; step, time, cost, the control names " + spec::joinNames(sc.controls) +
                      ", latent.* and sin(...)/cos(...) are taken)",
                  k);
     }
@@ -361,11 +351,11 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   }
   sc.simulator.relTol = plant["ode_relative_tolerance"].as<double>();
   sc.simulator.absTol = plant["ode_absolute_tolerance"].as<double>();
-  sc.noiseStd = readVector(plant["measurement_noise_std"]);
+  sc.noiseStd = spec::vectorOf(plant["measurement_noise_std"]);
   if (sc.noiseStd.size() != nOde) {
     check.fail({"plant", "measurement_noise_std"}, "plant.measurement_noise_std",
                "has " + std::to_string(sc.noiseStd.size()) + " entries, but the " + sc.plantType +
-                   " plant has " + std::to_string(nOde) + " ODE states (" + joinNames(sc.odeStates) + ")");
+                   " plant has " + std::to_string(nOde) + " ODE states (" + spec::joinNames(sc.odeStates) + ")");
   }
   const YAML::Node constraints = plant["constraints"];
   for (std::size_t i = 0; i < constraints.size(); ++i) {
@@ -374,7 +364,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     if (p < 0) {
       check.fail({"plant", "constraints"}, field + ".state",
                  "unknown ODE state '" + constraints[i]["state"].Scalar() + "'; expected one of: " +
-                     joinNames(sc.odeStates),
+                     spec::joinNames(sc.odeStates),
                  i);
     }
     const double lo = constraints[i]["min"].as<double>(), hi = constraints[i]["max"].as<double>();
@@ -408,21 +398,21 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   if (sc.policyInputs.empty()) check.fail({"indices", "policy_inputs"}, "indices.policy_inputs", "must name at least one variable");
 
   // Start distribution.
-  sc.startMean = readVector(eff["start"]["mean"]);
-  sc.startStd = readVector(eff["start"]["std"]);
+  sc.startMean = spec::vectorOf(eff["start"]["mean"]);
+  sc.startStd = spec::vectorOf(eff["start"]["std"]);
   for (const char* key : {"mean", "std"}) {
     const Index n = std::string(key) == "mean" ? sc.startMean.size() : sc.startStd.size();
     if (n != nOde) {
       check.fail({"start", key}, std::string("start.") + key,
                  "has " + std::to_string(n) + " entries, but the " + sc.plantType + " plant has " +
-                     std::to_string(nOde) + " ODE states (" + joinNames(sc.odeStates) + ")");
+                     std::to_string(nOde) + " ODE states (" + spec::joinNames(sc.odeStates) + ")");
     }
   }
 
   // Components.
   sc.policyBlock = eff["policy"];
   sc.policyType = sc.policyBlock["type"].Scalar();
-  sc.maxControl = readVector(sc.policyBlock["max_control"]);
+  sc.maxControl = spec::vectorOf(sc.policyBlock["max_control"]);
   if (sc.maxControl.size() != nu) {
     check.fail({"policy", "max_control"}, "policy.max_control",
                "has " + std::to_string(sc.maxControl.size()) + " entries, but the " + sc.plantType +
@@ -514,13 +504,7 @@ std::unique_ptr<Policy> buildInitialPolicy(const Scenario& sc, Rng& rng) {
       full << z, sc.dynamics->augment(z);
       Vec x(d);
       for (Index i = 0; i < d; ++i) x(i) = full(sc.predictedInFull[static_cast<std::size_t>(i)]);
-      Vec aug(rows.cols());
-      aug.head(d) = x;
-      for (std::size_t j = 0; j < sc.layout.angles.size(); ++j) {
-        aug(d + 2 * static_cast<Index>(j)) = std::sin(x(sc.layout.angles[j]));
-        aug(d + 2 * static_cast<Index>(j) + 1) = std::cos(x(sc.layout.angles[j]));
-      }
-      rows.row(k) = aug.transpose();
+      rows.row(k) = augmentPredicted(sc, x).transpose();
     }
     augMean = rows.colwise().mean().transpose();
     const Mat centred = rows.rowwise() - augMean.transpose();
@@ -561,14 +545,21 @@ StateCost buildStateCost(const Scenario& sc, std::shared_ptr<const Cost> cost) {
   };
 }
 
-Vec policyInput(const Scenario& sc, const Vec& fullState) {
-  const Index d = static_cast<Index>(sc.predicted.size());
+Vec augmentPredicted(const Scenario& sc, const Vec& predicted) {
+  const Index d = predicted.size();
   Vec aug(static_cast<Index>(sc.augmentedPredicted.size()));
-  for (Index i = 0; i < d; ++i) aug(i) = fullState(sc.predictedInFull[static_cast<std::size_t>(i)]);
+  aug.head(d) = predicted;
   for (std::size_t j = 0; j < sc.layout.angles.size(); ++j) {
-    aug(d + 2 * static_cast<Index>(j)) = std::sin(aug(sc.layout.angles[j]));
-    aug(d + 2 * static_cast<Index>(j) + 1) = std::cos(aug(sc.layout.angles[j]));
+    aug(d + 2 * static_cast<Index>(j)) = std::sin(predicted(sc.layout.angles[j]));
+    aug(d + 2 * static_cast<Index>(j) + 1) = std::cos(predicted(sc.layout.angles[j]));
   }
+  return aug;
+}
+
+Vec policyInput(const Scenario& sc, const Vec& fullState) {
+  Vec x(static_cast<Index>(sc.predicted.size()));
+  for (Index i = 0; i < x.size(); ++i) x(i) = fullState(sc.predictedInFull[static_cast<std::size_t>(i)]);
+  const Vec aug = augmentPredicted(sc, x);
   Vec out(static_cast<Index>(sc.layout.policyInputs.size()));
   for (std::size_t i = 0; i < sc.layout.policyInputs.size(); ++i) {
     out(static_cast<Index>(i)) = aug(sc.layout.policyInputs[i]);

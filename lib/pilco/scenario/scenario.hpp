@@ -106,6 +106,9 @@ Simulator buildSimulator(const Scenario& scenario);
 RolloutSettings buildRolloutSettings(const Scenario& scenario);
 /// The cost of a full (latent) state: the cost of its predicted variables.
 StateCost buildStateCost(const Scenario& scenario, std::shared_ptr<const Cost> cost);
+/// The predicted variables (indices.state order) followed by the sin and cos of each angle:
+/// the space the dynamics and policy inputs index (augmentedPredicted).
+Vec augmentPredicted(const Scenario& scenario, const Vec& predicted);
 /// The policy's input vector at a known full state: the predicted variables, their sin/cos,
 /// then the policy inputs selected.
 Vec policyInput(const Scenario& scenario, const Vec& fullState);

@@ -494,6 +494,14 @@ NodePtr choice(std::string description, std::vector<std::pair<std::string, NodeP
 Property required(std::string name, NodePtr spec) { return {std::move(name), std::move(spec), true}; }
 Property optional(std::string name, NodePtr spec) { return {std::move(name), std::move(spec), false}; }
 
+Eigen::VectorXd vectorOf(const YAML::Node& list) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(list.size()));
+  for (std::size_t i = 0; i < list.size(); ++i) v(static_cast<Eigen::Index>(i)) = list[i].as<double>();
+  return v;
+}
+
+std::string joinNames(const std::vector<std::string>& names) { return join(names, ", "); }
+
 std::string formatNumber(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);

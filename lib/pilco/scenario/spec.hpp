@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
 #include "pilco/core/error.hpp"
@@ -75,6 +76,12 @@ NodePtr defaultedObject(std::string description, std::vector<Property> propertie
 NodePtr choice(std::string description, std::vector<std::pair<std::string, NodePtr>> alternatives);
 Property required(std::string name, NodePtr spec);
 Property optional(std::string name, NodePtr spec);
+
+/// The numbers of a validated list node.
+Eigen::VectorXd vectorOf(const YAML::Node& list);
+
+/// "a, b, c".
+std::string joinNames(const std::vector<std::string>& names);
 
 /// Formats a double as the shortest text that reads back to the same value.
 std::string formatNumber(double value);

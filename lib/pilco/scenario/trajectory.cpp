@@ -122,12 +122,7 @@ Mat actionSequence(const Scenario& sc, const TrajectoryTable& table, const std::
     const auto it = std::find(table.columns.begin(), table.columns.end(), name);
     if (it == table.columns.end()) {
       throw InvalidArgument(source + ": no column '" + name + "' (the scenario's controls are " +
-                            [&] {
-                              std::string s;
-                              for (const auto& c : sc.controls) s += (s.empty() ? "" : ", ") + c;
-                              return s;
-                            }() +
-                            ")");
+                            spec::joinNames(sc.controls) + ")");
     }
     if (table.values.rows() < horizon) {
       throw InvalidArgument(source + ": " + std::to_string(table.values.rows()) +

@@ -1,19 +1,10 @@
 #include "pilco/train/model_io.hpp"
 
 #include "pilco/core/error.hpp"
+#include "pilco/scenario/spec.hpp"
 #include "pilco/train/training_data.hpp"
 
 namespace pilco {
-
-namespace {
-
-std::string bracketed(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return "[" + out + "]";
-}
-
-}  // namespace
 
 GpTrainingSettings trainingSettings(const Scenario& sc) {
   const YAML::Node& b = sc.dynmodelBlock;
@@ -56,13 +47,13 @@ ModelFileData modelFileData(const Scenario& sc, const GpTrainingResult& r) {
 
 GpModel gpModelFromFile(const Scenario& sc, const ModelFileData& f, const std::string& source) {
   if (f.inputs != modelInputNames(sc)) {
-    throw InvalidArgument(source + ": the model's inputs " + bracketed(f.inputs) +
+    throw InvalidArgument(source + ": the model's inputs [" + spec::joinNames(f.inputs) + "]" +
                           " are not the scenario's dynamics inputs and controls " +
-                          bracketed(modelInputNames(sc)));
+                          "[" + spec::joinNames(modelInputNames(sc)) + "]");
   }
   if (f.outputs != sc.predicted) {
-    throw InvalidArgument(source + ": the model's outputs " + bracketed(f.outputs) +
-                          " are not the scenario's indices.state " + bracketed(sc.predicted));
+    throw InvalidArgument(source + ": the model's outputs [" + spec::joinNames(f.outputs) + "]" +
+                          " are not the scenario's indices.state [" + spec::joinNames(sc.predicted) + "]");
   }
   GpModel model;
   model.hyp = f.hyper_parameters;

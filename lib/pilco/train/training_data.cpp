@@ -49,13 +49,10 @@ TrainingData trainingData(const Scenario& sc, const TrajectoryTable& table,
   std::vector<bool> difference(static_cast<std::size_t>(d), false);
   for (const Index i : sc.layout.differenceTargets) difference[static_cast<std::size_t>(i)] = true;
 
-  Vec aug(static_cast<Index>(sc.augmentedPredicted.size()));
+  Vec x(d);
   for (Index t = 0; t + 1 < rows; ++t) {
-    for (Index i = 0; i < d; ++i) aug(i) = table.values(t, stateCols[static_cast<std::size_t>(i)]);
-    for (std::size_t j = 0; j < sc.layout.angles.size(); ++j) {
-      aug(d + 2 * static_cast<Index>(j)) = std::sin(aug(sc.layout.angles[j]));
-      aug(d + 2 * static_cast<Index>(j) + 1) = std::cos(aug(sc.layout.angles[j]));
-    }
+    for (Index i = 0; i < d; ++i) x(i) = table.values(t, stateCols[static_cast<std::size_t>(i)]);
+    const Vec aug = augmentPredicted(sc, x);
     for (Index k = 0; k < nIn; ++k) data.inputs(t, k) = aug(sc.layout.dynamicsInputs[static_cast<std::size_t>(k)]);
     for (Index k = 0; k < nu; ++k) data.inputs(t, nIn + k) = table.values(t, controlCols[static_cast<std::size_t>(k)]);
     for (Index i = 0; i < d; ++i) {
