@@ -97,9 +97,10 @@ Evaluation evaluate(const ObjectiveFunction& f, const Vec& x,
 /// The NLP seen by Ipopt: min f(x), lower <= x <= upper, no constraints.
 class ObjectiveNlp final : public Ipopt::TNLP {
  public:
-  ObjectiveNlp(const ObjectiveFunction& f, Evaluation start, const Vec& lower, const Vec& upper,
+  ObjectiveNlp(const ObjectiveFunction& f, Evaluation start, const MinimiseSettings& settings,
                std::unique_lock<std::mutex>& lock)
-      : f_(f), lower_(lower), upper_(upper), lock_(lock), last_(std::move(start)) {
+      : f_(f), settings_(settings), lower_(settings.lower), upper_(settings.upper), lock_(lock),
+        last_(std::move(start)) {
     best_ = last_;
   }
 
@@ -157,14 +158,29 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode /*mode*/, Ipopt::Index iteration,
-                             Ipopt::Number /*objective*/, Ipopt::Number /*infPr*/,
+                             Ipopt::Number objective, Ipopt::Number /*infPr*/,
                              Ipopt::Number /*infDu*/, Ipopt::Number /*mu*/,
                              Ipopt::Number /*dNorm*/, Ipopt::Number /*regularisation*/,
                              Ipopt::Number /*alphaDu*/, Ipopt::Number /*alphaPr*/,
                              Ipopt::Index /*lsTrials*/, const Ipopt::IpoptData* /*data*/,
                              Ipopt::IpoptCalculatedQuantities* /*quantities*/) override {
     iterations_ = iteration;
-    return !error_;  // false stops Ipopt (User_Requested_Stop)
+    if (error_ || exhausted_) return false;  // false stops Ipopt (User_Requested_Stop)
+    if (settings_.progress) {
+      const MinimiseProgress progress{iteration, evaluations_, objective, best_.value};
+      bool goOn = true;
+      try {
+        goOn = settings_.progress(progress);
+      } catch (...) {
+        error_ = std::current_exception();
+        return false;
+      }
+      if (!goOn) {
+        stoppedByCaller_ = true;
+        return false;
+      }
+    }
+    return true;
   }
 
   void finalize_solution(Ipopt::SolverReturn /*status*/, Ipopt::Index /*n*/,
@@ -180,6 +196,8 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   Index evaluations() const { return evaluations_; }
   Index failedEvaluations() const { return failed_; }
   Index iterations() const { return iterations_; }
+  bool exhausted() const { return exhausted_; }
+  bool stoppedByCaller() const { return stoppedByCaller_; }
   const std::exception_ptr& error() const { return error_; }
 
  private:
@@ -189,7 +207,11 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   bool at(Ipopt::Index n, const Ipopt::Number* x) {
     const Eigen::Map<const Vec> point(x, n);
     if (point == last_.x) return last_.ok;
-    if (error_) return false;
+    if (error_ || exhausted_) return false;
+    if (settings_.maxEvaluations > 0 && evaluations_ >= settings_.maxEvaluations) {
+      exhausted_ = true;  // the iteration callback then stops Ipopt
+      return false;
+    }
     try {
       last_ = evaluate(f_, point, &lock_);
     } catch (...) {
@@ -207,6 +229,7 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   }
 
   const ObjectiveFunction& f_;
+  const MinimiseSettings& settings_;
   const Vec& lower_;
   const Vec& upper_;
   std::unique_lock<std::mutex>& lock_;
@@ -215,6 +238,8 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   Index evaluations_ = 1;  // the start point, evaluated before Ipopt runs
   Index failed_ = 0;
   Index iterations_ = 0;
+  bool exhausted_ = false;
+  bool stoppedByCaller_ = false;
   std::exception_ptr error_;
 };
 
@@ -238,6 +263,9 @@ void validate(const Vec& x0, const MinimiseSettings& s) {
   if (!(s.maxCpuSeconds >= 0) || !std::isfinite(s.maxCpuSeconds))
     throw InvalidArgument("minimise: maxCpuSeconds must be >= 0 and finite (got " +
                           std::to_string(s.maxCpuSeconds) + ")");
+  if (s.maxEvaluations < 0)
+    throw InvalidArgument("minimise: maxEvaluations must be >= 0 (got " +
+                          std::to_string(s.maxEvaluations) + ")");
   if (s.logLevel < 0 || s.logLevel > 12)
     throw InvalidArgument("minimise: logLevel must be in 0..12 (got " +
                           std::to_string(s.logLevel) + ")");
@@ -333,7 +361,7 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
     throw InvalidArgument("minimise: Ipopt rejected its options");
 
   Ipopt::SmartPtr<ObjectiveNlp> nlp =
-      new ObjectiveNlp(f, std::move(start), settings.lower, settings.upper, lock);
+      new ObjectiveNlp(f, std::move(start), settings, lock);
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   if (nlp->error()) std::rethrow_exception(nlp->error());
 
@@ -345,7 +373,9 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   result.failedEvaluations = nlp->failedEvaluations();
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
   result.iterations = Ipopt::IsValid(statistics) ? statistics->IterationCount() : nlp->iterations();
-  result.status = statusName(status);
+  result.status = nlp->exhausted()         ? "Maximum_Evaluations_Exceeded"
+                  : nlp->stoppedByCaller() ? "Stopped_By_Caller"
+                                           : statusName(status);
   result.converged =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   return result;

@@ -53,6 +53,14 @@ namespace pilco {
 /// point as failed (Ipopt backtracks) instead of crashing.
 using ObjectiveFunction = std::function<double(const Vec& x, Vec* gradient)>;
 
+/// What the progress callback sees after each iteration.
+struct MinimiseProgress {
+  Index iteration = 0;    ///< Ipopt's iteration counter (0: the start)
+  Index evaluations = 0;  ///< calls of f so far, the start point included
+  double value = 0;       ///< f at Ipopt's current iterate
+  double bestValue = 0;   ///< lowest f evaluated so far
+};
+
 struct MinimiseSettings {
   Index maxIterations = 100;  ///< Ipopt max_iter (>= 0; 0 evaluates the start only)
   double tolerance = 1e-6;    ///< Ipopt tol (> 0): on the scaled KKT error, i.e. essentially the
@@ -82,6 +90,13 @@ struct MinimiseSettings {
   /// outlive the call. Written to only while this call holds the Ipopt mutex.
   std::ostream* log = nullptr;
   int logLevel = 5;  ///< Ipopt print level for `log` (0..12; 5 is Ipopt's usual table)
+  /// Limit on the calls of f, the start point included (0: none). Once reached, no further
+  /// point is evaluated and the optimisation stops with status "Maximum_Evaluations_Exceeded".
+  Index maxEvaluations = 0;
+  /// Called after every Ipopt iteration (from the thread that called minimise, while it holds
+  /// the Ipopt mutex: keep it short). Returning false stops the optimisation with status
+  /// "Stopped_By_Caller"; the best point so far is the result, as always.
+  std::function<bool(const MinimiseProgress&)> progress;
 };
 
 struct MinimiseResult {
@@ -98,7 +113,8 @@ struct MinimiseResult {
   Index evaluations = 0;    ///< calls of f (distinct points), the start point included
   Index failedEvaluations = 0;  ///< of which failed (NumericalError or non-finite result)
   /// Ipopt's return status as text, e.g. "Solve_Succeeded", "Solved_To_Acceptable_Level",
-  /// "Maximum_Iterations_Exceeded", "Maximum_CpuTime_Exceeded", "Restoration_Failed".
+  /// "Maximum_Iterations_Exceeded", "Maximum_CpuTime_Exceeded", "Restoration_Failed", and our
+  /// own "Maximum_Evaluations_Exceeded" and "Stopped_By_Caller".
   std::string status;
   bool converged = false;  ///< status is Solve_Succeeded or Solved_To_Acceptable_Level
 };

@@ -181,6 +181,43 @@ TEST_CASE("maxIterations is respected and reported", "[opt]") {
   CHECK(zero.value == zero.initialValue);
 }
 
+TEST_CASE("maxEvaluations bounds the calls of the objective", "[opt]") {
+  Index calls = 0;
+  const ObjectiveFunction counted = [&](const Vec& x, Vec* g) {
+    ++calls;
+    return rosenbrock(x, g);
+  };
+  MinimiseSettings settings;
+  settings.maxEvaluations = 30;
+  const MinimiseResult r = minimise(counted, rosenbrockStart(4), settings);
+  CHECK(r.status == "Maximum_Evaluations_Exceeded");
+  CHECK_FALSE(r.converged);
+  CHECK(calls == 30);
+  CHECK(r.evaluations == 30);
+  CHECK(r.value <= r.initialValue);
+  CHECK(r.value < r.initialValue);  // 29 points on Rosenbrock do make progress
+}
+
+TEST_CASE("the progress callback sees every iteration and can stop the optimisation", "[opt]") {
+  std::vector<MinimiseProgress> seen;
+  MinimiseSettings settings;
+  settings.progress = [&](const MinimiseProgress& p) {
+    seen.push_back(p);
+    return p.iteration < 5;
+  };
+  const MinimiseResult r = minimise(rosenbrock, rosenbrockStart(2), settings);
+  CHECK(r.status == "Stopped_By_Caller");
+  REQUIRE(seen.size() == 6);
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    CHECK(seen[k].iteration == static_cast<Index>(k));
+    CHECK(seen[k].bestValue <= seen[k].value + 1e-12);
+    if (k > 0) CHECK(seen[k].evaluations >= seen[k - 1].evaluations);
+  }
+  CHECK(seen.front().value == r.initialValue);
+  CHECK(r.value == Approx(seen.back().bestValue));
+  CHECK(r.value < r.initialValue);
+}
+
 TEST_CASE("an objective that throws NumericalError in a region still converges outside it",
           "[opt]") {
   // Minimum at 0.5 in every component; f is undefined for x_0 > 1. From -3 the first
