@@ -29,7 +29,8 @@ pilco_module(io DEPS pilco_core yaml-cpp)
 pilco_module(opt DEPS pilco_core PkgConfig::IPOPT)
 pilco_module(scenario DEPS pilco_propagation pilco_plant pilco_io yaml-cpp)
 pilco_module(train DEPS pilco_scenario pilco_opt)
+pilco_module(learn DEPS pilco_train yaml-cpp)
 
 # Everything, for the application and the tests.
 add_library(pilco_lib INTERFACE)
-target_link_libraries(pilco_lib INTERFACE pilco_train)
+target_link_libraries(pilco_lib INTERFACE pilco_learn)

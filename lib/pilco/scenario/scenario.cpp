@@ -82,7 +82,14 @@ spec::NodePtr buildScenarioSpec() {
                spec::object("the start distribution, Gaussian over the ODE states",
                             {required("mean", spec::numbers("mean, in the plant's state order")),
                              required("std", spec::numbers("standard deviations (independent)",
-                                                           kNonNegative))})),
+                                                           kNonNegative)),
+                             optional("extra_means",
+                                      spec::matrix("further start means, one row each in the "
+                                                   "plant's state order, with the same std: the "
+                                                   "policy's expected cost is averaged over all "
+                                                   "start means (the original's K); rollouts "
+                                                   "start from the first distribution",
+                                                   YAML::Load("[]")))})),
       required("policy", policies().choiceSpec("the controller")),
       required("cost", costs().choiceSpec("the immediate cost of a state")),
       required("dynmodel", dynamicsModels().choiceSpec("the learned dynamics model")),
@@ -107,7 +114,26 @@ spec::NodePtr buildScenarioSpec() {
                                       spec::number("convergence tolerance", kPositive, 1e-6)),
                              optional("memory",
                                       spec::integer("number of quasi-Newton updates kept",
-                                                    Range{1.0, std::nullopt}, 10))}))}))};
+                                                    Range{1.0, std::nullopt}, 10)),
+                             optional("evaluations_per_iteration",
+                                      spec::integer("evaluations of the expected cost allowed per "
+                                                    "iteration on average: the optimisation stops "
+                                                    "after max_iterations x this many (the "
+                                                    "original's MFEPLS)",
+                                                    Range{1.0, std::nullopt}, 30))})),
+               optional("parameter_bounds",
+                        spec::object("box bounds on every policy parameter during policy "
+                                     "optimisation (default: none)",
+                                     {required("min", spec::number("lower bound")),
+                                      required("max", spec::number("upper bound"))})),
+               optional("success",
+                        spec::defaultedObject(
+                            "when a trial counts as solved: the immediate cost of the noise-free "
+                            "(latent) state stays below cost_below over the last over_last "
+                            "seconds of the horizon, and no state constraint ended the rollout",
+                            {optional("cost_below", spec::number("cost threshold", kPositive, 0.2)),
+                             optional("over_last", spec::number("seconds at the end of the "
+                                                                "horizon", kPositive, 1.0))}))}))};
   return spec::object("a pilco scenario file", properties);
 }
 
@@ -409,6 +435,15 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     }
   }
 
+  for (const YAML::Node& row : eff["start"]["extra_means"]) {
+    Vec mean = spec::vectorOf(row);
+    if (mean.size() != nOde)
+      check.fail({"start", "extra_means"}, "start.extra_means",
+                 "has a row of " + std::to_string(mean.size()) + " entries, but the " + sc.plantType +
+                     " plant has " + std::to_string(nOde) + " ODE states (" + spec::joinNames(sc.odeStates) + ")");
+    sc.extraStartMeans.push_back(std::move(mean));
+  }
+
   // Components.
   sc.policyBlock = eff["policy"];
   sc.policyType = sc.policyBlock["type"].Scalar();
@@ -438,6 +473,17 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   sc.learning.optimiser.maxIterations = learning["optimiser"]["max_iterations"].as<Index>();
   sc.learning.optimiser.tolerance = learning["optimiser"]["tolerance"].as<double>();
   sc.learning.optimiser.memory = learning["optimiser"]["memory"].as<Index>();
+  sc.learning.optimiser.evaluationsPerIteration =
+      learning["optimiser"]["evaluations_per_iteration"].as<Index>();
+  if (learning["parameter_bounds"]) {
+    sc.learning.optimiser.parameterMin = learning["parameter_bounds"]["min"].as<double>();
+    sc.learning.optimiser.parameterMax = learning["parameter_bounds"]["max"].as<double>();
+    if (!(sc.learning.optimiser.parameterMin < sc.learning.optimiser.parameterMax))
+      check.fail({"learning", "parameter_bounds", "max"}, "learning.parameter_bounds.max",
+                 "must be greater than min");
+  }
+  sc.learning.success.costBelow = learning["success"]["cost_below"].as<double>();
+  sc.learning.success.overLast = learning["success"]["over_last"].as<double>();
   sc.effective = eff;
 
   // The cost must fit the state it is given: build it once to check.

@@ -17,6 +17,7 @@
 // Every error names the file, line, column and field.
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,16 @@ struct OptimiserSettings {
   Index maxIterations = 150;
   double tolerance = 1e-6;
   Index memory = 10;
+  Index evaluationsPerIteration = 30;  ///< the evaluation limit is maxIterations x this
+  double parameterMin = -std::numeric_limits<double>::infinity();
+  double parameterMax = std::numeric_limits<double>::infinity();
+};
+
+/// A trial is solved when the cost of its latent state stays below costBelow at every step in
+/// the last overLast seconds of the horizon and no constraint stopped it.
+struct SuccessCriterion {
+  double costBelow = 0.2;
+  double overLast = 1.0;
 };
 
 struct LearningSettings {
@@ -45,6 +56,7 @@ struct LearningSettings {
   Index randomRollouts = 1;  ///< J, rollouts with random actions before learning
   Index iterations = 1;      ///< N, learning iterations
   OptimiserSettings optimiser;
+  SuccessCriterion success;
 };
 
 struct Scenario {
@@ -70,6 +82,7 @@ struct Scenario {
 
   // The start distribution over the ODE states.
   Vec startMean, startStd;
+  std::vector<Vec> extraStartMeans;  ///< further start means for policy evaluation (K - 1)
 
   // Components, as validated blocks (defaults filled in).
   YAML::Node policyBlock, costBlock, dynmodelBlock;

@@ -1,0 +1,493 @@
+#include "pilco/learn/learning_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "pilco/core/error.hpp"
+#include "pilco/io/atomic_file.hpp"
+#include "pilco/io/io_error.hpp"
+#include "pilco/io/model_file.hpp"
+#include "pilco/io/number_text.hpp"
+#include "pilco/io/policy_file.hpp"
+#include "pilco/io/trajectory_file.hpp"
+#include "pilco/learn/prediction_table.hpp"
+#include "pilco/learn/trial_outcome.hpp"
+#include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/trajectory.hpp"
+#include "pilco/train/model_io.hpp"
+#include "pilco/train/training_data.hpp"
+
+namespace pilco {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Random streams of a run, each derived from the run's seed.
+constexpr std::uint64_t kInitialPolicyStream = 1;
+constexpr std::uint64_t kTrialStreams = 1'000;
+constexpr std::uint64_t kModelStreams = 1'000'000'000;
+
+std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t stream) {
+  Rng rng = streamRng(seed, stream);
+  return rng.engine()();
+}
+
+const char* const kTrialColumns[] = {"trial",         "iteration",     "data_points",
+                                     "predicted_cost", "real_cost",     "final_cost",
+                                     "steps",          "solved",        "train_seconds",
+                                     "learn_seconds",  "rollout_seconds", "optimiser_iterations",
+                                     "evaluations"};
+
+void appendField(std::string& out, double value) {
+  if (std::isfinite(value)) appendShortest(out, value);  // empty: does not apply
+}
+
+std::string formatTrials(const std::vector<TrialRecord>& records) {
+  std::string out = "# pilco run: one row per trial; empty fields do not apply\n";
+  for (const char* c : kTrialColumns) {
+    if (out.back() != '\n') out += ',';
+    out += c;
+  }
+  out += '\n';
+  for (const auto& r : records) {
+    const double fields[] = {static_cast<double>(r.trial), static_cast<double>(r.iteration),
+                             static_cast<double>(r.dataPoints), r.predictedCost, r.realCost,
+                             r.finalCost, static_cast<double>(r.steps), r.solved ? 1.0 : 0.0,
+                             r.trainSeconds, r.learnSeconds, r.rolloutSeconds,
+                             static_cast<double>(r.optimiserIterations),
+                             static_cast<double>(r.evaluations)};
+    bool first = true;
+    for (const double f : fields) {
+      if (!first) out += ',';
+      first = false;
+      appendField(out, f);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<TrialRecord> parseTrials(const std::string& text, const std::string& source) {
+  std::vector<TrialRecord> records;
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 0;
+  bool header = false;
+  constexpr std::size_t kColumns = std::size(kTrialColumns);
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      continue;
+    }
+    std::vector<double> f;
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', start);
+      const std::string field = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      if (field.empty()) {
+        f.push_back(kNaN);
+      } else {
+        const ParsedNumber n = parseNumber(field);
+        if (n.status != NumberStatus::ok)
+          throw IoError(source + ":" + std::to_string(lineNo) + ": '" + field + "' is not a number");
+        f.push_back(n.value);
+      }
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (f.size() != kColumns)
+      throw IoError(source + ":" + std::to_string(lineNo) + ": " + std::to_string(f.size()) +
+                    " fields, expected " + std::to_string(kColumns));
+    TrialRecord r;
+    r.trial = static_cast<Index>(f[0]);
+    r.iteration = static_cast<Index>(f[1]);
+    r.dataPoints = static_cast<Index>(f[2]);
+    r.predictedCost = f[3];
+    r.realCost = f[4];
+    r.finalCost = f[5];
+    r.steps = static_cast<Index>(f[6]);
+    r.solved = f[7] != 0;
+    r.trainSeconds = f[8];
+    r.learnSeconds = f[9];
+    r.rolloutSeconds = f[10];
+    r.optimiserIterations = static_cast<Index>(f[11]);
+    r.evaluations = static_cast<Index>(f[12]);
+    if (r.trial != static_cast<Index>(records.size()))
+      throw IoError(source + ":" + std::to_string(lineNo) + ": trial " + std::to_string(r.trial) +
+                    " out of order (expected " + std::to_string(records.size()) + ")");
+    records.push_back(r);
+  }
+  return records;
+}
+
+/// The figures of one policy optimisation, kept beside the policy (learning_<i>.yaml).
+struct LearningFigures {
+  Index dataPoints = 0;
+  double trainSeconds = 0;
+  double initialCost = 0, predictedCost = 0;
+  Index iterations = 0, evaluations = 0, failedEvaluations = 0;
+  std::string status;
+  double seconds = 0;
+};
+
+std::string formatFigures(const LearningFigures& f) {
+  std::string out = "# pilco policy optimisation of one iteration\n";
+  const auto number = [&](const char* key, double v) {
+    out += key;
+    out += ": ";
+    if (std::isfinite(v)) appendShortest(out, v);
+    else out += ".nan";
+    out += '\n';
+  };
+  number("data_points", static_cast<double>(f.dataPoints));
+  number("train_seconds", f.trainSeconds);
+  number("initial_cost", f.initialCost);
+  number("predicted_cost", f.predictedCost);
+  number("iterations", static_cast<double>(f.iterations));
+  number("evaluations", static_cast<double>(f.evaluations));
+  number("failed_evaluations", static_cast<double>(f.failedEvaluations));
+  out += "status: " + f.status + "\n";
+  number("seconds", f.seconds);
+  return out;
+}
+
+LearningFigures readFigures(const fs::path& path) {
+  try {
+    const YAML::Node n = YAML::Load(readFile(path));
+    LearningFigures f;
+    f.dataPoints = n["data_points"].as<Index>();
+    f.trainSeconds = n["train_seconds"].as<double>();
+    f.initialCost = n["initial_cost"].as<double>();
+    f.predictedCost = n["predicted_cost"].as<double>();
+    f.iterations = n["iterations"].as<Index>();
+    f.evaluations = n["evaluations"].as<Index>();
+    f.failedEvaluations = n["failed_evaluations"].as<Index>();
+    f.status = n["status"].as<std::string>();
+    f.seconds = n["seconds"].as<double>();
+    return f;
+  } catch (const YAML::Exception& e) {
+    throw IoError(path.string() + ": not a learning figures file: " + e.what());
+  }
+}
+
+class Run {
+ public:
+  Run(Scenario scenario, RunOptions options)
+      : sc_(std::move(scenario)), opt_(std::move(options)),
+        obs_(opt_.observer != nullptr ? *opt_.observer : silent_),
+        cost_(buildCost(sc_)) {}
+
+  RunSummary execute(std::vector<TrialRecord> records) {
+    const auto began = Clock::now();
+    records_ = std::move(records);
+    RunSummary summary;
+    summary.status = work();
+    summary.trials = records_;
+    for (const auto& r : records_)
+      if (r.solved && r.iteration > 0) {
+        summary.firstSolved = r.trial;
+        break;
+      }
+    summary.seconds = secondsSince(began);
+    return summary;
+  }
+
+ private:
+  fs::path file(const std::string& name) const { return opt_.directory / name; }
+  bool stopRequested() const { return opt_.stop != nullptr && opt_.stop->load(); }
+
+  RunStatus work() {
+    const Index J = sc_.learning.randomRollouts;
+    if (!fs::exists(file(stageFileName("policy", 0, "yaml")))) {
+      Rng rng = streamRng(opt_.seed, kInitialPolicyStream);
+      writePolicyFile(file(stageFileName("policy", 0, "yaml")),
+                      policyFileData(sc_, *buildInitialPolicy(sc_, rng)));
+    }
+    for (Index k = static_cast<Index>(records_.size()); k < J; ++k) {
+      if (stopRequested()) return RunStatus::Interrupted;
+      addTrial(randomTrial(k));
+    }
+    if (opt_.stopWhenSolved && solvedByPolicy()) return RunStatus::Solved;
+    for (Index i = 1; i <= opt_.iterations; ++i) {
+      const Index k = J + i - 1;  // the trial of iteration i
+      if (k < static_cast<Index>(records_.size())) continue;
+      if (!fs::exists(file(stageFileName("model", i, "yaml")))) {
+        if (stopRequested()) return RunStatus::Interrupted;
+        train(i, k);
+      }
+      if (!fs::exists(file(stageFileName("policy", i, "yaml")))) {
+        if (stopRequested()) return RunStatus::Interrupted;
+        if (!learn(i)) return RunStatus::Interrupted;
+      }
+      if (stopRequested()) return RunStatus::Interrupted;
+      addTrial(policyTrial(i, k));
+      if (opt_.stopWhenSolved && records_.back().solved) return RunStatus::Solved;
+    }
+    return RunStatus::Completed;
+  }
+
+  bool solvedByPolicy() const {
+    for (const auto& r : records_)
+      if (r.solved && r.iteration > 0) return true;
+    return false;
+  }
+
+  void addTrial(const TrialRecord& record) {
+    records_.push_back(record);
+    writeFileAtomically(file("trials.csv"), formatTrials(records_));
+    obs_.trial(record);
+  }
+
+  /// Runs the rollout, writes its file and assesses it.
+  TrialRecord rolloutTrial(Index k, std::unique_ptr<Policy> policy, const std::string& source) {
+    const auto began = Clock::now();
+    RolloutRequest request;
+    request.seed = trialSeed(opt_.seed, k);
+    request.horizon = sc_.learning.horizon;
+    request.policy = std::move(policy);
+    request.policySource = source;
+    const ScenarioRollout result = runScenarioRollout(sc_, request);
+    TrajectoryTable table = trajectoryTable(sc_, result);
+    table.comments.push_back("trial " + std::to_string(k) + " of a pilco run");
+    writeCsv(file(trialFileName(k)), table);
+    const TrialOutcome outcome = assessTrial(sc_, result);
+    TrialRecord r;
+    r.trial = k;
+    r.realCost = outcome.realCost;
+    r.finalCost = outcome.finalCost;
+    r.steps = outcome.steps;
+    r.solved = outcome.solved;
+    r.rolloutSeconds = secondsSince(began);
+    return r;
+  }
+
+  TrialRecord randomTrial(Index k) {
+    TrialRecord r = rolloutTrial(k, nullptr, "");
+    r.predictedCost = kNaN;
+    r.trainSeconds = kNaN;
+    r.learnSeconds = kNaN;
+    return r;
+  }
+
+  TrialRecord policyTrial(Index i, Index k) {
+    const std::string name = stageFileName("policy", i, "yaml");
+    auto policy = policyFromFile(sc_, readPolicyFile(file(name)), file(name).string());
+    TrialRecord r = rolloutTrial(k, std::move(policy), name);
+    const LearningFigures f = readFigures(file(stageFileName("learning", i, "yaml")));
+    r.iteration = i;
+    r.dataPoints = f.dataPoints;
+    r.predictedCost = f.predictedCost;
+    r.trainSeconds = f.trainSeconds;
+    r.learnSeconds = f.seconds;
+    r.optimiserIterations = f.iterations;
+    r.evaluations = f.evaluations;
+    return r;
+  }
+
+  GpModel readModel(Index i) const {
+    const fs::path path = file(stageFileName("model", i, "yaml"));
+    return gpModelFromFile(sc_, readModelFile(path), path.string());
+  }
+
+  /// Trains model i on trials 0..k-1.
+  void train(Index i, Index k) {
+    std::vector<TrajectoryTable> tables;
+    std::vector<std::string> sources;
+    for (Index t = 0; t < k; ++t) {
+      sources.push_back(file(trialFileName(t)).string());
+      tables.push_back(readCsv(sources.back()));
+    }
+    const TrainingData data = trainingData(sc_, tables, sources);
+    GpTrainingSettings settings = trainingSettings(sc_);
+    settings.seed = derivedSeed(opt_.seed, kModelStreams + static_cast<std::uint64_t>(i));
+    std::optional<GpModel> previous;
+    if (i > 1) previous = readModel(i - 1);
+    obs_.info("iteration " + std::to_string(i) + ": training the dynamics model on " +
+              std::to_string(data.inputs.rows()) + " transitions" +
+              (data.inputs.rows() > settings.inducingPoints
+                   ? " (FITC, " + std::to_string(settings.inducingPoints) + " inducing inputs)"
+                   : std::string()));
+    try {
+      const GpTrainingResult result = trainDynamicsModel(data, settings, previous ? &*previous : nullptr);
+      for (const auto& o : result.outputs)
+        if (o.signalToNoise > 500)
+          obs_.warning(o.name + ": signal-to-noise ratio " + formatShortest(o.signalToNoise) +
+                       " is above 500; predictions may be ill-conditioned");
+      writeModelFile(file(stageFileName("model", i, "yaml")), modelFileData(sc_, result));
+    } catch (const NumericalError& e) {
+      if (!previous) throw;
+      // Keep the run going on the last model that worked, trained on less data.
+      obs_.warning("iteration " + std::to_string(i) + ": training failed (" + e.what() +
+                   "); the previous model is used again");
+      fs::copy_file(file(stageFileName("model", i - 1, "yaml")),
+                    file(stageFileName("model", i, "yaml")), fs::copy_options::overwrite_existing);
+    }
+  }
+
+  /// Learns policy i from policy i-1 on model i; false when interrupted.
+  bool learn(Index i) {
+    const fs::path modelPath = file(stageFileName("model", i, "yaml"));
+    const ModelFileData modelData = readModelFile(modelPath);
+    const GpModel model = gpModelFromFile(sc_, modelData, modelPath.string());
+    const GpPredictor dynamics(model, GpKind::Sparse);
+    const PolicyEvaluationProblem problem = evaluationProblem(sc_, dynamics, *cost_);
+    const std::string startName = stageFileName("policy", i - 1, "yaml");
+    const auto start = policyFromFile(sc_, readPolicyFile(file(startName)), file(startName).string());
+
+    PolicyLearningSettings settings = policyLearningSettings(sc_);
+    settings.stop = opt_.stop;
+    settings.progress = [this](const PolicyLearningProgress& p) { obs_.optimisation(p); };
+    Index failures = 0;
+    settings.onFailure = [&](const std::string& message) {
+      if (++failures <= 3)
+        obs_.warning("iteration " + std::to_string(i) + ": evaluation failed, step cut back: " + message);
+    };
+    obs_.info("iteration " + std::to_string(i) + ": optimising " + std::to_string(start->numParams()) +
+              " policy parameters");
+    const PolicyLearningResult r = learnPolicy(problem, *start, settings);
+    if (r.interrupted) return false;
+    if (r.status == "Start_Point_Failed")
+      obs_.warning("iteration " + std::to_string(i) +
+                   ": the previous policy cannot be evaluated on the new model; it is kept");
+    else if (r.failedEvaluations > 0)
+      obs_.warning("iteration " + std::to_string(i) + ": " + std::to_string(r.failedEvaluations) +
+                   " evaluations failed and were cut back");
+
+    try {
+      const Trajectory prediction =
+          predictTrajectory(problem.startMeans.col(0), problem.startCovariance, problem.layout,
+                            dynamics, *r.policy, *cost_, problem.horizon);
+      writeCsv(file(stageFileName("prediction", i, "csv")), predictionTable(sc_, prediction));
+    } catch (const Error& e) {
+      obs_.warning("iteration " + std::to_string(i) + ": no prediction file: " + e.what());
+    }
+    LearningFigures f;
+    f.dataPoints = model.inputs.rows();
+    f.trainSeconds = modelData.training_seconds;
+    f.initialCost = r.initialValue;
+    f.predictedCost = r.value;
+    f.iterations = r.iterations;
+    f.evaluations = r.evaluations;
+    f.failedEvaluations = r.failedEvaluations;
+    f.status = r.status;
+    f.seconds = r.seconds;
+    writeFileAtomically(file(stageFileName("learning", i, "yaml")), formatFigures(f));
+    // Last: the policy file marks the stage as done.
+    writePolicyFile(file(stageFileName("policy", i, "yaml")), policyFileData(sc_, *r.policy));
+    return true;
+  }
+
+  Scenario sc_;
+  RunOptions opt_;
+  RunObserver silent_;
+  RunObserver& obs_;
+  std::shared_ptr<const Cost> cost_;
+  std::vector<TrialRecord> records_;
+};
+
+struct RunFile {
+  std::string scenarioSource;
+  std::uint64_t seed = 1;
+  Index iterations = 1;
+  bool stopWhenSolved = false;
+};
+
+std::string formatRunFile(const RunFile& r) {
+  std::ostringstream out;
+  out << "# pilco run: what `pilco run --resume` continues with\n";
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "scenario" << YAML::Value << r.scenarioSource
+    << YAML::Key << "seed" << YAML::Value << r.seed << YAML::Key << "iterations" << YAML::Value
+    << r.iterations << YAML::Key << "stop_when_solved" << YAML::Value << r.stopWhenSolved
+    << YAML::EndMap;
+  out << e.c_str() << "\n";
+  return out.str();
+}
+
+RunFile readRunFile(const fs::path& path) {
+  try {
+    const YAML::Node n = YAML::Load(readFile(path));
+    RunFile r;
+    r.scenarioSource = n["scenario"].as<std::string>();
+    r.seed = n["seed"].as<std::uint64_t>();
+    r.iterations = n["iterations"].as<Index>();
+    r.stopWhenSolved = n["stop_when_solved"].as<bool>();
+    return r;
+  } catch (const YAML::Exception& e) {
+    throw IoError(path.string() + ": not a pilco run file: " + e.what());
+  }
+}
+
+}  // namespace
+
+std::uint64_t trialSeed(std::uint64_t seed, Index trial) {
+  return derivedSeed(seed, kTrialStreams + static_cast<std::uint64_t>(trial));
+}
+
+std::string trialFileName(Index trial) {
+  char name[32];
+  std::snprintf(name, sizeof name, "trial_%03lld.csv", static_cast<long long>(trial));
+  return name;
+}
+
+std::string stageFileName(const std::string& stage, Index iteration, const std::string& extension) {
+  char number[16];
+  std::snprintf(number, sizeof number, "%03lld", static_cast<long long>(iteration));
+  return stage + "_" + number + "." + extension;
+}
+
+RunSummary startRun(const Scenario& scenario, const std::string& scenarioSource,
+                    const RunOptions& options) {
+  const fs::path& dir = options.directory;
+  if (fs::exists(dir / "run.yaml"))
+    throw InvalidArgument(dir.string() + " already holds a run; continue it with `pilco run --resume " +
+                          dir.string() + "` or choose another --out");
+  if (options.iterations < 1) throw InvalidArgument("a run needs at least one iteration");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError("cannot create the run folder " + dir.string() + ": " + ec.message());
+  writeFileAtomically(dir / "scenario.yaml", effectiveYaml(scenario));
+  // Written last: a folder with run.yaml is a run that can be resumed.
+  writeFileAtomically(dir / "run.yaml",
+                      formatRunFile({scenarioSource, options.seed, options.iterations, options.stopWhenSolved}));
+  Scenario sc = loadScenario(dir / "scenario.yaml");  // what a resumed run will see
+  sc.seed = options.seed;
+  return Run(std::move(sc), options).execute({});
+}
+
+RunSummary resumeRun(RunOptions options) {
+  const fs::path& dir = options.directory;
+  if (!fs::exists(dir / "run.yaml"))
+    throw IoError(dir.string() + " is not a pilco run folder (it has no run.yaml)");
+  RunFile run = readRunFile(dir / "run.yaml");
+  if (options.iterations > 0 && options.iterations != run.iterations) {
+    run.iterations = options.iterations;
+    writeFileAtomically(dir / "run.yaml", formatRunFile(run));
+  }
+  options.seed = run.seed;
+  options.iterations = run.iterations;
+  options.stopWhenSolved = run.stopWhenSolved;
+  Scenario sc = loadScenario(dir / "scenario.yaml");
+  sc.seed = run.seed;
+  std::vector<TrialRecord> records;
+  if (fs::exists(dir / "trials.csv"))
+    records = parseTrials(readFile(dir / "trials.csv"), (dir / "trials.csv").string());
+  return Run(std::move(sc), std::move(options)).execute(std::move(records));
+}
+
+}  // namespace pilco

@@ -1,0 +1,96 @@
+#pragma once
+// The PILCO learning loop (seed, chapter 2 and section 4.1), run in a folder that holds every
+// stage's result, so that a run can be inspected, interrupted and resumed:
+//
+//   J random rollouts; then for i = 1..N:
+//     train the dynamics model on all trials so far   (warm start: the previous model)
+//     learn the policy on the model                   (warm start: the previous policy)
+//     apply the policy to the plant, add the trial
+//
+// Run folder (README, "Run folders"):
+//   run.yaml                 seed, iterations and the scenario file the run started from
+//   scenario.yaml            the effective scenario (every default filled in)
+//   trial_000.csv ...        every trial's trajectory (trajectory file format)
+//   policy_000.yaml          the initial policy; policy_<i>.yaml the policy learned in
+//                            iteration i
+//   model_<i>.yaml           the dynamics model of iteration i
+//   prediction_<i>.csv       the predicted state and cost distribution of policy_<i>
+//   learning_<i>.yaml        the optimisation's figures (objective, iterations, status, time)
+//   trials.csv               one row per trial (see TrialRecord)
+//
+// Every stage reads its inputs from the folder and writes its output atomically, the file that
+// marks it as done last; a stage that is interrupted leaves nothing. Resuming therefore redoes
+// exactly the unfinished stage, from the same inputs, with the same random streams (each trial
+// has its own seed derived from the run's seed), and reaches the same result as a run that was
+// never interrupted.
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pilco/learn/policy_learning.hpp"
+#include "pilco/scenario/scenario.hpp"
+
+namespace pilco {
+
+/// One row of trials.csv. Numbers that do not apply (the predicted cost of a random trial, the
+/// training time of trial 0) are NaN and written as empty fields.
+struct TrialRecord {
+  Index trial = 0;
+  Index iteration = 0;   ///< 0 for the random rollouts
+  Index dataPoints = 0;  ///< transitions the policy's model was trained on (0 for random trials)
+  double predictedCost = 0;
+  double realCost = 0;
+  double finalCost = 0;
+  Index steps = 0;
+  bool solved = false;
+  double trainSeconds = 0, learnSeconds = 0, rolloutSeconds = 0;
+  Index optimiserIterations = 0, evaluations = 0;
+};
+
+/// What a run reports while it works (every method may be left as is).
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void info(const std::string& /*message*/) {}
+  virtual void warning(const std::string& /*message*/) {}
+  virtual void trial(const TrialRecord& /*record*/) {}
+  virtual void optimisation(const PolicyLearningProgress& /*progress*/) {}
+};
+
+struct RunOptions {
+  std::filesystem::path directory;
+  std::uint64_t seed = 1;
+  Index iterations = 1;            ///< N
+  bool stopWhenSolved = false;     ///< end the run after the first solved trial
+  const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by SIGINT) to stop after saving
+  RunObserver* observer = nullptr;
+};
+
+enum class RunStatus { Completed, Solved, Interrupted };
+
+struct RunSummary {
+  RunStatus status = RunStatus::Completed;
+  std::vector<TrialRecord> trials;
+  std::optional<Index> firstSolved;  ///< the first solved trial, if any
+  double seconds = 0;                ///< of this invocation
+};
+
+/// Starts a run of `scenario` in options.directory, which must not hold a run already.
+RunSummary startRun(const Scenario& scenario, const std::string& scenarioSource,
+                    const RunOptions& options);
+
+/// Continues the run in options.directory (its seed and scenario come from the folder;
+/// options.iterations, when larger than 0, replaces the run's number of iterations).
+RunSummary resumeRun(RunOptions options);
+
+/// The seed of trial k of a run with seed `seed`.
+std::uint64_t trialSeed(std::uint64_t seed, Index trial);
+
+/// The file names of a run folder.
+std::string trialFileName(Index trial);
+std::string stageFileName(const std::string& stage, Index iteration, const std::string& extension);
+
+}  // namespace pilco

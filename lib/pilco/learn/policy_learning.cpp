@@ -1,0 +1,112 @@
+#include "pilco/learn/policy_learning.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "pilco/core/error.hpp"
+#include "pilco/learn/start_state.hpp"
+#include "pilco/opt/minimise.hpp"
+
+namespace pilco {
+
+PolicyEvaluationProblem evaluationProblem(const Scenario& scenario, const GpPredictor& dynamics,
+                                          const Cost& cost) {
+  const StartDistribution start = predictionStart(scenario);
+  PolicyEvaluationProblem p;
+  p.startMeans = start.means;
+  p.startCovariance = start.covariance;
+  p.layout = scenario.layout;
+  p.dynamics = &dynamics;
+  p.cost = &cost;
+  p.horizon = static_cast<int>(scenario.learning.horizon);
+  p.discount = scenario.costBlock["discount"].as<double>();
+  return p;
+}
+
+ValueResult evaluatePolicy(const PolicyEvaluationProblem& problem, const Policy& policy,
+                           bool gradient) {
+  if (problem.dynamics == nullptr || problem.cost == nullptr)
+    throw InvalidArgument("evaluatePolicy: the problem has no dynamics model or cost");
+  return value(problem.startMeans, problem.startCovariance, problem.layout, *problem.dynamics,
+               policy, *problem.cost, problem.horizon, problem.discount, gradient);
+}
+
+PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
+  const OptimiserSettings& o = scenario.learning.optimiser;
+  PolicyLearningSettings s;
+  s.maxIterations = o.maxIterations;
+  s.maxEvaluations = o.maxIterations * o.evaluationsPerIteration;
+  s.tolerance = o.tolerance;
+  s.memory = o.memory;
+  s.parameterMin = o.parameterMin;
+  s.parameterMax = o.parameterMax;
+  return s;
+}
+
+PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const Policy& start,
+                                 const PolicyLearningSettings& settings) {
+  using Clock = std::chrono::steady_clock;
+  const auto began = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - began).count(); };
+
+  std::unique_ptr<Policy> candidate = start.clone();
+  // Every numerical breakdown of one evaluation (including a covariance that lost its
+  // positive definiteness, which the cost reports as an invalid argument) fails that point only.
+  const ObjectiveFunction objective = [&](const Vec& p, Vec* gradient) {
+    candidate->setParams(p);
+    try {
+      const ValueResult r = evaluatePolicy(problem, *candidate, gradient != nullptr);
+      if (gradient != nullptr) *gradient = r.dJdp;
+      if (!std::isfinite(r.J) || (gradient != nullptr && !gradient->allFinite()))
+        throw NumericalError("the expected cost or its gradient is not finite");
+      return r.J;
+    } catch (const Error& e) {
+      if (settings.onFailure) settings.onFailure(e.what());
+      throw NumericalError(e.what());
+    }
+  };
+
+  MinimiseSettings ms;
+  ms.maxIterations = settings.maxIterations;
+  ms.maxEvaluations = settings.maxEvaluations;
+  ms.tolerance = settings.tolerance;
+  ms.memory = settings.memory;
+  Vec x0 = start.params();
+  if (std::isfinite(settings.parameterMin) || std::isfinite(settings.parameterMax)) {
+    ms.lower = Vec::Constant(x0.size(), settings.parameterMin);
+    ms.upper = Vec::Constant(x0.size(), settings.parameterMax);
+    x0 = x0.cwiseMax(ms.lower).cwiseMin(ms.upper);
+  }
+  ms.progress = [&](const MinimiseProgress& p) {
+    if (settings.progress)
+      settings.progress({p.iteration, p.evaluations, p.value, p.bestValue, elapsed()});
+    return settings.stop == nullptr || !settings.stop->load();
+  };
+
+  PolicyLearningResult result;
+  try {
+    const MinimiseResult r = minimise(objective, x0, ms);
+    result.policy = start.clone();
+    result.policy->setParams(r.x);
+    result.initialValue = r.initialValue;
+    result.value = r.value;
+    result.iterations = r.iterations;
+    result.evaluations = r.evaluations;
+    result.failedEvaluations = r.failedEvaluations;
+    result.status = r.status;
+    result.interrupted = r.status == "Stopped_By_Caller";
+  } catch (const NumericalError&) {
+    // The start itself cannot be evaluated: keep it, so that a long run goes on.
+    result.policy = start.clone();
+    result.initialValue = std::numeric_limits<double>::quiet_NaN();
+    result.value = result.initialValue;
+    result.evaluations = 1;
+    result.failedEvaluations = 1;
+    result.status = "Start_Point_Failed";
+  }
+  result.seconds = elapsed();
+  return result;
+}
+
+}  // namespace pilco

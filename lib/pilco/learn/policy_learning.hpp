@@ -1,0 +1,87 @@
+#pragma once
+// Policy evaluation and policy improvement on a learned dynamics model (seed, sections 2.3
+// and 7.1.5): the expected cumulative discounted cost
+//   J(p) = (1/K) sum_k sum_{t=1}^{H} gamma^t E[c(x_t)],  x_0 ~ N(mu0_k, S0),
+// with E[c] including the cost's UCB term when it has one, and its exact gradient dJ/dp,
+// minimised over the policy parameters p by Ipopt (limited-memory quasi-Newton).
+//
+// Robustness: a parameter vector at which the evaluation fails numerically (a Cholesky
+// factorisation or moment computation that breaks down, a non-finite J or gradient) is a failed
+// evaluation: it is logged and Ipopt cuts its step back. The result always holds the best
+// parameters evaluated, whatever Ipopt's status; when even the start cannot be evaluated, the
+// start policy is returned unchanged with status "Start_Point_Failed".
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "pilco/cost/cost.hpp"
+#include "pilco/gp/moment_matching.hpp"
+#include "pilco/policy/policy.hpp"
+#include "pilco/propagation/value.hpp"
+#include "pilco/scenario/scenario.hpp"
+
+namespace pilco {
+
+/// Everything J(p) depends on besides p. Points to the model and cost: they must outlive it.
+struct PolicyEvaluationProblem {
+  Mat startMeans;       ///< D x K
+  Mat startCovariance;  ///< D x D
+  StateLayout layout;
+  const GpPredictor* dynamics = nullptr;
+  const Cost* cost = nullptr;
+  int horizon = 1;
+  double discount = 1.0;
+};
+
+/// The scenario's problem: its start distribution (predictionStart), layout, horizon and
+/// discount, with the given model and cost.
+PolicyEvaluationProblem evaluationProblem(const Scenario& scenario, const GpPredictor& dynamics,
+                                          const Cost& cost);
+
+/// J and, with `gradient`, dJ/dp in the policy's parameter order.
+ValueResult evaluatePolicy(const PolicyEvaluationProblem& problem, const Policy& policy,
+                           bool gradient);
+
+/// Progress of one optimisation, after every iteration.
+struct PolicyLearningProgress {
+  Index iteration = 0;
+  Index evaluations = 0;
+  double value = 0;      ///< J at the current iterate
+  double bestValue = 0;  ///< lowest J so far
+  double seconds = 0;    ///< since the start of the optimisation
+};
+
+struct PolicyLearningSettings {
+  Index maxIterations = 150;
+  Index maxEvaluations = 4500;  ///< 0: no limit
+  double tolerance = 1e-6;
+  Index memory = 10;
+  /// Box bounds on every parameter (infinite: none). A start outside is moved into the box.
+  double parameterMin = -std::numeric_limits<double>::infinity();
+  double parameterMax = std::numeric_limits<double>::infinity();
+  /// Called after every iteration (may be empty).
+  std::function<void(const PolicyLearningProgress&)> progress;
+  /// Told about every failed evaluation (may be empty).
+  std::function<void(const std::string& message)> onFailure;
+  /// When set and it becomes true, the optimisation stops at the next iteration.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// The scenario's learning.optimiser settings.
+PolicyLearningSettings policyLearningSettings(const Scenario& scenario);
+
+struct PolicyLearningResult {
+  std::unique_ptr<Policy> policy;  ///< with the best parameters evaluated
+  double initialValue = 0;         ///< J at the start (NaN when it could not be evaluated)
+  double value = 0;                ///< J of `policy`
+  Index iterations = 0, evaluations = 0, failedEvaluations = 0;
+  std::string status;              ///< Ipopt's status, "Stopped_By_Caller", ...
+  bool interrupted = false;        ///< stopped through settings.stop
+  double seconds = 0;
+};
+
+PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const Policy& start,
+                                 const PolicyLearningSettings& settings);
+
+}  // namespace pilco

@@ -1,0 +1,23 @@
+#pragma once
+// What a trial on the plant achieved: the cost it incurred and whether it solved the task.
+//
+//   real cost  sum_{t=1}^{H} gamma^t c(z_t) over the latent (noise-free) states z_t, comparable
+//              with the predicted J; when a state constraint ended the rollout at step T < H,
+//              the remaining steps are charged the cost of the state where it stopped
+//   solved     no constraint ended the rollout, and c(z_t) < success.cost_below at every step t
+//              (t >= 1) in the last success.over_last seconds of the horizon
+#include "pilco/scenario/scenario.hpp"
+#include "pilco/scenario/trajectory.hpp"
+
+namespace pilco {
+
+struct TrialOutcome {
+  double realCost = 0;
+  double finalCost = 0;  ///< c(z_T) of the last state reached
+  Index steps = 0;
+  bool solved = false;
+};
+
+TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial);
+
+}  // namespace pilco

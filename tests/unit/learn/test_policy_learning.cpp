@@ -1,0 +1,190 @@
+// Policy evaluation and optimisation on the cart-pole pipeline of the reference vectors
+// (scenario_cartPole.json: the model trained on 3 rollouts, the initial policy, and the policy
+// after 20 line searches of the original's minimize), and recovery from failed evaluations.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pilco/core/error.hpp"
+#include "pilco/learn/policy_learning.hpp"
+#include "pilco/learn/start_state.hpp"
+#include "pilco/scenario/scenario.hpp"
+#include "propagation/fixtures.hpp"
+#include "support/reference.hpp"
+
+using namespace pilco;
+using namespace pilco::test;
+
+namespace {
+
+const std::string kRoot = std::string(PILCO_REFERENCE_DIR) + "/../../..";
+
+struct Pipeline {
+  YAML::Node settings, inputs, out;
+  GpModel model;
+  std::unique_ptr<GpPredictor> gp;
+  std::unique_ptr<Cost> cost;
+  PolicyEvaluationProblem problem;
+};
+
+Pipeline pipeline() {
+  Pipeline p;
+  const auto c = referenceCases("scenario_cartPole.json").front();
+  p.settings = c["inputs"]["settings"];
+  p.inputs = c["inputs"];
+  p.out = c["outputs"];
+  p.model.inputs = matrix(p.out["dynmodel"]["inputs"]);
+  p.model.targets = matrix(p.out["dynmodel"]["targets"]);
+  p.model.hyp = matrix(p.out["dynmodel"]["hyp"]);
+  p.gp = std::make_unique<GpPredictor>(p.model, GpKind::Full);
+  // The scenario's own cost and start: configs/cartpole.yaml is the original's settings_cp.m.
+  const Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  p.cost = buildCost(sc);
+  p.problem = evaluationProblem(sc, *p.gp, *p.cost);
+  return p;
+}
+
+std::unique_ptr<Policy> referencePolicy(const Pipeline& p, const char* which) {
+  return squashedRbfFromReference(p.out[which]["policy_p"], p.settings["policy_maxU"]);
+}
+
+/// A cost that fails (NumericalError, or NaN) on the calls numbered in [from, to).
+class FailingCost final : public Cost {
+ public:
+  FailingCost(const Cost& inner, long from, long to, bool nan) : inner_(inner), from_(from), to_(to), nan_(nan) {}
+  [[nodiscard]] Index dim() const override { return inner_.dim(); }
+  mutable long calls = 0;
+
+ private:
+  [[nodiscard]] CostMoments doEvaluate(const Vec& m, const Mat& s, Derivatives d) const override {
+    const long call = calls++;
+    CostMoments c = inner_.evaluate(m, s, d);
+    if (call >= from_ && call < to_) {
+      if (!nan_) throw NumericalError("Cholesky factorisation failed (test)");
+      c.L = std::numeric_limits<double>::quiet_NaN();
+    }
+    return c;
+  }
+  const Cost& inner_;
+  long from_, to_;
+  bool nan_;
+};
+
+}  // namespace
+
+TEST_CASE("policy evaluation: the scenario's start, J and dJ/dp of the reference pipeline", "[learn][reference]") {
+  const Pipeline p = pipeline();
+  requireClose(p.problem.startMeans, vector(p.inputs["mu0Sim"]), 0, 1e-15, "mu0Sim");
+  requireClose(p.problem.startCovariance, matrix(p.inputs["S0Sim"]), 1e-15, 1e-15, "S0Sim");
+  REQUIRE(p.problem.horizon == static_cast<int>(number(p.settings["H"])));
+  REQUIRE(p.problem.discount == number(p.settings["cost"]["gamma"]));
+  // The pipeline is ill-conditioned (see test_propagation_reference.cpp): the gradient is
+  // compared at 1e-7 of its scale.
+  for (const char* which : {"initial_policy", "optimised_policy"}) {
+    const auto policy = referencePolicy(p, which);
+    const ValueResult r = evaluatePolicy(p.problem, *policy, true);
+    requireClose(Mat::Constant(1, 1, r.J), matrix(p.out[which]["J"]), 1e-8, 1e-10, std::string(which) + " J");
+    const Mat ref = matrix(p.out[which]["dJdp_unwrapped"]);
+    requireClose(r.dJdp, ref, 1e-7, 1e-7 * ref.cwiseAbs().maxCoeff(), std::string(which) + " dJdp");
+    requireClose(policy->params(), matrix(p.out[which]["p_unwrapped"]), 0, 1e-15, std::string(which) + " p");
+  }
+}
+
+TEST_CASE("policy optimisation: 20 Ipopt iterations lower J at least as far as the original's 20 line searches",
+          "[learn][reference]") {
+  const Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  const Mat fX = matrix(p.out["optimised_policy"]["fX"]);
+  const double referenceJ = number(p.out["optimised_policy"]["J"]);
+  REQUIRE(fX(fX.rows() - 1, 0) == referenceJ);
+  PolicyLearningSettings settings;
+  settings.maxIterations = 20;
+  std::vector<PolicyLearningProgress> seen;
+  settings.progress = [&](const PolicyLearningProgress& pr) { seen.push_back(pr); };
+  const PolicyLearningResult r = learnPolicy(p.problem, *start, settings);
+  CHECK(r.initialValue == Approx(fX(0, 0)).epsilon(1e-8));
+  CHECK(r.iterations <= 20);
+  CHECK(r.status == "Maximum_Iterations_Exceeded");
+  CHECK(r.value <= referenceJ);
+  // The result is a policy whose J is what was reported.
+  CHECK(evaluatePolicy(p.problem, *r.policy, false).J == Approx(r.value).epsilon(1e-12));
+  REQUIRE_FALSE(seen.empty());
+  CHECK(seen.back().bestValue == Approx(r.value).epsilon(1e-12));
+  WARN("J after 20 iterations: " << r.value << " (reference " << referenceJ << "), " << r.evaluations
+                                 << " evaluations, " << r.seconds << " s");
+}
+
+TEST_CASE("policy optimisation: failed evaluations (Cholesky failure, NaN) are cut back and reported",
+          "[learn]") {
+  Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  const long H = p.problem.horizon;
+  for (const bool nan : {false, true}) {
+    // The cost is evaluated once per step, H times per policy evaluation, and an evaluation
+    // ends at its first exception: either way, evaluations 3 and 4 fail.
+    FailingCost failing(*p.cost, 2 * H, nan ? 4 * H : 2 * H + 2, nan);
+    PolicyEvaluationProblem problem = p.problem;
+    problem.cost = &failing;
+    PolicyLearningSettings settings;
+    settings.maxIterations = 10;
+    std::vector<std::string> failures;
+    settings.onFailure = [&](const std::string& m) { failures.push_back(m); };
+    const PolicyLearningResult r = learnPolicy(problem, *start, settings);
+    CHECK(r.failedEvaluations == 2);
+    if (!nan) {
+      REQUIRE(failures.size() == 2);
+      CHECK(failures[0].find("Cholesky") != std::string::npos);
+    }
+    CHECK(std::isfinite(r.value));
+    CHECK(r.value < r.initialValue);
+  }
+}
+
+TEST_CASE("policy optimisation: a start that cannot be evaluated is kept, not fatal", "[learn]") {
+  Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  FailingCost failing(*p.cost, 0, 1'000'000, false);
+  PolicyEvaluationProblem problem = p.problem;
+  problem.cost = &failing;
+  const PolicyLearningResult r = learnPolicy(problem, *start, PolicyLearningSettings{});
+  CHECK(r.status == "Start_Point_Failed");
+  CHECK(std::isnan(r.value));
+  CHECK(r.policy->params() == start->params());
+}
+
+TEST_CASE("policy optimisation: evaluation limit, bounds and the stop flag", "[learn]") {
+  const Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  {
+    PolicyLearningSettings settings;
+    settings.maxEvaluations = 5;
+    const PolicyLearningResult r = learnPolicy(p.problem, *start, settings);
+    CHECK(r.status == "Maximum_Evaluations_Exceeded");
+    CHECK(r.evaluations == 5);
+  }
+  {
+    PolicyLearningSettings settings;
+    settings.maxIterations = 5;
+    settings.parameterMin = -1.0;
+    settings.parameterMax = 1.0;
+    const PolicyLearningResult r = learnPolicy(p.problem, *start, settings);
+    CHECK(r.policy->params().maxCoeff() <= 1.0);
+    CHECK(r.policy->params().minCoeff() >= -1.0);
+  }
+  {
+    std::atomic<bool> stop{false};
+    PolicyLearningSettings settings;
+    settings.stop = &stop;
+    settings.progress = [&](const PolicyLearningProgress& pr) {
+      if (pr.iteration == 3) stop = true;
+    };
+    const PolicyLearningResult r = learnPolicy(p.problem, *start, settings);
+    CHECK(r.interrupted);
+    CHECK(r.iterations == 3);
+  }
+}
