@@ -17,6 +17,7 @@ enum ExitCode : int {
   kUsage = 2,         ///< bad command line or bad input (pilco::InvalidArgument)
   kNotAvailable = 3,  ///< the subcommand is planned but not part of this version
   kNumerical = 4,     ///< a computation failed numerically (pilco::NumericalError)
+  kInterrupted = 130, ///< stopped by Ctrl-C after saving (as shells report SIGINT)
 };
 
 struct Command {

@@ -1,32 +1,194 @@
-// `pilco evaluate SCENARIO`: predicts the state and cost distributions over the horizon and
-// compares them with rollouts.
-// Planned: in this version it only says that it is not available (exit code 3).
+// `pilco evaluate SCENARIO --model MODEL --policy POLICY --out DIR`: the policy's predicted
+// state and cost distribution over the horizon, its expected cumulative cost (and gradient),
+// and optionally real rollouts on the plant to compare prediction and reality.
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "command.hpp"
+#include "logging.hpp"
+#include "pilco/core/error.hpp"
+#include "pilco/io/atomic_file.hpp"
+#include "pilco/io/io_error.hpp"
+#include "pilco/io/model_file.hpp"
+#include "pilco/io/number_text.hpp"
+#include "pilco/io/policy_file.hpp"
+#include "pilco/io/trajectory_file.hpp"
+#include "pilco/learn/learning_run.hpp"
+#include "pilco/learn/policy_learning.hpp"
+#include "pilco/learn/prediction_table.hpp"
+#include "pilco/learn/trial_outcome.hpp"
+#include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/scenario.hpp"
+#include "pilco/scenario/trajectory.hpp"
+#include "pilco/train/model_io.hpp"
 
 namespace pilco::app {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr const char* kDescription =
-    "Predict the state and cost distributions and compare them with rollouts";
+    "Predict a policy's state and cost distribution, its expected cost (and gradient), and compare with real rollouts";
 
 struct EvaluateOptions {
-  std::string scenario;  ///< path of the YAML scenario file
+  std::string scenario;
+  std::string model;
+  std::string policy;
+  std::string out;
+  bool gradient = false;
+  Index rollouts = 0;
+  std::optional<std::uint64_t> seed;
 };
 
-int runEvaluate(const EvaluateOptions& /*options*/) {
-  return reportNotAvailable("evaluate", "policy learning");
+std::string number(double v) {
+  if (!std::isfinite(v)) return ".nan";
+  return formatShortest(v);
+}
+
+int runEvaluate(const EvaluateOptions& options) {
+  auto log = logger("evaluate");
+  Scenario scenario = loadScenario(options.scenario);
+  if (options.seed) scenario.seed = *options.seed;
+  const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
+  const auto policy = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
+  const GpPredictor dynamics(model, GpKind::Sparse);
+  const auto cost = buildCost(scenario);
+  const PolicyEvaluationProblem problem = evaluationProblem(scenario, dynamics, *cost);
+
+  const ValueResult value = evaluatePolicy(problem, *policy, options.gradient);
+  const Trajectory prediction =
+      predictTrajectory(problem.startMeans.col(0), problem.startCovariance, problem.layout, dynamics,
+                        *policy, *cost, problem.horizon);
+  log->info("expected cumulative cost J = {:.10g} over {} steps ({} start mean{})", value.J, problem.horizon,
+            problem.startMeans.cols(), problem.startMeans.cols() == 1 ? "" : "s");
+
+  // Real rollouts first, so that nothing is written when one fails.
+  const Index H = scenario.learning.horizon;
+  std::vector<ScenarioRollout> rollouts;
+  std::vector<TrialOutcome> outcomes;
+  for (Index k = 0; k < options.rollouts; ++k) {
+    RolloutRequest request;
+    request.seed = trialSeed(scenario.seed, k);
+    request.horizon = H;
+    request.policy = policy->clone();
+    request.policySource = options.policy;
+    rollouts.push_back(runScenarioRollout(scenario, request));
+    outcomes.push_back(assessTrial(scenario, rollouts.back()));
+    log->info("rollout {}: real cost {:.6g} over {} steps{}", k + 1, outcomes.back().realCost,
+              outcomes.back().steps, outcomes.back().solved ? ", solved" : "");
+  }
+
+  const fs::path dir = options.out;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError("cannot create the output folder " + dir.string() + ": " + ec.message());
+
+  writeCsv(dir / "prediction.csv", predictionTable(scenario, prediction));
+
+  // Immediate costs per step, predicted and (with rollouts) real: the seed's figure 4.6.
+  TrajectoryTable costs;
+  costs.columns = {"step", "time", "predicted_cost_mean", "predicted_cost_std"};
+  if (!rollouts.empty()) {
+    costs.columns.emplace_back("real_cost_mean");
+    costs.columns.emplace_back("real_cost_std");
+  }
+  costs.values.resize(H + 1, static_cast<Index>(costs.columns.size()));
+  for (Index t = 0; t <= H; ++t) {
+    const auto k = static_cast<std::size_t>(t);
+    costs.values(t, 0) = static_cast<double>(t);
+    costs.values(t, 1) = static_cast<double>(t) * scenario.simulator.dt;
+    costs.values(t, 2) = prediction.costMean[k];
+    costs.values(t, 3) = prediction.costStd[k];
+    if (rollouts.empty()) continue;
+    double sum = 0, sumSq = 0;
+    for (const auto& r : rollouts) {
+      // Step t's cost; after a constraint stopped the rollout, the cost where it stopped.
+      const Rollout& ro = r.rollout;
+      const double c = t == 0 ? r.startCost(0) : ro.cost(std::min(t, ro.steps) - 1);
+      sum += c;
+      sumSq += c * c;
+    }
+    const double n = static_cast<double>(rollouts.size());
+    costs.values(t, 4) = sum / n;
+    costs.values(t, 5) = n > 1 ? std::sqrt(std::max(0.0, (sumSq - sum * sum / n) / (n - 1))) : 0.0;
+  }
+  costs.comments = {"pilco evaluate: immediate cost per step, predicted by the model and incurred by real rollouts",
+                    "real_cost_std: the spread over the rollouts (sample standard deviation)"};
+  writeCsv(dir / "costs.csv", costs);
+
+  for (std::size_t k = 0; k < rollouts.size(); ++k) {
+    TrajectoryTable table = trajectoryTable(scenario, rollouts[k]);
+    writeCsv(dir / trialFileName(static_cast<Index>(k)), table);
+  }
+
+  if (options.gradient) {
+    // The gradient in the layout of the policy file: each parameter's entry replaced by dJ/dp.
+    auto gradient = policy->clone();
+    gradient->setParams(value.dJdp);
+    PolicyFileData data = policyFileData(scenario, *gradient);
+    std::string text = "# dJ/dp: the gradient of the expected cumulative cost (J = " + number(value.J) +
+                       ") with respect to the parameters of " + options.policy +
+                       ", in its layout (max_control is the policy's, not a gradient)\n";
+    text += formatPolicyYaml(data);
+    writeFileAtomically(dir / "gradient.yaml", text);
+  }
+
+  std::string summary = "# pilco evaluate: expected cost of a policy on a model, and real rollouts\n";
+  summary += "scenario: " + options.scenario + "\nmodel: " + options.model + "\npolicy: " + options.policy + "\n";
+  summary += "horizon: " + std::to_string(problem.horizon) + "\ndiscount: " + number(problem.discount) + "\n";
+  summary += "start_means: " + std::to_string(problem.startMeans.cols()) + "\n";
+  summary += "expected_cost: " + number(value.J) + "\n";
+  if (options.gradient) summary += "gradient_norm: " + number(value.dJdp.norm()) + "\n";
+  summary += "rollouts:";
+  if (rollouts.empty()) summary += " []";
+  summary += "\n";
+  double realSum = 0;
+  for (std::size_t k = 0; k < rollouts.size(); ++k) {
+    const auto& o = outcomes[k];
+    realSum += o.realCost;
+    summary += "  - {file: " + trialFileName(static_cast<Index>(k)) + ", seed: " + std::to_string(rollouts[k].seed) +
+               ", real_cost: " + number(o.realCost) + ", steps: " + std::to_string(o.steps) +
+               ", solved: " + (o.solved ? "true" : "false") + "}\n";
+  }
+  if (!rollouts.empty()) summary += "real_cost_mean: " + number(realSum / static_cast<double>(rollouts.size())) + "\n";
+  writeFileAtomically(dir / "summary.yaml", summary);
+  log->info("results written to {}", dir.string());
+  return kSuccess;
 }
 
 }  // namespace
 
 Command setupEvaluate(CLI::App& parent) {
   auto options = std::make_shared<EvaluateOptions>();
-  auto* sub = parent.add_subcommand("evaluate", plannedDescription(kDescription));
-  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
+  auto* sub = parent.add_subcommand("evaluate", kDescription);
+  sub->footer(
+      "Writes to DIR:\n"
+      "  prediction.csv  the predicted state distribution per step (mean.<v>, cov.<v>.<w>) and\n"
+      "                  the immediate cost's mean and standard deviation\n"
+      "  costs.csv       predicted immediate cost per step and, with --rollouts, the real one\n"
+      "  summary.yaml    the expected cumulative cost J and each rollout's incurred cost\n"
+      "  gradient.yaml   with --gradient: dJ/dp in the layout of the policy file\n"
+      "  trial_000.csv.. with --rollouts K: the K rollouts of the policy on the plant\n"
+      "The prediction starts from the scenario's start distribution (J averages over\n"
+      "start.extra_means as well). Rollout k uses the seed pilco run gives trial k.");
+  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  sub->add_option("--model", options->model, "Dynamics model file (from pilco train)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--policy", options->policy, "Policy file (from pilco learn, or written by hand)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("-o,--out", options->out, "Folder to write the results to (created if needed)")->required();
+  sub->add_flag("--gradient", options->gradient, "Also write dJ/dp (gradient.yaml)");
+  sub->add_option("--rollouts", options->rollouts, "Real rollouts of the policy on the plant (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", options->seed, "Seed of the rollouts (default: the scenario's)");
   return {sub, [options] { return runEvaluate(*options); }};
 }
 

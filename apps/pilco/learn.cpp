@@ -1,31 +1,99 @@
-// `pilco learn SCENARIO`: optimises the policy parameters on the trained GP model and writes them.
-// Planned: in this version it only says that it is not available (exit code 3).
+// `pilco learn SCENARIO --model MODEL --out POLICY`: optimises the policy parameters on a
+// trained dynamics model (Ipopt, limited-memory quasi-Newton) and writes the policy file.
+#include <cmath>
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "command.hpp"
+#include "logging.hpp"
+#include "pilco/core/error.hpp"
+#include "pilco/io/model_file.hpp"
+#include "pilco/io/policy_file.hpp"
+#include "pilco/learn/policy_learning.hpp"
+#include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/scenario.hpp"
+#include "pilco/train/model_io.hpp"
+#include "progress.hpp"
 
 namespace pilco::app {
 
 namespace {
 
-constexpr const char* kDescription =
-    "Optimise the policy parameters on the learned dynamics model";
+constexpr const char* kDescription = "Optimise the policy parameters on the learned dynamics model";
 
 struct LearnOptions {
-  std::string scenario;  ///< path of the YAML scenario file
+  std::string scenario;
+  std::string model;
+  std::string policy;
+  std::string out;
+  std::optional<std::uint64_t> seed;
+  std::optional<Index> maxIterations;
 };
 
-int runLearn(const LearnOptions& /*options*/) {
-  return reportNotAvailable("learn", "policy learning");
+int runLearn(const LearnOptions& options) {
+  auto log = logger("learn");
+  Scenario scenario = loadScenario(options.scenario);
+  if (options.seed) scenario.seed = *options.seed;
+  const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
+  std::unique_ptr<Policy> start;
+  if (options.policy.empty()) {
+    Rng rng(scenario.seed);
+    start = buildInitialPolicy(scenario, rng);
+    log->info("starting from the scenario's initial {} policy (seed {})", scenario.policyType, scenario.seed);
+  } else {
+    start = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
+    log->info("starting from {}", options.policy);
+  }
+  const GpPredictor dynamics(model, GpKind::Sparse);
+  const auto cost = buildCost(scenario);
+  const PolicyEvaluationProblem problem = evaluationProblem(scenario, dynamics, *cost);
+  PolicyLearningSettings settings = policyLearningSettings(scenario);
+  if (options.maxIterations) settings.maxIterations = *options.maxIterations;
+  OptimisationProgressLog progress(log);
+  settings.progress = [&](const PolicyLearningProgress& p) { progress.report(p); };
+  settings.onFailure = [&](const std::string& m) { progress.failure(m); };
+  const StopOnInterrupt stop;
+  settings.stop = stop.flag();
+  log->info("{} parameters, {} model points, horizon {}, {} start mean{}; at most {} iterations, {} evaluations",
+            start->numParams(), model.inputs.rows(), problem.horizon, problem.startMeans.cols(),
+            problem.startMeans.cols() == 1 ? "" : "s", settings.maxIterations, settings.maxEvaluations);
+  const PolicyLearningResult r = learnPolicy(problem, *start, settings);
+  logLearningResult(*log, r);
+  if (r.interrupted) {
+    log->warn("interrupted: the best policy so far is written to {}", options.out);
+  }
+  writePolicyFile(options.out, policyFileData(scenario, *r.policy));
+  log->info("policy written to {}", options.out);
+  return r.status == "Start_Point_Failed" ? kNumerical : kSuccess;
 }
 
 }  // namespace
 
 Command setupLearn(CLI::App& parent) {
   auto options = std::make_shared<LearnOptions>();
-  auto* sub = parent.add_subcommand("learn", plannedDescription(kDescription));
-  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
+  auto* sub = parent.add_subcommand("learn", kDescription);
+  sub->footer(
+      "Minimises the expected cumulative cost J(p) = sum_t gamma^t E[c(x_t)] of the policy,\n"
+      "predicted by moment matching on the model from the scenario's start distribution, with\n"
+      "its exact gradient, by Ipopt (limited-memory quasi-Newton). Limits come from\n"
+      "learning.optimiser (max_iterations, evaluations_per_iteration, tolerance, memory) and\n"
+      "learning.parameter_bounds. Progress is logged; the best parameters evaluated are written,\n"
+      "whatever the optimiser's status. Ctrl-C stops the optimisation and writes the best so far.\n"
+      "Exit code 4 when not even the start policy can be evaluated on the model.");
+  sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  sub->add_option("--model", options->model, "Dynamics model file (from pilco train)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--policy", options->policy,
+                  "Start policy file (default: the scenario's initial policy, drawn from --seed)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("-o,--out", options->out, "Policy file to write (YAML)")->required();
+  sub->add_option("--seed", options->seed, "Seed of the initial policy (default: the scenario's)");
+  sub->add_option("--max-iterations", options->maxIterations,
+                  "Optimiser iterations (default: learning.optimiser.max_iterations)")
+      ->check(CLI::PositiveNumber);
   return {sub, [options] { return runLearn(*options); }};
 }
 

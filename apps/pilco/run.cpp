@@ -1,32 +1,146 @@
-// `pilco run SCENARIO`: runs the whole learning loop, stage after stage, writing every stage's
-// files to the run folder.
-// Planned: in this version it only says that it is not available (exit code 3).
+// `pilco run SCENARIO`: the whole learning loop (random rollouts, then train model -> learn
+// policy -> apply it, N times) in a run folder that keeps every stage; `--resume DIR`
+// continues an interrupted run.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "command.hpp"
+#include "logging.hpp"
+#include "pilco/core/error.hpp"
+#include "pilco/learn/learning_run.hpp"
+#include "pilco/scenario/scenario.hpp"
+#include "progress.hpp"
 
 namespace pilco::app {
 
 namespace {
 
-constexpr const char* kDescription =
-    "Run the whole learning loop: rollout, train, learn, evaluate";
+constexpr const char* kDescription = "Learn a controller from scratch: the full PILCO loop";
 
-struct RunOptions {
-  std::string scenario;  ///< path of the YAML scenario file
+struct RunCliOptions {
+  std::string scenario;
+  std::string out;
+  std::string resume;
+  std::optional<std::uint64_t> seed;
+  std::optional<Index> iterations;
+  bool stopWhenSolved = false;
 };
 
-int runRun(const RunOptions& /*options*/) {
-  return reportNotAvailable("run", "policy learning");
+std::string seconds(double s) {
+  if (!std::isfinite(s)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", s);
+  return text;
+}
+
+std::string cost(double c) {
+  if (!std::isfinite(c)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", c);
+  return text;
+}
+
+/// Logs to stderr, one table line per trial on stdout.
+class ConsoleObserver final : public RunObserver {
+ public:
+  ConsoleObserver() : log_(logger("run")), progress_(log_) {}
+  void info(const std::string& message) override { log_->info("{}", message); }
+  void warning(const std::string& message) override { log_->warn("{}", message); }
+  void optimisation(const PolicyLearningProgress& p) override {
+    if (p.iteration == 0) progress_ = OptimisationProgressLog(log_);
+    progress_.report(p);
+  }
+  void trial(const TrialRecord& r) override {
+    if (!headerPrinted_) {
+      std::printf("%5s %4s %6s %10s %10s %6s %8s %8s %8s\n", "trial", "iter", "points", "predicted", "real",
+                  "solved", "train_s", "learn_s", "apply_s");
+      headerPrinted_ = true;
+    }
+    std::printf("%5lld %4lld %6lld %10s %10s %6s %8s %8s %8s\n", static_cast<long long>(r.trial),
+                static_cast<long long>(r.iteration), static_cast<long long>(r.dataPoints),
+                cost(r.predictedCost).c_str(), cost(r.realCost).c_str(), r.solved ? "yes" : "no",
+                seconds(r.trainSeconds).c_str(), seconds(r.learnSeconds).c_str(), seconds(r.rolloutSeconds).c_str());
+    std::fflush(stdout);
+  }
+
+ private:
+  std::shared_ptr<spdlog::logger> log_;
+  OptimisationProgressLog progress_;
+  bool headerPrinted_ = false;
+};
+
+int runRun(const RunCliOptions& options) {
+  auto log = logger("run");
+  if (options.resume.empty() == options.scenario.empty())
+    throw InvalidArgument("pilco run: give either a SCENARIO file or --resume DIR");
+  ConsoleObserver observer;
+  const StopOnInterrupt stop;
+  RunOptions run;
+  run.stop = stop.flag();
+  run.observer = &observer;
+  run.stopWhenSolved = options.stopWhenSolved;
+  RunSummary summary;
+  if (!options.resume.empty()) {
+    if (options.seed) throw InvalidArgument("pilco run --resume: the seed is the run's; --seed cannot change it");
+    run.directory = options.resume;
+    run.iterations = options.iterations.value_or(0);
+    log->info("resuming the run in {}", run.directory.string());
+    summary = resumeRun(run);
+  } else {
+    const Scenario scenario = loadScenario(options.scenario);
+    run.seed = options.seed.value_or(scenario.seed);
+    run.iterations = options.iterations.value_or(scenario.learning.iterations);
+    run.directory = options.out.empty() ? "runs/" + scenario.name + "-seed" + std::to_string(run.seed) : options.out;
+    log->info("{}: {} random rollout{}, then {} iterations; seed {}; run folder {}", scenario.name,
+              scenario.learning.randomRollouts, scenario.learning.randomRollouts == 1 ? "" : "s", run.iterations,
+              run.seed, run.directory.string());
+    summary = startRun(scenario, options.scenario, run);
+  }
+  switch (summary.status) {
+    case RunStatus::Interrupted:
+      log->warn("interrupted after {} trials, everything finished is saved; continue with `pilco run --resume {}`",
+                summary.trials.size(), run.directory.string());
+      return kInterrupted;
+    case RunStatus::Solved:
+    case RunStatus::Completed:
+      break;
+  }
+  if (summary.firstSolved)
+    log->info("first solved at trial {}; {} trials in {}, {:.1f} s", *summary.firstSolved, summary.trials.size(),
+              run.directory.string(), summary.seconds);
+  else
+    log->info("not solved in {} trials; results in {}, {:.1f} s", summary.trials.size(), run.directory.string(),
+              summary.seconds);
+  return kSuccess;
 }
 
 }  // namespace
 
 Command setupRun(CLI::App& parent) {
-  auto options = std::make_shared<RunOptions>();
-  auto* sub = parent.add_subcommand("run", plannedDescription(kDescription));
+  auto options = std::make_shared<RunCliOptions>();
+  auto* sub = parent.add_subcommand("run", kDescription);
+  sub->footer(
+      "J random rollouts (learning.random_rollouts), then N iterations (learning.iterations) of:\n"
+      "train the GP dynamics model on all trials, learn the policy on it (warm-started from the\n"
+      "previous one), apply it to the plant and add the trial. The run folder keeps the\n"
+      "effective scenario, every trial (trial_<k>.csv), model and policy (model_<i>.yaml,\n"
+      "policy_<i>.yaml), prediction (prediction_<i>.csv) and trials.csv, one row per trial:\n"
+      "data points, predicted and real cost, success (learning.success), seconds per stage.\n"
+      "One line per trial goes to stdout, progress to stderr. Ctrl-C stops after saving what is\n"
+      "finished (exit code 130); `pilco run --resume DIR` continues and reaches the same result\n"
+      "as an uninterrupted run.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
+  sub->add_option("-o,--out", options->out, "Run folder (default: runs/<name>-seed<seed>)");
+  sub->add_option("--resume", options->resume, "Continue the run in this folder")->check(CLI::ExistingDirectory);
+  sub->add_option("--seed", options->seed, "Seed of the run (default: the scenario's)");
+  sub->add_option("--iterations", options->iterations,
+                  "Learning iterations N (default: learning.iterations; with --resume: extend the run)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--stop-when-solved", options->stopWhenSolved, "End the run after the first solved trial");
   return {sub, [options] { return runRun(*options); }};
 }
 

@@ -457,17 +457,19 @@ RunSummary startRun(const Scenario& scenario, const std::string& scenarioSource,
   if (fs::exists(dir / "run.yaml"))
     throw InvalidArgument(dir.string() + " already holds a run; continue it with `pilco run --resume " +
                           dir.string() + "` or choose another --out");
-  if (options.iterations < 1) throw InvalidArgument("a run needs at least one iteration");
+  RunOptions opt = options;
+  if (opt.iterations == 0) opt.iterations = scenario.learning.iterations;
+  if (opt.iterations < 1) throw InvalidArgument("a run needs at least one iteration");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IoError("cannot create the run folder " + dir.string() + ": " + ec.message());
   writeFileAtomically(dir / "scenario.yaml", effectiveYaml(scenario));
   // Written last: a folder with run.yaml is a run that can be resumed.
   writeFileAtomically(dir / "run.yaml",
-                      formatRunFile({scenarioSource, options.seed, options.iterations, options.stopWhenSolved}));
+                      formatRunFile({scenarioSource, opt.seed, opt.iterations, opt.stopWhenSolved}));
   Scenario sc = loadScenario(dir / "scenario.yaml");  // what a resumed run will see
-  sc.seed = options.seed;
-  return Run(std::move(sc), options).execute({});
+  sc.seed = opt.seed;
+  return Run(std::move(sc), opt).execute({});
 }
 
 RunSummary resumeRun(RunOptions options) {

@@ -63,7 +63,8 @@ class RunObserver {
 struct RunOptions {
   std::filesystem::path directory;
   std::uint64_t seed = 1;
-  Index iterations = 1;            ///< N
+  /// N (0: the scenario's learning.iterations; on resume: the run's)
+  Index iterations = 0;
   bool stopWhenSolved = false;     ///< end the run after the first solved trial
   const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by SIGINT) to stop after saving
   RunObserver* observer = nullptr;

@@ -1,0 +1,180 @@
+// The learning loop in a run folder: its files, the per-trial table, interruption and resume
+// (the same result as an uninterrupted run), and the checks of run folders.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "pilco/core/error.hpp"
+#include "pilco/io/atomic_file.hpp"
+#include "pilco/io/io_error.hpp"
+#include "pilco/learn/learning_run.hpp"
+#include "pilco/scenario/scenario.hpp"
+
+using namespace pilco;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRoot = std::string(PILCO_REFERENCE_DIR) + "/../../..";
+
+/// The pendulum scenario, made small: 15 steps, 8 basis functions, 10 optimiser iterations.
+Scenario smallPendulum() {
+  YAML::Node n = YAML::Load(readFile(kRoot + "/configs/pendulum.yaml"));
+  n["learning"]["horizon"] = 15;
+  n["learning"]["iterations"] = 2;
+  n["learning"]["optimiser"]["max_iterations"] = 10;
+  n["policy"]["basis_functions"] = 8;
+  YAML::Emitter e;
+  e << n;
+  return parseScenario(e.c_str(), "small_pendulum.yaml");
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("pilco_test_run_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+/// Stops the run at a chosen point (as Ctrl-C does) and records what it was told.
+class Interrupter final : public RunObserver {
+ public:
+  std::atomic<bool> stop{false};
+  std::string stopAtInfo;      ///< stop when an info message contains this
+  Index stopAtIteration = -1;  ///< or at this optimiser iteration of the second optimisation
+  std::vector<TrialRecord> trials;
+  int optimisations = 0;
+  void info(const std::string& m) override {
+    if (!stopAtInfo.empty() && m.find(stopAtInfo) != std::string::npos) stop = true;
+  }
+  void trial(const TrialRecord& r) override { trials.push_back(r); }
+  void optimisation(const PolicyLearningProgress& p) override {
+    if (p.iteration == 0) ++optimisations;
+    if (optimisations == 2 && p.iteration == stopAtIteration) stop = true;
+  }
+};
+
+std::string text(const fs::path& p) { return readFile(p); }
+
+/// A file without its comment lines (a trajectory file's comments name the folder).
+std::string data(const fs::path& p) {
+  std::string out;
+  std::istringstream in(readFile(p));
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind('#', 0) != 0) out += line + "\n";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("run: the folder holds every stage, and the per-trial table describes the trials", "[learn][run]") {
+  const Scenario sc = smallPendulum();
+  const fs::path dir = freshDir("files");
+  RunOptions options;
+  options.directory = dir;
+  options.seed = 5;
+  options.iterations = 2;
+  Interrupter observer;
+  options.observer = &observer;
+  const RunSummary s = startRun(sc, "small_pendulum.yaml", options);
+  CHECK(s.status == RunStatus::Completed);
+  REQUIRE(s.trials.size() == 3);
+  for (const char* f : {"run.yaml", "scenario.yaml", "trials.csv", "trial_000.csv", "trial_001.csv", "trial_002.csv",
+                        "policy_000.yaml", "policy_001.yaml", "policy_002.yaml", "model_001.yaml", "model_002.yaml",
+                        "prediction_001.csv", "prediction_002.csv", "learning_001.yaml", "learning_002.yaml"})
+    CHECK(fs::exists(dir / f));
+  CHECK(observer.trials.size() == 3);
+  CHECK(s.trials[0].iteration == 0);
+  CHECK(std::isnan(s.trials[0].predictedCost));
+  CHECK(s.trials[1].dataPoints == 15);
+  CHECK(s.trials[2].dataPoints == 30);
+  for (std::size_t k = 1; k < 3; ++k) {
+    CHECK(s.trials[k].iteration == static_cast<Index>(k));
+    CHECK(std::isfinite(s.trials[k].predictedCost));
+    CHECK(s.trials[k].realCost > 0);
+    CHECK(s.trials[k].realCost <= 15.0);  // 15 steps of a cost in [0, 1]
+    CHECK(s.trials[k].optimiserIterations <= 10);
+  }
+  // The table has one row per trial after its header (and a comment line).
+  const std::string table = text(dir / "trials.csv");
+  CHECK(std::count(table.begin(), table.end(), '\n') == 5);
+  CHECK(table.find("trial,iteration,data_points,predicted_cost,real_cost") != std::string::npos);
+  // The same seed gives the same run.
+  const fs::path again = freshDir("files_again");
+  options.directory = again;
+  options.observer = nullptr;
+  (void)startRun(sc, "small_pendulum.yaml", options);
+  for (const char* f : {"trial_002.csv", "policy_002.yaml", "prediction_002.csv"})
+    CHECK(data(dir / f) == data(again / f));
+  // A folder that holds a run is not overwritten.
+  CHECK_THROWS_AS(startRun(sc, "small_pendulum.yaml", options), InvalidArgument);
+  fs::remove_all(dir);
+  fs::remove_all(again);
+}
+
+TEST_CASE("run: interrupted and resumed, it reaches the same result as an uninterrupted run", "[learn][run]") {
+  const Scenario sc = smallPendulum();
+  RunOptions options;
+  options.seed = 11;
+  options.iterations = 2;
+  options.directory = freshDir("whole");
+  const RunSummary whole = startRun(sc, "small_pendulum.yaml", options);
+  REQUIRE(whole.status == RunStatus::Completed);
+
+  // Interrupted inside the second policy optimisation, and after the second model's training.
+  for (const bool inOptimisation : {true, false}) {
+    Interrupter observer;
+    if (inOptimisation) observer.stopAtIteration = 3;
+    else observer.stopAtInfo = "iteration 2: training";
+    RunOptions parted = options;
+    parted.directory = freshDir(inOptimisation ? "parted_opt" : "parted_train");
+    parted.observer = &observer;
+    parted.stop = &observer.stop;
+    const RunSummary first = startRun(sc, "small_pendulum.yaml", parted);
+    CHECK(first.status == RunStatus::Interrupted);
+    CHECK(first.trials.size() == 2);
+    CHECK(fs::exists(parted.directory / "model_002.yaml"));
+    CHECK_FALSE(fs::exists(parted.directory / "policy_002.yaml"));  // the unfinished stage left nothing
+    CHECK_FALSE(fs::exists(parted.directory / "learning_002.yaml"));
+
+    RunOptions resume;
+    resume.directory = parted.directory;
+    const RunSummary second = resumeRun(resume);
+    CHECK(second.status == RunStatus::Completed);
+    REQUIRE(second.trials.size() == 3);
+    for (const char* f : {"trial_000.csv", "trial_001.csv", "trial_002.csv", "policy_001.yaml", "policy_002.yaml",
+                          "prediction_002.csv"})
+      CHECK(data(parted.directory / f) == data(options.directory / f));
+    for (std::size_t k = 0; k < 3; ++k) {
+      CHECK(second.trials[k].realCost == whole.trials[k].realCost);
+      CHECK(second.trials[k].solved == whole.trials[k].solved);
+    }
+    CHECK(second.trials[2].predictedCost == whole.trials[2].predictedCost);
+    fs::remove_all(parted.directory);
+  }
+
+  // A completed run is extended by asking for more iterations.
+  RunOptions more;
+  more.directory = options.directory;
+  more.iterations = 3;
+  const RunSummary extended = resumeRun(more);
+  CHECK(extended.trials.size() == 4);
+  CHECK(YAML::Load(text(options.directory / "run.yaml"))["iterations"].as<int>() == 3);
+  fs::remove_all(options.directory);
+}
+
+TEST_CASE("run: resuming a folder that is not a run is an error naming it", "[learn][run]") {
+  const fs::path dir = freshDir("not_a_run");
+  fs::create_directories(dir);
+  RunOptions options;
+  options.directory = dir;
+  CHECK_THROWS_WITH(resumeRun(options), Catch::Contains(dir.string()) && Catch::Contains("run.yaml"));
+  writeFileAtomically(dir / "run.yaml", "seed: [1\n");
+  CHECK_THROWS_AS(resumeRun(options), IoError);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,114 @@
+// Real cost and success of a trial, and the start distribution of policy evaluation.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "pilco/core/random.hpp"
+#include "pilco/learn/start_state.hpp"
+#include "pilco/learn/trial_outcome.hpp"
+#include "pilco/scenario/scenario.hpp"
+
+using namespace pilco;
+
+namespace {
+
+const std::string kRoot = std::string(PILCO_REFERENCE_DIR) + "/../../..";
+
+/// A trial of the cart-pole scenario (H = 40, dt = 0.1) with the given latent costs c(z_1..z_T).
+ScenarioRollout trialWithCosts(const Vec& costs, bool stopped = false) {
+  ScenarioRollout t;
+  t.rollout.cost = costs;
+  t.rollout.steps = costs.size();
+  t.rollout.stoppedByConstraint = stopped;
+  t.startCost = Vec::Constant(1, 1.0);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("trial outcome: real cost and the success criterion of the last second", "[learn]") {
+  Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  REQUIRE(sc.learning.horizon == 40);
+  REQUIRE(sc.learning.success.costBelow == 0.2);
+  REQUIRE(sc.learning.success.overLast == 1.0);
+  Vec costs = Vec::Constant(40, 0.1);
+  costs.head(29).setConstant(0.9);  // steps 1..29 high, 30..40 (the last second) low
+  TrialOutcome o = assessTrial(sc, trialWithCosts(costs));
+  CHECK(o.realCost == Approx(29 * 0.9 + 11 * 0.1));
+  CHECK(o.solved);
+  CHECK(o.finalCost == 0.1);
+  costs(29) = 0.25;  // step 30, at t = 3.0 s: inside the last second
+  CHECK_FALSE(assessTrial(sc, trialWithCosts(costs)).solved);
+  costs(29) = 0.1;
+  costs(28) = 0.25;  // step 29, at t = 2.9 s: before it
+  CHECK(assessTrial(sc, trialWithCosts(costs)).solved);
+  // A constraint that ends the rollout fails it; the missing steps cost what the last did.
+  const Vec shortCosts = Vec::Constant(10, 0.05);
+  o = assessTrial(sc, trialWithCosts(shortCosts, true));
+  CHECK_FALSE(o.solved);
+  CHECK(o.realCost == Approx(40 * 0.05));
+  // Discounting.
+  sc.costBlock["discount"] = 0.5;
+  o = assessTrial(sc, trialWithCosts(Vec::Constant(40, 1.0)));
+  CHECK(o.realCost == Approx(1.0 - std::pow(0.5, 40)));
+}
+
+TEST_CASE("start distribution: ODE states exactly, augmented variables by cubature (Monte Carlo check)", "[learn]") {
+  const Scenario cp = loadScenario(kRoot + "/configs/cartpole.yaml");
+  const StartDistribution s = predictionStart(cp);
+  // indices.state [x, v, dtheta, theta] from start.mean/std over [x, v, dtheta, theta].
+  CHECK(s.means.cols() == 1);
+  CHECK(s.means.col(0).isZero());
+  CHECK(s.covariance.isApprox(0.01 * Mat::Identity(4, 4)));
+
+  // The unicycle predicts xc, yc (the origin in its own frame), nonlinear in x, y and the yaw.
+  const Scenario uni = loadScenario(kRoot + "/configs/unicycle.yaml");
+  const StartDistribution u = predictionStart(uni);
+  const auto D = static_cast<Index>(uni.predicted.size());
+  Rng rng(3);
+  constexpr int kSamples = 200000;
+  Vec mean = Vec::Zero(D);
+  Mat second = Mat::Zero(D, D);
+  const auto nOde = static_cast<Index>(uni.odeStates.size());
+  for (int k = 0; k < kSamples; ++k) {
+    Vec z = uni.startMean + uni.startStd.cwiseProduct(rng.normalVector(uni.startStd.size()));
+    const Vec aug = uni.dynamics->augment(z);
+    Vec x(D);
+    for (Index i = 0; i < D; ++i) {
+      const Index f = uni.predictedInFull[static_cast<std::size_t>(i)];
+      x(i) = f < nOde ? z(f) : aug(f - nOde);
+    }
+    mean += x;
+    second += x * x.transpose();
+  }
+  mean /= kSamples;
+  const Mat cov = second / kSamples - mean * mean.transpose();
+  for (Index i = 0; i < D; ++i) {
+    const double se = std::sqrt(cov(i, i) / kSamples);
+    CHECK(std::abs(u.means(i, 0) - mean(i)) <= 4 * se + 1e-12);
+    for (Index j = 0; j < D; ++j) {
+      // Standard error of a covariance entry of a near-Gaussian: sqrt((s_ii s_jj + s_ij^2) / n).
+      const double seCov = std::sqrt((cov(i, i) * cov(j, j) + cov(i, j) * cov(i, j)) / kSamples);
+      CHECK(std::abs(u.covariance(i, j) - cov(i, j)) <= 4 * seCov + 1e-12);
+    }
+  }
+  // xc and yc do spread: their variance is about that of x and y (0.1^2).
+  for (const char* name : {"xc", "yc"}) {
+    const auto it = std::find(uni.predicted.begin(), uni.predicted.end(), name);
+    REQUIRE(it != uni.predicted.end());
+    const auto i = static_cast<Index>(it - uni.predicted.begin());
+    CHECK(u.covariance(i, i) == Approx(0.01).epsilon(0.05));
+  }
+}
+
+TEST_CASE("start distribution: extra start means give one column each", "[learn]") {
+  Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  Vec other(4);
+  other << 0.5, 0, 0, 0.1;
+  sc.extraStartMeans.push_back(other);
+  const StartDistribution s = predictionStart(sc);
+  REQUIRE(s.means.cols() == 2);
+  // indices.state is [x, v, dtheta, theta], the ODE order is [x, v, dtheta, theta].
+  CHECK(s.means(0, 1) == 0.5);
+  CHECK(s.means(3, 1) == 0.1);
+}
