@@ -44,5 +44,8 @@ learning:
   horizon: 100                        # T = 5 s
   random_rollouts: 1
   iterations: 40
+  success:                            # solved: both links upright above x = 0
+    cost_below: 0.2
+    over_last: 1.0                    # the last second of the 5 s horizon
   optimiser:
     max_iterations: 150

@@ -47,5 +47,8 @@ learning:
   horizon: 40                         # T = 4 s
   random_rollouts: 1                  # J
   iterations: 15                      # N
+  success:                            # solved: the pole tip stays near upright above x = 0
+    cost_below: 0.2                   #   (immediate cost of the noise-free state < 0.2)
+    over_last: 1.0                    #   over the last second of the 4 s horizon
   optimiser:
     max_iterations: 150               # opt.length

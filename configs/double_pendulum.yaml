@@ -43,5 +43,8 @@ learning:
   horizon: 30                         # T = 3 s
   random_rollouts: 1
   iterations: 20
+  success:                            # solved: both links stay near upright
+    cost_below: 0.2
+    over_last: 1.0                    # the last second of the 3 s horizon
   optimiser:
     max_iterations: 150

@@ -54,5 +54,8 @@ learning:
   horizon: 67                         # T = 10 s
   random_rollouts: 10
   iterations: 40
+  success:                            # solved: upright near the origin at the end, and it
+    cost_below: 0.2                   #   never fell over (a fall ends the rollout: a failure)
+    over_last: 1.0                    # the last second of the 10 s horizon
   optimiser:
     max_iterations: 150

@@ -48,10 +48,7 @@ function(pilco_cli_test title)
   set_tests_properties("cli: ${title}" PROPERTIES LABELS cli)
 endfunction()
 
-pilco_cli_test("--help lists every planned subcommand" help)
-foreach(command learn evaluate run)
-  pilco_cli_test("${command} is not available yet and exits 3" unavailable ${command})
-endforeach()
+pilco_cli_test("--help lists every subcommand" help)
 pilco_cli_test("an unknown option exits 2" unknown-option)
 pilco_cli_test("an invalid option value exits 2" bad-value)
 pilco_cli_test("a missing or unknown subcommand exits 2" no-subcommand)
@@ -66,6 +63,8 @@ pilco_cli_test("rollout: the same seed gives the same file for every config" rol
 pilco_cli_test("rollout: --no-noise, --start, --actions, --policy, --horizon and bad requests" rollout-options)
 pilco_cli_test("every broken scenario file exits 2 with its message and writes nothing" broken)
 pilco_cli_test("train and predict: model files, diagnostics, held-out errors, bad trajectories" train-predict)
+pilco_cli_test("learn and evaluate from hand-written model and policy files; bad files" learn-evaluate)
+pilco_cli_test("run: the run folder, one line per trial, --resume, Ctrl-C" run-resume)
 
 # ------------------------------------------------------------------------------------------------
 # Scenario files against the JSON Schema, with a real validator (python3-jsonschema). Label: schema.

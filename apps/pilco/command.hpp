@@ -4,7 +4,6 @@
 // line, then runs the one subcommand that was given and maps exceptions to exit codes.
 #include <functional>
 #include <string>
-#include <string_view>
 
 #include <CLI/CLI.hpp>
 
@@ -15,7 +14,6 @@ enum ExitCode : int {
   kSuccess = 0,       ///< the command did what was asked
   kFailure = 1,       ///< a check failed, or an unexpected error
   kUsage = 2,         ///< bad command line or bad input (pilco::InvalidArgument)
-  kNotAvailable = 3,  ///< the subcommand is planned but not part of this version
   kNumerical = 4,     ///< a computation failed numerically (pilco::NumericalError)
   kInterrupted = 130, ///< stopped by Ctrl-C after saving (as shells report SIGINT)
 };
@@ -24,16 +22,6 @@ struct Command {
   CLI::App* app = nullptr;   ///< the registered subcommand, owned by the parent CLI::App
   std::function<int()> run;  ///< runs it with the parsed options; returns the exit code
 };
-
-/// For subcommands that are planned but not built yet: prints
-/// "pilco <name>: not available in this version; it arrives with <arrivesWith>" to stderr
-/// and returns kNotAvailable.
-int reportNotAvailable(std::string_view name, std::string_view arrivesWith);
-
-/// The one-line description of a planned subcommand in `pilco --help`, marked as such.
-inline std::string plannedDescription(std::string_view purpose) {
-  return std::string(purpose) + " (not available yet)";
-}
 
 // One per file, in the order they appear in `pilco --help`.
 Command setupCheck(CLI::App& parent);

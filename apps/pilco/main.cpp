@@ -23,7 +23,7 @@ using namespace pilco::app;
 
 constexpr const char* kExitCodes =
     "Exit codes: 0 success; 1 a check failed or an unexpected error; 2 invalid command line or "
-    "input; 3 subcommand not available in this version; 4 numerical failure; 130 interrupted by "
+    "input; 4 numerical failure; 130 interrupted by "
     "Ctrl-C after saving (pilco run).";
 
 int runGuarded(const Command& command) {

@@ -8,8 +8,7 @@ pilco=$1
 case_name=$2
 arg=${3:-}
 
-planned=(learn evaluate run)
-available=(check list schema rollout train predict check-gradients)
+available=(check list schema rollout train predict learn evaluate run check-gradients)
 out=$(mktemp)
 err=$(mktemp)
 work=$(mktemp -d)
@@ -38,26 +37,12 @@ case $case_name in
   help)
     run --help
     expect_code 0
-    for name in "${planned[@]}"; do
-      grep -Eq "^ +$name +.*\(not available yet\)$" "$out" \
-        || fail "'$name' is not listed as '(not available yet)' in --help"
-    done
     for name in "${available[@]}"; do
       grep -Eq "^ +$name +[A-Z]" "$out" || fail "'$name' is not listed in --help"
       if grep -E "^ +$name " "$out" | grep -q "not available"; then
         fail "$name is marked as not available"
       fi
     done
-    ;;
-  unavailable)
-    # With and without a scenario argument where the subcommand takes one.
-    run "$arg" configs/cartpole.yaml
-    expect_code 3
-    [[ -s $out ]] && fail "a subcommand that is not available wrote to stdout"
-    grep -Eq "^pilco $arg: not available in this version; it arrives with policy learning$" "$err" \
-      || fail "missing or wrong 'not available' message"
-    run "$arg"
-    expect_code 3
     ;;
   unknown-option)
     run --no-such-option
@@ -278,6 +263,122 @@ YAML
     run predict configs/cartpole.yaml --model "$work/model.yaml" --data "$work/r4.csv"
     expect_code 2
     grep -q "are not the scenario's" "$err" || fail "no message for a model of another scenario"
+    ;;
+  learn-evaluate)
+    # A model and a policy written by hand in the documented formats (pendulum: inputs
+    # dtheta, sin(theta), cos(theta), u; outputs dtheta, theta).
+    cat >"$work/model.yaml" <<'YAML'
+inputs: [dtheta, sin(theta), cos(theta), u]
+outputs: [dtheta, theta]
+hyper_parameters:
+  - [1.0, 0.5]
+  - [0.0, 0.0]
+  - [0.0, 0.0]
+  - [0.5, 0.5]
+  - [0.5, -1.0]
+  - [-4.0, -4.0]
+training_inputs:
+  - [0.0, 0.0, 1.0, 0.0]
+  - [0.5, 0.1, 0.99, 1.0]
+  - [-0.5, -0.1, 0.99, -1.0]
+  - [1.0, 0.3, 0.95, 2.0]
+  - [-1.0, -0.3, 0.95, -2.0]
+  - [2.0, 0.8, 0.6, 2.5]
+training_targets:
+  - [0.0, 0.0]
+  - [0.2, 0.06]
+  - [-0.2, -0.06]
+  - [0.5, 0.12]
+  - [-0.5, -0.12]
+  - [0.4, 0.22]
+inducing_inputs: []
+YAML
+    cat >"$work/start.yaml" <<'YAML'
+type: linear
+inputs: [dtheta, sin(theta), cos(theta)]
+max_control: [2.5]
+weights:
+  - [0.1, -0.2, 0.05]
+bias: [0.1]
+YAML
+    run learn configs/pendulum.yaml --model "$work/model.yaml" --policy "$work/start.yaml" --max-iterations 15 \
+      --out "$work/learned.yaml"
+    expect_code 0
+    grep -Eq "J [0-9.e+-]+ -> [0-9.e+-]+ in [0-9]+ iterations, [0-9]+ evaluations" "$err" \
+      || fail "learn does not report the objective, iterations and evaluations"
+    grep -q "^type: linear" "$work/learned.yaml" || fail "the learned policy is not a linear policy file"
+    run evaluate configs/pendulum.yaml --model "$work/model.yaml" --policy "$work/learned.yaml" --gradient \
+      --rollouts 2 --out "$work/eval"
+    expect_code 0
+    for f in prediction.csv costs.csv summary.yaml gradient.yaml trial_000.csv trial_001.csv; do
+      [[ -s $work/eval/$f ]] || fail "evaluate did not write $f"
+    done
+    grep -Eq "^expected_cost: [0-9.e+-]+$" "$work/eval/summary.yaml" || fail "no expected cost in the summary"
+    grep -q "^step,time,mean.dtheta,mean.theta,cov.dtheta.dtheta,cov.dtheta.theta,cov.theta.theta,cost_mean,cost_std$" \
+      "$work/eval/prediction.csv" || fail "wrong prediction header"
+    grep -q "^step,time,predicted_cost_mean,predicted_cost_std,real_cost_mean,real_cost_std$" \
+      "$work/eval/costs.csv" || fail "wrong costs header"
+    # 41 rows for H = 40: steps 0..40.
+    [[ $(grep -vc '^#' "$work/eval/prediction.csv") -eq 42 ]] || fail "the prediction does not have H + 1 rows"
+    # The gradient file is a policy file of the same shape: learn can read it.
+    grep -q "^weights:" "$work/eval/gradient.yaml" || fail "the gradient is not in the policy file layout"
+    run evaluate configs/pendulum.yaml --model "$work/model.yaml" --policy "$work/eval/gradient.yaml" --out "$work/eval2"
+    expect_code 0
+    # The scenario's initial policy when none is given.
+    run learn configs/pendulum.yaml --model "$work/model.yaml" --max-iterations 3 --out "$work/rbf.yaml"
+    expect_code 0
+    grep -q "^type: rbf" "$work/rbf.yaml" || fail "learn without --policy does not start from the scenario's RBF policy"
+    # Bad input: exit 2, the file named, nothing written.
+    run learn configs/cartpole.yaml --model "$work/model.yaml" --out "$work/bad.yaml"
+    expect_code 2
+    [[ -e $work/bad.yaml ]] && fail "a failed learn wrote a policy"
+    sed 's/sin(theta), cos(theta)\]/sin(theta)]/' "$work/start.yaml" >"$work/wrong.yaml"
+    run evaluate configs/pendulum.yaml --model "$work/model.yaml" --policy "$work/wrong.yaml" --out "$work/eval3"
+    expect_code 2
+    grep -q "wrong.yaml" "$err" || fail "the error does not name the bad policy file"
+    [[ -e $work/eval3 ]] && fail "a failed evaluate created its folder"
+    sed 's/- \[0.4, 0.22\]/- [0.4, .nan]/' "$work/model.yaml" >"$work/nan.yaml"
+    run learn configs/pendulum.yaml --model "$work/nan.yaml" --out "$work/bad.yaml"
+    expect_code 2
+    grep -q "nan.yaml:" "$err" || fail "the error does not name the model file with NaN"
+    ;;
+  run-resume)
+    # A small pendulum run: 15 steps, 2 iterations, 10 optimiser iterations.
+    sed -e 's/^  horizon: 40 .*/  horizon: 15/' -e 's/^  iterations: 20/  iterations: 2/' \
+      -e 's/^    max_iterations: 75/    max_iterations: 10/' configs/pendulum.yaml >"$work/small.yaml"
+    run run "$work/small.yaml" --seed 3 --out "$work/run"
+    expect_code 0
+    grep -Eq "^ *trial +iter +points +predicted +real +solved" "$out" || fail "no per-trial table header"
+    [[ $(grep -Ec "^ +[0-9]+ +[0-9]+ +[0-9]+ " "$out") -eq 3 ]] || fail "not one line per trial"
+    for f in run.yaml scenario.yaml trials.csv trial_000.csv trial_002.csv model_002.yaml policy_002.yaml \
+      prediction_002.csv learning_002.yaml; do
+      [[ -s $work/run/$f ]] || fail "the run folder has no $f"
+    done
+    run run "$work/small.yaml" --out "$work/run"
+    expect_code 2
+    grep -q "already holds a run" "$err" || fail "an existing run folder is not refused"
+    run run --resume "$work/run" --iterations 3
+    expect_code 0
+    [[ $(grep -vc '^#' "$work/run/trials.csv") -eq 5 ]] || fail "--resume --iterations 3 did not add a trial"
+    run run --resume "$work/run" "$work/small.yaml"
+    expect_code 2
+    run run
+    expect_code 2
+    # Ctrl-C: stops after saving, exit code 130, and the run resumes to the end.
+    "$pilco" run configs/pendulum.yaml --iterations 2 --out "$work/int" >"$out" 2>"$err" &
+    pid=$!
+    for _ in $(seq 1 600); do
+      grep -q "optimising" "$err" && break
+      sleep 0.05
+    done
+    kill -INT $pid
+    wait $pid
+    code=$?
+    expect_code 130
+    grep -q "pilco run --resume" "$err" || fail "the interrupted run does not say how to resume"
+    run run --resume "$work/int"
+    expect_code 0
+    [[ $(grep -vc '^#' "$work/int/trials.csv") -eq 4 ]] || fail "the resumed run did not finish its trials"
     ;;
   *)
     echo "unknown test case '$case_name'" >&2

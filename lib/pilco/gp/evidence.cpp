@@ -8,6 +8,7 @@
 
 #include "pilco/core/check.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/core/parallel.hpp"
 #include "pilco/gp/gp_model.hpp"
 
 namespace pilco {
@@ -211,9 +212,11 @@ Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inpu
 
   const RowVec c = centreOf(inputs);
   const Mat x = inputs.rowwise() - c;
-  std::vector<Mat> grads(static_cast<std::size_t>(sets), Mat::Zero(m, D));
-  Objective out;
-  for (Index a = 0; a < E; ++a) {
+  // The outputs are independent: computed in parallel, then summed in output order, so that
+  // the result does not depend on the number of threads.
+  std::vector<double> values(static_cast<std::size_t>(E), 0.0);
+  std::vector<Mat> outputGrads(static_cast<std::size_t>(E));
+  parallelFor(E, [&](Index a) {
     const std::size_t set = sets == 1 ? 0 : static_cast<std::size_t>(a);
     const Mat u = inducing[set].rowwise() - c;
     const Vec h = hyp.col(a);
@@ -243,7 +246,7 @@ Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inpu
     }
     const Mat hm = la.matrixL().solve(v);  // A^{-1} V
     const Vec beta = hm * yt;
-    out.value += la.matrixLLT().diagonal().array().log().sum() +
+    values[static_cast<std::size_t>(a)] = la.matrixLLT().diagonal().array().log().sum() +
                  0.5 * static_cast<double>(n - m) * std::log(sig) + 0.5 * gamma.log().sum() +
                  0.5 * (yt.squaredNorm() - beta.squaredNorm()) / sig +
                  0.5 * static_cast<double>(n) * kLog2Pi;
@@ -272,8 +275,13 @@ Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inpu
     const Vec s1 = s.rowwise().sum();
     Mat g = t1.asDiagonal() * u - t * x + 2.0 * (s1.asDiagonal() * u - s * u);
     const Eigen::ArrayXd invEll2 = (-2.0 * h.head(D).array()).exp();
-    g = -(g.array().rowwise() * invEll2.transpose()).matrix();
-    grads[set] += g;
+    outputGrads[static_cast<std::size_t>(a)] = -(g.array().rowwise() * invEll2.transpose()).matrix();
+  });
+  Objective out;
+  std::vector<Mat> grads(static_cast<std::size_t>(sets), Mat::Zero(m, D));
+  for (Index a = 0; a < E; ++a) {
+    out.value += values[static_cast<std::size_t>(a)];
+    grads[sets == 1 ? 0 : static_cast<std::size_t>(a)] += outputGrads[static_cast<std::size_t>(a)];
   }
   out.gradient = packInducing(grads);
   requireFiniteResult(out, "FITC evidence");

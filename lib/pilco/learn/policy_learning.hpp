@@ -56,7 +56,7 @@ struct PolicyLearningSettings {
   Index maxIterations = 150;
   Index maxEvaluations = 4500;  ///< 0: no limit
   double tolerance = 1e-6;
-  Index memory = 10;
+  Index memory = 100;  // quasi-Newton pairs kept (fewer stall policy search in poor local optima)
   /// Box bounds on every parameter (infinite: none). A start outside is moved into the box.
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();

@@ -114,7 +114,7 @@ spec::NodePtr buildScenarioSpec() {
                                       spec::number("convergence tolerance", kPositive, 1e-6)),
                              optional("memory",
                                       spec::integer("number of quasi-Newton updates kept",
-                                                    Range{1.0, std::nullopt}, 10)),
+                                                    Range{1.0, std::nullopt}, 100)),
                              optional("evaluations_per_iteration",
                                       spec::integer("evaluations of the expected cost allowed per "
                                                     "iteration on average: the optimisation stops "
@@ -435,12 +435,13 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     }
   }
 
-  for (const YAML::Node& row : eff["start"]["extra_means"]) {
-    Vec mean = spec::vectorOf(row);
+  for (std::size_t row = 0; row < eff["start"]["extra_means"].size(); ++row) {
+    Vec mean = spec::vectorOf(eff["start"]["extra_means"][row]);
     if (mean.size() != nOde)
       check.fail({"start", "extra_means"}, "start.extra_means",
                  "has a row of " + std::to_string(mean.size()) + " entries, but the " + sc.plantType +
-                     " plant has " + std::to_string(nOde) + " ODE states (" + spec::joinNames(sc.odeStates) + ")");
+                     " plant has " + std::to_string(nOde) + " ODE states (" + spec::joinNames(sc.odeStates) + ")",
+                 row);
     sc.extraStartMeans.push_back(std::move(mean));
   }
 

@@ -38,7 +38,7 @@ namespace pilco {
 struct OptimiserSettings {
   Index maxIterations = 150;
   double tolerance = 1e-6;
-  Index memory = 10;
+  Index memory = 100;
   Index evaluationsPerIteration = 30;  ///< the evaluation limit is maxIterations x this
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();

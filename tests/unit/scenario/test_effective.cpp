@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -109,10 +110,17 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
   CHECK(scalarAt(eff["learning"]["random_rollouts"]) == "1");
   const YAML::Node optimiser = eff["learning"]["optimiser"];
   REQUIRE(optimiser.IsMap());
-  CHECK(keysOf(optimiser) == std::vector<std::string>{"max_iterations", "tolerance", "memory"});
+  CHECK(keysOf(optimiser) ==
+        std::vector<std::string>{"max_iterations", "tolerance", "memory", "evaluations_per_iteration"});
   CHECK(scalarAt(optimiser["max_iterations"]) == "150");
   CHECK(optimiser["tolerance"].as<double>() == 1e-6);
-  CHECK(scalarAt(optimiser["memory"]) == "10");
+  CHECK(scalarAt(optimiser["memory"]) == "100");
+  CHECK(scalarAt(optimiser["evaluations_per_iteration"]) == "30");
+  CHECK_FALSE(eff["learning"]["parameter_bounds"]);  // no bounds unless asked for
+  CHECK(scalarAt(eff["learning"]["success"]["cost_below"]) == "0.2");
+  CHECK(scalarAt(eff["learning"]["success"]["over_last"]) == "1");
+  CHECK(eff["start"]["extra_means"].IsSequence());
+  CHECK(eff["start"]["extra_means"].size() == 0);
 
   // The same defaults in the scenario's fields.
   CHECK(sc.simulator.hold == ControlHold::ZeroOrder);
@@ -123,7 +131,13 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
   CHECK(sc.learning.randomRollouts == 1);
   CHECK(sc.learning.optimiser.maxIterations == 150);
   CHECK(sc.learning.optimiser.tolerance == 1e-6);
-  CHECK(sc.learning.optimiser.memory == 10);
+  CHECK(sc.learning.optimiser.memory == 100);
+  CHECK(sc.learning.optimiser.evaluationsPerIteration == 30);
+  CHECK(std::isinf(sc.learning.optimiser.parameterMin));
+  CHECK(std::isinf(sc.learning.optimiser.parameterMax));
+  CHECK(sc.learning.success.costBelow == 0.2);
+  CHECK(sc.learning.success.overLast == 1.0);
+  CHECK(sc.extraStartMeans.empty());
 }
 
 TEST_CASE("the name and the seed have defaults", "[scenario][effective]") {

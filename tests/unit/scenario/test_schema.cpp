@@ -259,7 +259,8 @@ TEST_CASE("the schema carries types, bounds and defaults", "[scenario][schema]")
   const YAML::Node optimiser = properties["learning"]["properties"]["optimiser"]["properties"];
   CHECK(optimiser["max_iterations"]["default"].as<int>() == 150);
   CHECK(optimiser["tolerance"]["default"].as<double>() == 1e-6);
-  CHECK(optimiser["memory"]["default"].as<int>() == 10);
+  CHECK(optimiser["memory"]["default"].as<int>() == 100);
+  CHECK(optimiser["evaluations_per_iteration"]["default"].as<int>() == 30);
   // The optimiser block may be left out entirely.
   CHECK(strings(properties["learning"]["required"]) == std::vector<std::string>{"horizon", "iterations"});
 }
