@@ -11,6 +11,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/policy_file.hpp"
+#include "pilco/learn/learning_run.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/scenario.hpp"
@@ -39,8 +40,7 @@ int runLearn(const LearnOptions& options) {
   const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
   std::unique_ptr<Policy> start;
   if (options.policy.empty()) {
-    Rng rng(scenario.seed);
-    start = buildInitialPolicy(scenario, rng);
+    start = initialPolicy(scenario, scenario.seed);  // as `pilco run` with this seed starts
     log->info("starting from the scenario's initial {} policy (seed {})", scenario.policyType, scenario.seed);
   } else {
     start = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);

@@ -214,9 +214,8 @@ class Run {
   RunStatus work() {
     const Index J = sc_.learning.randomRollouts;
     if (!fs::exists(file(stageFileName("policy", 0, "yaml")))) {
-      Rng rng = streamRng(opt_.seed, kInitialPolicyStream);
       writePolicyFile(file(stageFileName("policy", 0, "yaml")),
-                      policyFileData(sc_, *buildInitialPolicy(sc_, rng)));
+                      policyFileData(sc_, *initialPolicy(sc_, opt_.seed)));
     }
     for (Index k = static_cast<Index>(records_.size()); k < J; ++k) {
       if (stopRequested()) return RunStatus::Interrupted;
@@ -227,8 +226,7 @@ class Run {
       const Index k = J + i - 1;  // the trial of iteration i
       if (k < static_cast<Index>(records_.size())) continue;
       if (!fs::exists(file(stageFileName("model", i, "yaml")))) {
-        if (stopRequested()) return RunStatus::Interrupted;
-        train(i, k);
+        if (stopRequested() || !train(i, k)) return RunStatus::Interrupted;
       }
       if (!fs::exists(file(stageFileName("policy", i, "yaml")))) {
         if (stopRequested()) return RunStatus::Interrupted;
@@ -304,8 +302,8 @@ class Run {
     return gpModelFromFile(sc_, readModelFile(path), path.string());
   }
 
-  /// Trains model i on trials 0..k-1.
-  void train(Index i, Index k) {
+  /// Trains model i on trials 0..k-1; false when interrupted.
+  bool train(Index i, Index k) {
     std::vector<TrajectoryTable> tables;
     std::vector<std::string> sources;
     for (Index t = 0; t < k; ++t) {
@@ -315,6 +313,7 @@ class Run {
     const TrainingData data = trainingData(sc_, tables, sources);
     GpTrainingSettings settings = trainingSettings(sc_);
     settings.seed = derivedSeed(opt_.seed, kModelStreams + static_cast<std::uint64_t>(i));
+    settings.stop = opt_.stop;
     std::optional<GpModel> previous;
     if (i > 1) previous = readModel(i - 1);
     obs_.info("iteration " + std::to_string(i) + ": training the dynamics model on " +
@@ -324,6 +323,7 @@ class Run {
                    : std::string()));
     try {
       const GpTrainingResult result = trainDynamicsModel(data, settings, previous ? &*previous : nullptr);
+      if (result.interrupted) return false;
       for (const auto& o : result.outputs)
         if (o.signalToNoise > 500)
           obs_.warning(o.name + ": signal-to-noise ratio " + formatShortest(o.signalToNoise) +
@@ -334,9 +334,10 @@ class Run {
       // Keep the run going on the last model that worked, trained on less data.
       obs_.warning("iteration " + std::to_string(i) + ": training failed (" + e.what() +
                    "); the previous model is used again");
-      fs::copy_file(file(stageFileName("model", i - 1, "yaml")),
-                    file(stageFileName("model", i, "yaml")), fs::copy_options::overwrite_existing);
+      writeFileAtomically(file(stageFileName("model", i, "yaml")),
+                          readFile(file(stageFileName("model", i - 1, "yaml"))));
     }
+    return true;
   }
 
   /// Learns policy i from policy i-1 on model i; false when interrupted.
@@ -434,6 +435,11 @@ RunFile readRunFile(const fs::path& path) {
 }
 
 }  // namespace
+
+std::unique_ptr<Policy> initialPolicy(const Scenario& scenario, std::uint64_t seed) {
+  Rng rng = streamRng(seed, kInitialPolicyStream);
+  return buildInitialPolicy(scenario, rng);
+}
 
 std::uint64_t trialSeed(std::uint64_t seed, Index trial) {
   return derivedSeed(seed, kTrialStreams + static_cast<std::uint64_t>(trial));

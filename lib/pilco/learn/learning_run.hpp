@@ -26,6 +26,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,6 +87,9 @@ RunSummary startRun(const Scenario& scenario, const std::string& scenarioSource,
 /// Continues the run in options.directory (its seed and scenario come from the folder;
 /// options.iterations, when larger than 0, replaces the run's number of iterations).
 RunSummary resumeRun(RunOptions options);
+
+/// The initial policy of a run with seed `seed` (policy_000.yaml).
+std::unique_ptr<Policy> initialPolicy(const Scenario& scenario, std::uint64_t seed);
 
 /// The seed of trial k of a run with seed `seed`.
 std::uint64_t trialSeed(std::uint64_t seed, Index trial);

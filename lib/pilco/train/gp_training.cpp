@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -15,6 +16,12 @@
 namespace pilco {
 
 namespace {
+
+/// The optimiser's progress callback that stops it once *stop is set (none without a flag).
+std::function<bool(const MinimiseProgress&)> continueUnlessStopped(const std::atomic<bool>* stop) {
+  if (stop == nullptr) return {};
+  return [stop](const MinimiseProgress&) { return !stop->load(); };
+}
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -57,6 +64,7 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
   ms.acceptableTolerance = 1e-3;
   ms.acceptableIterations = 5;
   ms.objectiveChangeTolerance = 1e-10;
+  ms.progress = continueUnlessStopped(settings.stop);
   for (int attempt = 0;; ++attempt) {
     try {
       const MinimiseResult r = minimise(objective, start, ms);
@@ -229,6 +237,7 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     ms.acceptableTolerance = 1e-3;
     ms.acceptableIterations = 5;
     ms.objectiveChangeTolerance = 1e-8;
+    ms.progress = continueUnlessStopped(settings.stop);
     try {
       const MinimiseResult r = minimise(objective, packInducing(inducing), ms);
       inducing = unpackInducing(r.x, m, d, sets);
@@ -244,6 +253,9 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     result.model.induce = std::move(inducing);
     result.sparse = true;
   }
+  result.interrupted = result.sparseStatus == "Stopped_By_Caller";
+  for (const auto& o : result.outputs)
+    if (o.status == "Stopped_By_Caller") result.interrupted = true;
   result.seconds = secondsSince(t0);
   return result;
 }

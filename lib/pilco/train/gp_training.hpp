@@ -15,6 +15,7 @@
 // is retried from train.m's start, then with the noise raised to where the kernel matrix
 // factorises (up to three retries); failed points during the search are rejected by the
 // optimiser, which keeps the best point it evaluated.
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct GpTrainingSettings {
   double lengthScaleRatio = 100; ///< hypCurb's ls
   double tolerance = 1e-8;       ///< optimiser convergence tolerance
   std::uint64_t seed = 1;        ///< k-means initialisation of the inducing inputs
+  /// When set and it becomes true, every optimisation stops at its next iteration and the
+  /// result is marked interrupted (its model is then not the trained one: discard it).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// What training did for one output.
@@ -55,6 +59,7 @@ struct GpTrainingResult {
   double sparseObjectiveBefore = 0, sparseObjectiveAfter = 0;  ///< FITC, summed over outputs
   Index sparseIterations = 0;
   std::string sparseStatus;
+  bool interrupted = false;  ///< settings.stop ended an optimisation: not a trained model
   double seconds = 0;
 };
 

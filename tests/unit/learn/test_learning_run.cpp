@@ -126,7 +126,7 @@ TEST_CASE("run: interrupted and resumed, it reaches the same result as an uninte
   const RunSummary whole = startRun(sc, "small_pendulum.yaml", options);
   REQUIRE(whole.status == RunStatus::Completed);
 
-  // Interrupted inside the second policy optimisation, and after the second model's training.
+  // Interrupted inside the second policy optimisation, and inside the second model's training.
   for (const bool inOptimisation : {true, false}) {
     Interrupter observer;
     if (inOptimisation) observer.stopAtIteration = 3;
@@ -138,7 +138,9 @@ TEST_CASE("run: interrupted and resumed, it reaches the same result as an uninte
     const RunSummary first = startRun(sc, "small_pendulum.yaml", parted);
     CHECK(first.status == RunStatus::Interrupted);
     CHECK(first.trials.size() == 2);
-    CHECK(fs::exists(parted.directory / "model_002.yaml"));
+    // Stopped inside the training, the model is not written; inside the optimisation, the
+    // model is kept and the policy is not.
+    CHECK(fs::exists(parted.directory / "model_002.yaml") == inOptimisation);
     CHECK_FALSE(fs::exists(parted.directory / "policy_002.yaml"));  // the unfinished stage left nothing
     CHECK_FALSE(fs::exists(parted.directory / "learning_002.yaml"));
 

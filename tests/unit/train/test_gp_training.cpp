@@ -2,6 +2,7 @@
 // vectors (scenario_cartPole.json: 120 points, 6 inputs, 4 outputs, full GP).
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
 
 #include "pilco/core/error.hpp"
@@ -59,4 +60,17 @@ TEST_CASE("GP training: the cart-pole model reaches the original's penalised obj
     CHECK(o.noiseStd == Approx(std::exp(r.model.hyp(7, a))));
     CHECK(o.signalToNoise == Approx(std::exp(r.model.hyp(6, a) - r.model.hyp(7, a))));
   }
+}
+
+TEST_CASE("GP training: a stop request ends the optimisations and marks the result", "[gp_training]") {
+  const TrainingData data = referenceData();
+  std::atomic<bool> stop{true};
+  GpTrainingSettings settings;
+  settings.stop = &stop;
+  const GpTrainingResult stopped = trainDynamicsModel(data, settings);
+  CHECK(stopped.interrupted);
+  for (const auto& o : stopped.outputs) CHECK(o.status == "Stopped_By_Caller");
+  stop = false;
+  const GpTrainingResult whole = trainDynamicsModel(data, settings);
+  CHECK_FALSE(whole.interrupted);
 }
