@@ -188,3 +188,57 @@ TEST_CASE("policy optimisation: evaluation limit, bounds and the stop flag", "[l
     CHECK(r.iterations == 3);
   }
 }
+
+TEST_CASE("policy optimisation settings come from the scenario's learning block", "[learn]") {
+  Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  PolicyLearningSettings s = policyLearningSettings(sc);
+  CHECK(s.maxIterations == 150);
+  CHECK(s.maxEvaluations == 150 * 30);  // the original's 150 line searches of at most 30 evaluations
+  CHECK(s.memory == 100);
+  CHECK(s.tolerance == 1e-6);
+  CHECK(std::isinf(s.parameterMin));
+  sc.learning.optimiser.parameterMin = -20;
+  sc.learning.optimiser.parameterMax = 20;
+  sc.learning.optimiser.evaluationsPerIteration = 4;
+  s = policyLearningSettings(sc);
+  CHECK(s.parameterMin == -20);
+  CHECK(s.parameterMax == 20);
+  CHECK(s.maxEvaluations == 600);
+}
+
+TEST_CASE("policy evaluation: the UCB exploration term adds kappa times the cost's std per step", "[learn]") {
+  const Pipeline p = pipeline();
+  const auto policy = referencePolicy(p, "initial_policy");
+  Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  constexpr double kappa = -0.5;
+  sc.costBlock["exploration"] = kappa;
+  const auto exploring = buildCost(sc);
+  PolicyEvaluationProblem problem = p.problem;
+  problem.cost = exploring.get();
+  const double plain = evaluatePolicy(p.problem, *policy, false).J;
+  const ValueResult explored = evaluatePolicy(problem, *policy, true);
+  const Trajectory t = predictTrajectory(p.problem.startMeans.col(0), p.problem.startCovariance, p.problem.layout,
+                                         *p.gp, *policy, *p.cost, p.problem.horizon);
+  double stdSum = 0;
+  for (int k = 1; k <= p.problem.horizon; ++k) stdSum += t.costStd[static_cast<std::size_t>(k)];
+  CHECK(explored.J == Approx(plain + kappa * stdSum).epsilon(1e-10));
+  CHECK(explored.J < plain);
+  // Its gradient differs from the plain one (the exploration term depends on p).
+  const ValueResult plainGrad = evaluatePolicy(p.problem, *policy, true);
+  CHECK((explored.dJdp - plainGrad.dJdp).norm() > 1e-3 * plainGrad.dJdp.norm());
+  // Central differences of the exploring J in a few parameters (the centres and targets).
+  const Vec p0 = policy->params();
+  auto moved = policy->clone();
+  for (const Index i : {Index{7}, Index{20}, Index{45}, Index{58}, Index{66}}) {
+    constexpr double h = 1e-5;
+    Vec q = p0;
+    q(i) += h;
+    moved->setParams(q);
+    const double up = evaluatePolicy(problem, *moved, false).J;
+    q(i) -= 2 * h;
+    moved->setParams(q);
+    const double down = evaluatePolicy(problem, *moved, false).J;
+    const double fd = (up - down) / (2 * h);
+    CHECK(std::abs(fd - explored.dJdp(i)) <= 1e-5 * std::max(1.0, explored.dJdp.cwiseAbs().maxCoeff()));
+  }
+}
