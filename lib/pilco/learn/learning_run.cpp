@@ -324,6 +324,11 @@ class Run {
     try {
       const GpTrainingResult result = trainDynamicsModel(data, settings, previous ? &*previous : nullptr);
       if (result.interrupted) return false;
+      if (result.sparse)
+        obs_.info("iteration " + std::to_string(i) + ": inducing inputs: FITC objective " +
+                  formatShortest(result.sparseObjectiveBefore) + " -> " + formatShortest(result.sparseObjectiveAfter) +
+                  ", " + std::to_string(result.sparseIterations) + " iterations (" + result.sparseStatus + ")");
+      obs_.info("iteration " + std::to_string(i) + ": model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");
       for (const auto& o : result.outputs)
         if (o.signalToNoise > 500)
           obs_.warning(o.name + ": signal-to-noise ratio " + formatShortest(o.signalToNoise) +
