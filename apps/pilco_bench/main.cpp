@@ -2,12 +2,14 @@
 // uncertain input with all derivatives, one propagation step with derivatives, and the
 // horizon value with its gradient. Prints the median wall-clock time per call.
 //
-//   pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train]
+//   pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train|learn]
 //
 // The GP has n training points, 6 inputs (x, v, dtheta, sin theta, cos theta, u) and 4
 // outputs; the policy is a squashed RBF network on 5 inputs with 10 or 100 basis functions.
 // `--call train` times GP training instead (one run each): the full GP on n = 300 points of
 // random-action cart-pole rollouts, and the FITC GP on n = 1000 points with 300 inducing inputs.
+// `--call learn` times one policy optimisation (Ipopt, 150 iterations, the cart-pole
+// settings) per n on a GP trained on random-action cart-pole rollouts.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +28,7 @@
 #include "pilco/plant/rollout.hpp"
 #include "pilco/train/gp_training.hpp"
 #include "pilco/gp/moment_matching.hpp"
+#include "pilco/learn/policy_learning.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/propagation/value.hpp"
 
@@ -144,6 +147,31 @@ void benchTraining() {
   }
 }
 
+/// One policy optimisation per training-set size, on a GP trained on cart-pole rollouts.
+void benchLearning() {
+  std::printf("policy optimisation (Ipopt L-BFGS, memory 100, at most 150 iterations), cart-pole, H = 40,\n"
+              "squashed RBF policy with 10 basis functions, GP trained on random-action rollouts\n\n");
+  std::printf("%6s %10s %12s %12s %10s %10s %14s\n", "n", "iterations", "evaluations", "ms/eval", "J start", "J end",
+              "time [s]");
+  for (const Index n : {Index{40}, Index{120}, Index{300}}) {
+    Rng rng(static_cast<std::uint64_t>(7 * n));
+    Problem p = cartPoleProblem(n, 10, rng);
+    const GpModel model = trainDynamicsModel(cartPoleTrainingData(n, rng), GpTrainingSettings{}).model;
+    const GpPredictor gp(model, GpKind::Full);
+    PolicyEvaluationProblem problem;
+    problem.startMeans = p.m0;
+    problem.startCovariance = p.S0;
+    problem.layout = p.layout;
+    problem.dynamics = &gp;
+    problem.cost = p.cost.get();
+    problem.horizon = 40;
+    const PolicyLearningResult r = learnPolicy(problem, *p.policy, PolicyLearningSettings{});
+    std::printf("%6ld %10ld %12ld %12.2f %10.4f %10.4f %14.2f\n", static_cast<long>(n), static_cast<long>(r.iterations),
+                static_cast<long>(r.evaluations), 1e3 * r.seconds / static_cast<double>(r.evaluations), r.initialValue,
+                r.value, r.seconds);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -163,7 +191,7 @@ int main(int argc, char** argv) {
     } else if (std::strcmp(argv[i], "--basis") == 0 && i + 1 < argc) {
       onlyBasis = std::atol(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train]\n");
+      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train|learn]\n");
       return 2;
     }
   }
@@ -171,6 +199,10 @@ int main(int argc, char** argv) {
   if (threads > 0) setenv("PILCO_THREADS", std::to_string(threads).c_str(), 1);
   if (onlyCall == "train") {
     benchTraining();
+    return 0;
+  }
+  if (onlyCall == "learn") {
+    benchLearning();
     return 0;
   }
   const double budget = quick ? 0.3 : 2.0;
