@@ -198,11 +198,7 @@ class Run {
     RunSummary summary;
     summary.status = work();
     summary.trials = records_;
-    for (const auto& r : records_)
-      if (r.solved && r.iteration > 0) {
-        summary.firstSolved = r.trial;
-        break;
-      }
+    summary.firstSolved = firstSolvedByPolicy();
     summary.seconds = secondsSince(began);
     return summary;
   }
@@ -221,7 +217,7 @@ class Run {
       if (stopRequested()) return RunStatus::Interrupted;
       addTrial(randomTrial(k));
     }
-    if (opt_.stopWhenSolved && solvedByPolicy()) return RunStatus::Solved;
+    if (opt_.stopWhenSolved && firstSolvedByPolicy()) return RunStatus::Solved;
     for (Index i = 1; i <= opt_.iterations; ++i) {
       const Index k = J + i - 1;  // the trial of iteration i
       if (k < static_cast<Index>(records_.size())) continue;
@@ -239,10 +235,11 @@ class Run {
     return RunStatus::Completed;
   }
 
-  bool solvedByPolicy() const {
+  /// The first trial of a learned policy that solved the task (random trials do not count).
+  std::optional<Index> firstSolvedByPolicy() const {
     for (const auto& r : records_)
-      if (r.solved && r.iteration > 0) return true;
-    return false;
+      if (r.solved && r.iteration > 0) return r.trial;
+    return std::nullopt;
   }
 
   void addTrial(const TrialRecord& record) {
