@@ -15,9 +15,9 @@
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/io_error.hpp"
 #include "pilco/io/model_file.hpp"
-#include "pilco/io/number_text.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
+#include "pilco/io/yaml_text.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/learn/prediction_table.hpp"
@@ -47,8 +47,9 @@ struct EvaluateOptions {
 };
 
 std::string number(double v) {
-  if (!std::isfinite(v)) return ".nan";
-  return formatShortest(v);
+  std::string text;
+  appendYamlNumber(text, v);
+  return text;
 }
 
 int runEvaluate(const EvaluateOptions& options) {
@@ -72,6 +73,7 @@ int runEvaluate(const EvaluateOptions& options) {
   const Index H = scenario.learning.horizon;
   std::vector<ScenarioRollout> rollouts;
   std::vector<TrialOutcome> outcomes;
+  std::vector<Vec> realCosts;  // per rollout, the cost at t = 0..H
   for (Index k = 0; k < options.rollouts; ++k) {
     RolloutRequest request;
     request.seed = trialSeed(scenario.seed, k);
@@ -80,6 +82,7 @@ int runEvaluate(const EvaluateOptions& options) {
     request.policySource = options.policy;
     rollouts.push_back(runScenarioRollout(scenario, request));
     outcomes.push_back(assessTrial(scenario, rollouts.back()));
+    realCosts.push_back(stepCosts(scenario, rollouts.back()));
     log->info("rollout {}: real cost {:.6g} over {} steps{}", k + 1, outcomes.back().realCost,
               outcomes.back().steps, outcomes.back().solved ? ", solved" : "");
   }
@@ -107,10 +110,8 @@ int runEvaluate(const EvaluateOptions& options) {
     costs.values(t, 3) = prediction.costStd[k];
     if (rollouts.empty()) continue;
     double sum = 0, sumSq = 0;
-    for (const auto& r : rollouts) {
-      // Step t's cost; after a constraint stopped the rollout, the cost where it stopped.
-      const Rollout& ro = r.rollout;
-      const double c = t == 0 ? r.startCost(0) : ro.cost(std::min(t, ro.steps) - 1);
+    for (const Vec& real : realCosts) {
+      const double c = real(t);
       sum += c;
       sumSq += c * c;
     }

@@ -8,7 +8,11 @@
 namespace pilco {
 
 void appendYamlNumber(std::string& out, double value) {
-  if (value == 0.0 && std::signbit(value)) {
+  if (std::isnan(value)) {
+    out += ".nan";
+  } else if (std::isinf(value)) {
+    out += value > 0 ? ".inf" : "-.inf";
+  } else if (value == 0.0 && std::signbit(value)) {
     out += "-0.0";
   } else {
     appendShortest(out, value);

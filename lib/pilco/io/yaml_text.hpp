@@ -7,7 +7,9 @@
 namespace pilco {
 
 /// The shortest text that reads back as exactly `value`; -0 as "-0.0", since "-0" would be the
-/// integer 0 to a YAML reader that resolves types.
+/// integer 0 to a YAML reader that resolves types; NaN and infinities as YAML's .nan, .inf and
+/// -.inf (for records such as a cost that could not be evaluated; the policy and model writers
+/// reject non-finite numbers before they get here).
 void appendYamlNumber(std::string& out, double value);
 
 /// Whether a YAML 1.1 reader would take the word for a boolean or null (any case).

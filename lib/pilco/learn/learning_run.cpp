@@ -16,6 +16,7 @@
 #include "pilco/io/number_text.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
+#include "pilco/io/yaml_text.hpp"
 #include "pilco/learn/prediction_table.hpp"
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/scenario/policy_io.hpp"
@@ -150,8 +151,7 @@ std::string formatFigures(const LearningFigures& f) {
   const auto number = [&](const char* key, double v) {
     out += key;
     out += ": ";
-    if (std::isfinite(v)) appendShortest(out, v);
-    else out += ".nan";
+    appendYamlNumber(out, v);
     out += '\n';
   };
   number("data_points", static_cast<double>(f.dataPoints));

@@ -1,8 +1,18 @@
 #include "pilco/learn/trial_outcome.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pilco {
+
+Vec stepCosts(const Scenario& scenario, const ScenarioRollout& trial) {
+  const Rollout& r = trial.rollout;
+  const Index H = scenario.learning.horizon;
+  Vec c(H + 1);
+  c(0) = trial.startCost(0);
+  for (Index t = 1; t <= H; ++t) c(t) = t <= r.steps ? r.cost(t - 1) : c(t - 1);
+  return c;
+}
 
 TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial) {
   const Rollout& r = trial.rollout;
@@ -10,17 +20,18 @@ TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial)
   const double gamma = scenario.costBlock["discount"].as<double>();
   const double dt = scenario.simulator.dt;
   const SuccessCriterion& success = scenario.learning.success;
+  const Vec costs = stepCosts(scenario, trial);
 
   TrialOutcome out;
   out.steps = r.steps;
-  out.finalCost = r.steps > 0 ? r.cost(r.steps - 1) : trial.startCost(0);
+  out.finalCost = costs(std::min(r.steps, H));
   bool below = !r.stoppedByConstraint && r.steps == H;
   // Steps t with t dt >= H dt - over_last (a little slack for the rounding of t dt).
   const double firstTime = static_cast<double>(H) * dt - success.overLast - 1e-9 * dt;
   double discount = 1.0;
   for (Index t = 1; t <= H; ++t) {
     discount *= gamma;
-    const double c = t <= r.steps ? r.cost(t - 1) : out.finalCost;
+    const double c = costs(t);
     out.realCost += discount * c;
     if (static_cast<double>(t) * dt >= firstTime && !(c < success.costBelow)) below = false;
   }

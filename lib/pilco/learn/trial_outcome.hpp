@@ -20,4 +20,8 @@ struct TrialOutcome {
 
 TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial);
 
+/// The cost of the latent state at every step t = 0..H (H = learning.horizon): c(z_0) .. c(z_T),
+/// then c(z_T) again for the steps a constraint cut off.
+Vec stepCosts(const Scenario& scenario, const ScenarioRollout& trial);
+
 }  // namespace pilco

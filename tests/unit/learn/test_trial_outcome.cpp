@@ -47,6 +47,10 @@ TEST_CASE("trial outcome: real cost and the success criterion of the last second
   o = assessTrial(sc, trialWithCosts(shortCosts, true));
   CHECK_FALSE(o.solved);
   CHECK(o.realCost == Approx(40 * 0.05));
+  const Vec perStep = stepCosts(sc, trialWithCosts(shortCosts, true));
+  REQUIRE(perStep.size() == 41);
+  CHECK(perStep(0) == 1.0);  // the start state's cost
+  CHECK(perStep.tail(40).isApprox(Vec::Constant(40, 0.05)));
   // Discounting.
   sc.costBlock["discount"] = 0.5;
   o = assessTrial(sc, trialWithCosts(Vec::Constant(40, 1.0)));
