@@ -66,6 +66,9 @@ int runRollout(const RolloutOptions& options) {
     writeCsv(options.out, table);
   }
   auto log = logger("rollout");
+  if (!result.rollout.failure.empty())
+    log->warn("the rollout stopped early on a numerical failure at {}; the steps before it are kept",
+                 result.rollout.failure);
   log->info("{} steps of {}{}, total cost {:.6g}{}", result.rollout.steps, horizon,
             result.rollout.stoppedByConstraint ? " (stopped: a state constraint was violated)" : "",
             result.rollout.cost.sum(), options.out == "-" ? "" : ", written to " + options.out);

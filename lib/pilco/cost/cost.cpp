@@ -4,9 +4,10 @@
 
 namespace pilco {
 
-CostMoments Cost::evaluate(const Vec& m, const Mat& s, Derivatives derivs) const {
+CostMoments Cost::evaluate(const Vec& m, const Mat& sIn, Derivatives derivs) const {
   requireVectorSize(m, dim(), "cost state mean");
-  requireGaussian(m, s, "cost state");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "cost state", repaired);
   return doEvaluate(m, s, derivs);
 }
 

@@ -251,10 +251,11 @@ PairTerms pairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat& zeta,
 }  // namespace
 
 GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Vec& m,
-                                                  const Mat& s) {
+                                                  const Mat& sIn) {
   const ModelCache& cache = modelCache(model);  // validates the model when it is new
   requireVectorSize(m, model.inputDim(), "mean-only GP: input mean");
-  requireGaussian(m, s, "mean-only GP: input");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "mean-only GP: input", repaired);
 
   GaussianMap g = cache.predictor->predict(m, s, Derivatives::Input);
 

@@ -1,5 +1,6 @@
 #include "pilco/gp/moment_matching.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -15,8 +16,6 @@ namespace {
 
 // Jitter of the inducing-point kernel matrix, as in the original FITC code (absolute).
 constexpr double kInducingRidge = 1e-6;
-// Variance added to the mean-only GP's outputs, as the original's gp2 does.
-constexpr double kMeanOnlyJitter = 1e-6;
 
 GpPredictor::Output fullOutput(const GpModel& model, Index a, bool withUncertainty) {
   GpPredictor::Output out;
@@ -250,9 +249,10 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
 
 }  // namespace
 
-GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs) const {
+GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives derivs) const {
   requireVectorSize(m, D_, "GP test input mean");
-  requireGaussian(m, s, "GP test input");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "GP test input", repaired);
   const bool d = derivs != Derivatives::None;
   const Index D = D_, E = E_;
 
@@ -344,7 +344,7 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs)
     const auto [a, b] = index[static_cast<std::size_t>(k)];
     const PairTerms& pt = pairs[static_cast<std::size_t>(k)];
     double value = pt.value;
-    if (a == b) value += meanOnly ? kMeanOnlyJitter : std::exp(2.0 * out_[static_cast<std::size_t>(a)].logSf);
+    if (a == b) value += meanOnly ? kMeanOnlyVariance : std::exp(2.0 * out_[static_cast<std::size_t>(a)].logSf);
     const double cov = value - g.M(a) * g.M(b);
     g.S(a, b) = cov;
     g.S(b, a) = cov;
@@ -359,6 +359,22 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& s, Derivatives derivs)
   }
   if (!g.M.allFinite() || !g.S.allFinite() || !g.C.allFinite()) {
     throw NumericalError("GP prediction produced non-finite moments");
+  }
+  // S = E[f f'] - M M' cancels: its rounding is relative to the size of the terms summed,
+  // about (sum_p |beta_p q_p|)^2, not to S, which can be far smaller (an RBF policy at a nearly
+  // known state). The joint covariance of [x; f] must stay positive semi-definite, i.e. the
+  // part of S that x does not explain, S - C' s C, must; within that rounding it is repaired;
+  // beyond it, the prediction has lost definiteness.
+  double cancelled = 0;
+  for (Index a = 0; a < E; ++a) {
+    const double terms1 = terms[static_cast<std::size_t>(a)].lb.cwiseAbs().sum();
+    cancelled = std::max({cancelled, g.S(a, a) + g.M(a) * g.M(a), terms1 * terms1});
+  }
+  const Mat explained = g.C.transpose() * s * g.C;
+  Mat unexplained = g.S - explained;
+  if (repairComputedCovariance(unexplained, cancelled, "GP prediction output")) {
+    g.S = explained + unexplained;
+    g.S = 0.5 * (g.S + g.S.transpose());
   }
   return g;
 }

@@ -29,6 +29,9 @@ namespace pilco {
 
 enum class GpKind { Full, Sparse, MeanOnly };
 
+/// The variance the mean-only GP adds to every output (the original's 1e-6 in gp2).
+inline constexpr double kMeanOnlyVariance = 1e-6;
+
 /// Posterior quantities of a trained GP, computed once and reused for many predictions.
 class GpPredictor {
  public:

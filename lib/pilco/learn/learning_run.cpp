@@ -21,6 +21,7 @@
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/trajectory.hpp"
+#include "pilco/train/gp_training.hpp"
 #include "pilco/train/model_io.hpp"
 #include "pilco/train/training_data.hpp"
 
@@ -205,6 +206,10 @@ class Run {
 
  private:
   fs::path file(const std::string& name) const { return opt_.directory / name; }
+  void probe(RunStage stage, Index iteration, Index step = 0) const {
+    if (opt_.probe) opt_.probe(stage, iteration, step);
+  }
+  static std::string iterationText(Index i) { return "iteration " + std::to_string(i); }
   bool stopRequested() const { return opt_.stop != nullptr && opt_.stop->load(); }
 
   RunStatus work() {
@@ -249,30 +254,47 @@ class Run {
   }
 
   /// Runs the rollout, writes its file and assesses it.
-  TrialRecord rolloutTrial(Index k, std::unique_ptr<Policy> policy, const std::string& source) {
+  /// Runs the rollout of trial k (of iteration i, 0 for random trials), writes its file and
+  /// assesses it.
+  TrialRecord rolloutTrial(Index k, Index i, std::unique_ptr<Policy> policy, const std::string& source) {
     const auto began = Clock::now();
     RolloutRequest request;
     request.seed = trialSeed(opt_.seed, k);
     request.horizon = sc_.learning.horizon;
     request.policy = std::move(policy);
     request.policySource = source;
+    if (opt_.probe) request.beforeStep = [this, i](Index t) { probe(RunStage::Apply, i, t); };
     const ScenarioRollout result = runScenarioRollout(sc_, request);
+    const std::string trialText = "trial " + std::to_string(k);
+    if (!result.rollout.failure.empty())
+      obs_.warning(trialText + ": the rollout stopped on a numerical failure at " + result.rollout.failure +
+                   "; its first " + std::to_string(result.rollout.steps) + " steps are kept");
     TrajectoryTable table = trajectoryTable(sc_, result);
-    table.comments.push_back("trial " + std::to_string(k) + " of a pilco run");
+    table.comments.push_back(trialText + " of a pilco run");
     writeCsv(file(trialFileName(k)), table);
-    const TrialOutcome outcome = assessTrial(sc_, result);
     TrialRecord r;
     r.trial = k;
-    r.realCost = outcome.realCost;
-    r.finalCost = outcome.finalCost;
-    r.steps = outcome.steps;
-    r.solved = outcome.solved;
+    r.steps = result.rollout.steps;
+    try {
+      probe(RunStage::TrialOutcome, i);
+      const TrialOutcome outcome = assessTrial(sc_, result);
+      r.realCost = outcome.realCost;
+      r.finalCost = outcome.finalCost;
+      r.steps = outcome.steps;
+      r.solved = outcome.solved;
+    } catch (const NumericalError& e) {
+      obs_.warning(trialText + ": its cost cannot be computed (" + e.what() +
+                   "); recorded as not solved, without costs");
+      r.realCost = kNaN;
+      r.finalCost = kNaN;
+      r.solved = false;
+    }
     r.rolloutSeconds = secondsSince(began);
     return r;
   }
 
   TrialRecord randomTrial(Index k) {
-    TrialRecord r = rolloutTrial(k, nullptr, "");
+    TrialRecord r = rolloutTrial(k, 0, nullptr, "");
     r.predictedCost = kNaN;
     r.trainSeconds = kNaN;
     r.learnSeconds = kNaN;
@@ -282,7 +304,7 @@ class Run {
   TrialRecord policyTrial(Index i, Index k) {
     const std::string name = stageFileName("policy", i, "yaml");
     auto policy = policyFromFile(sc_, readPolicyFile(file(name)), file(name).string());
-    TrialRecord r = rolloutTrial(k, std::move(policy), name);
+    TrialRecord r = rolloutTrial(k, i, std::move(policy), name);
     const LearningFigures f = readFigures(file(stageFileName("learning", i, "yaml")));
     r.iteration = i;
     r.dataPoints = f.dataPoints;
@@ -304,8 +326,15 @@ class Run {
     std::vector<TrajectoryTable> tables;
     std::vector<std::string> sources;
     for (Index t = 0; t < k; ++t) {
-      sources.push_back(file(trialFileName(t)).string());
-      tables.push_back(readCsv(sources.back()));
+      const std::string source = file(trialFileName(t)).string();
+      TrajectoryTable table = readCsv(source);
+      if (table.values.rows() < 2) {
+        // A rollout that failed at its first step holds no transition.
+        obs_.info(iterationText(i) + ": trial " + std::to_string(t) + " has no transition to train on");
+        continue;
+      }
+      sources.push_back(source);
+      tables.push_back(std::move(table));
     }
     const TrainingData data = trainingData(sc_, tables, sources);
     GpTrainingSettings settings = trainingSettings(sc_);
@@ -319,6 +348,7 @@ class Run {
                    ? " (FITC, " + std::to_string(settings.inducingPoints) + " inducing inputs)"
                    : std::string()));
     try {
+      probe(RunStage::Train, i);
       const GpTrainingResult result = trainDynamicsModel(data, settings, previous ? &*previous : nullptr);
       if (result.interrupted) return false;
       if (result.sparse)
@@ -332,14 +362,36 @@ class Run {
                        " is above 500; predictions may be ill-conditioned");
       writeModelFile(file(stageFileName("model", i, "yaml")), modelFileData(sc_, result));
     } catch (const NumericalError& e) {
-      if (!previous) throw;
-      // Keep the run going on the last model that worked, trained on less data.
-      obs_.warning("iteration " + std::to_string(i) + ": training failed (" + e.what() +
-                   "); the previous model is used again");
-      writeFileAtomically(file(stageFileName("model", i, "yaml")),
-                          readFile(file(stageFileName("model", i - 1, "yaml"))));
+      if (previous) {
+        // Keep the run going on the last model that worked, trained on less data.
+        obs_.warning(iterationText(i) + ": training failed (" + e.what() + "); the previous model is used again");
+        writeFileAtomically(file(stageFileName("model", i, "yaml")),
+                            readFile(file(stageFileName("model", i - 1, "yaml"))));
+      } else {
+        obs_.warning(iterationText(i) + ": training failed (" + e.what() +
+                     "); the untrained model at train.m's start hyper-parameters is used");
+        writeModelFile(file(stageFileName("model", i, "yaml")), modelFileData(sc_, untrainedModel(data)));
+      }
     }
     return true;
+  }
+
+  /// The model at train.m's start hyper-parameters, for a first training that failed.
+  static GpTrainingResult untrainedModel(const TrainingData& data) {
+    GpTrainingResult r;
+    r.model.hyp = initialHyperParameters(data.inputs, data.targets);
+    r.model.inputs = data.inputs;
+    r.model.targets = data.targets;
+    const Index D = data.inputs.cols();
+    for (Index a = 0; a < r.model.hyp.cols(); ++a) {
+      OutputTraining o;
+      o.signalStd = std::exp(r.model.hyp(D, a));
+      o.noiseStd = std::exp(r.model.hyp(D + 1, a));
+      o.signalToNoise = o.signalStd / o.noiseStd;
+      o.status = "Training_Failed";
+      r.outputs.push_back(o);
+    }
+    return r;
   }
 
   /// Learns policy i from policy i-1 on model i; false when interrupted.
@@ -347,11 +399,31 @@ class Run {
     const fs::path modelPath = file(stageFileName("model", i, "yaml"));
     const ModelFileData modelData = readModelFile(modelPath);
     const GpModel model = gpModelFromFile(sc_, modelData, modelPath.string());
-    const GpPredictor dynamics(model, GpKind::Sparse);
-    const PolicyEvaluationProblem problem = evaluationProblem(sc_, dynamics, *cost_);
     const std::string startName = stageFileName("policy", i - 1, "yaml");
     const auto start = policyFromFile(sc_, readPolicyFile(file(startName)), file(startName).string());
+    LearningFigures f;
+    f.dataPoints = model.inputs.rows();
+    f.trainSeconds = modelData.training_seconds;
+    try {
+      probe(RunStage::Learn, i);
+      const GpPredictor dynamics(model, GpKind::Sparse);
+      const PolicyEvaluationProblem problem = evaluationProblem(sc_, dynamics, *cost_);
+      return optimise(i, dynamics, problem, *start, f);
+    } catch (const NumericalError& e) {
+      obs_.warning(iterationText(i) + ": the policy search failed (" + e.what() + "); the previous policy is kept");
+      f.initialCost = kNaN;
+      f.predictedCost = kNaN;
+      f.status = "Failed";
+      writeFileAtomically(file(stageFileName("learning", i, "yaml")), formatFigures(f));
+      writePolicyFile(file(stageFileName("policy", i, "yaml")), policyFileData(sc_, *start));
+      return true;
+    }
+  }
 
+  /// The policy search of iteration i from `start`, its prediction and its files; false when
+  /// interrupted.
+  bool optimise(Index i, const GpPredictor& dynamics, const PolicyEvaluationProblem& problem,
+                const Policy& start, LearningFigures& f) {
     PolicyLearningSettings settings = policyLearningSettings(sc_);
     settings.stop = opt_.stop;
     settings.progress = [this](const PolicyLearningProgress& p) { obs_.optimisation(p); };
@@ -360,9 +432,9 @@ class Run {
       if (++failures <= 3)
         obs_.warning("iteration " + std::to_string(i) + ": evaluation failed, step cut back: " + message);
     };
-    obs_.info("iteration " + std::to_string(i) + ": optimising " + std::to_string(start->numParams()) +
+    obs_.info("iteration " + std::to_string(i) + ": optimising " + std::to_string(start.numParams()) +
               " policy parameters");
-    const PolicyLearningResult r = learnPolicy(problem, *start, settings);
+    const PolicyLearningResult r = learnPolicy(problem, start, settings);
     if (r.interrupted) return false;
     if (r.status == "Start_Point_Failed")
       obs_.warning("iteration " + std::to_string(i) +
@@ -372,16 +444,14 @@ class Run {
                    " evaluations failed and were cut back");
 
     try {
+      probe(RunStage::Prediction, i);
       const Trajectory prediction =
           predictTrajectory(problem.startMeans.col(0), problem.startCovariance, problem.layout,
                             dynamics, *r.policy, *cost_, problem.horizon);
       writeCsv(file(stageFileName("prediction", i, "csv")), predictionTable(sc_, prediction));
-    } catch (const Error& e) {
-      obs_.warning("iteration " + std::to_string(i) + ": no prediction file: " + e.what());
+    } catch (const NumericalError& e) {
+      obs_.warning(iterationText(i) + ": the prediction failed (" + e.what() + "); no prediction file");
     }
-    LearningFigures f;
-    f.dataPoints = model.inputs.rows();
-    f.trainSeconds = modelData.training_seconds;
     f.initialCost = r.initialValue;
     f.predictedCost = r.value;
     f.iterations = r.iterations;

@@ -26,6 +26,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,6 +62,22 @@ class RunObserver {
   virtual void optimisation(const PolicyLearningProgress& /*progress*/) {}
 };
 
+/// The stages of one iteration, each of which recovers from numerical failures:
+///   Train: a failed training reuses the previous model (in iteration 1: the untrained model
+///          at train.m's start hyper-parameters);
+///   Learn: a failed policy search keeps the previous policy;
+///   Prediction: a failed prediction leaves no prediction file;
+///   Apply: a rollout that fails at step t keeps its first t steps (not solved);
+///   TrialOutcome: a trial whose costs cannot be computed is recorded with NaN costs, not solved.
+/// Each recovery is reported through RunObserver::warning and recorded in the folder's files,
+/// so a resumed run reaches the same files.
+enum class RunStage { Train, Learn, Prediction, Apply, TrialOutcome };
+
+/// Called inside each stage's computation (Apply: before every control step, with the step;
+/// the other stages with step 0). It may throw NumericalError to make the stage fail there,
+/// as tests of the recoveries do.
+using StageProbe = std::function<void(RunStage stage, Index iteration, Index step)>;
+
 struct RunOptions {
   std::filesystem::path directory;
   std::uint64_t seed = 1;
@@ -69,6 +86,7 @@ struct RunOptions {
   bool stopWhenSolved = false;     ///< end the run after the first solved trial
   const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by SIGINT) to stop after saving
   RunObserver* observer = nullptr;
+  StageProbe probe;  ///< optional
 };
 
 enum class RunStatus { Completed, Solved, Interrupted };

@@ -25,7 +25,7 @@ TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial)
   TrialOutcome out;
   out.steps = r.steps;
   out.finalCost = costs(std::min(r.steps, H));
-  bool below = !r.stoppedByConstraint && r.steps == H;
+  bool below = !r.stoppedByConstraint && r.failure.empty() && r.steps == H;
   // Steps t with t dt >= H dt - over_last (a little slack for the rounding of t dt).
   const double firstTime = static_cast<double>(H) * dt - success.overLast - 1e-9 * dt;
   double discount = 1.0;

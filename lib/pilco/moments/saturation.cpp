@@ -8,9 +8,10 @@
 
 namespace pilco {
 
-GaussianMap saturate(const Vec& m, const Mat& s, const std::vector<Index>& indices,
+GaussianMap saturate(const Vec& m, const Mat& sIn, const std::vector<Index>& indices,
                      const Vec& maxU, Derivatives derivs) {
-  requireGaussian(m, s, "saturate input");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "saturate input", repaired);
   detail::requireIndicesInRange(indices, m.size(), "saturate indices");
   if (maxU.size() == 0) throw InvalidArgument("saturate maxU must not be empty");
   const Vec e = detail::expandScale(maxU, indices.size(), "saturate maxU");

@@ -5,9 +5,10 @@
 
 namespace pilco {
 
-GaussianMap trigAugment(const Vec& m, const Mat& s, const std::vector<Index>& angles,
+GaussianMap trigAugment(const Vec& m, const Mat& sIn, const std::vector<Index>& angles,
                         const Vec& scale, Derivatives derivs) {
-  requireGaussian(m, s, "trigAugment input");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "trigAugment input", repaired);
   detail::requireIndicesInRange(angles, m.size(), "trigAugment angles");
   const Vec e = detail::expandScale(scale, angles.size(), "trigAugment scale");
 
@@ -23,9 +24,10 @@ GaussianMap trigAugment(const Vec& m, const Mat& s, const std::vector<Index>& an
                                  derivs != Derivatives::None);
 }
 
-GaussianMap sineMoments(const Vec& m, const Mat& s, const std::vector<Index>& indices,
+GaussianMap sineMoments(const Vec& m, const Mat& sIn, const std::vector<Index>& indices,
                         const Vec& scale, Derivatives derivs) {
-  requireGaussian(m, s, "sineMoments input");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "sineMoments input", repaired);
   detail::requireIndicesInRange(indices, m.size(), "sineMoments indices");
   const Vec e = detail::expandScale(scale, indices.size(), "sineMoments scale");
 

@@ -94,7 +94,14 @@ Rollout rollout(const Simulator& simulator, const Vec& start, const Controller& 
 
   Index steps = 0;
   for (Index t = 0; t < horizon; ++t) {
-    const Vec u = controller(r.observed.row(t).transpose(), t);
+    Vec u, next;
+    try {
+      u = controller(r.observed.row(t).transpose(), t);
+      if (u.size() == nu && u.allFinite()) next = simulator.step(state, u, applied);
+    } catch (const NumericalError& e) {
+      r.failure = "step " + std::to_string(t) + ": " + e.what();
+      break;
+    }
     if (u.size() != nu || !u.allFinite()) {
       std::ostringstream o;
       o << "rollout: the controller must return " << nu << " finite controls, got " << u.size()
@@ -103,7 +110,6 @@ Rollout rollout(const Simulator& simulator, const Vec& start, const Controller& 
       throw InvalidArgument(o.str());
     }
     r.actions.row(t) = u.transpose();
-    Vec next = simulator.step(state, u, applied);
     // As in the original, the step that leaves the constraints is not recorded.
     if (violates(settings.constraints, next)) {
       r.stoppedByConstraint = true;

@@ -3,6 +3,7 @@
 // control from the observed state at every step, simulate one sampling interval, stop early
 // when a state constraint is violated, add Gaussian measurement noise to what is observed.
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "pilco/core/random.hpp"
@@ -38,10 +39,15 @@ struct Rollout {
   Vec cost;       ///< T: the cost of latent state t+1 (empty without a StateCost)
   Index steps = 0;               ///< T, <= horizon; smaller when a constraint stopped the run
   bool stoppedByConstraint = false;
+  /// Non-empty when a numerical failure of the controller or the simulator ended the rollout
+  /// at step `steps` (what went wrong); the steps before it are kept.
+  std::string failure;
 };
 
 /// Runs one rollout from the latent ODE state `start`. All randomness (measurement noise) is
-/// drawn from `rng`, in a fixed order. Throws InvalidArgument on bad sizes or settings.
+/// drawn from `rng`, in a fixed order. Throws InvalidArgument on bad sizes or settings. A
+/// NumericalError of the controller or of the simulator ends the rollout at that step, as a
+/// constraint does, and is reported in Rollout::failure: the data gathered so far is kept.
 [[nodiscard]] Rollout rollout(const Simulator& simulator, const Vec& start,
                               const Controller& controller, const RolloutSettings& settings,
                               Rng& rng, const StateCost& cost = {});

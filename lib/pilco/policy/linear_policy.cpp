@@ -24,6 +24,14 @@ void LinearPolicy::setParams(const Vec& p) {
   w_ = unvec(p.tail(E * D), E, D);
 }
 
+Policy::PointControl LinearPolicy::doPointControl(const Vec& x) const {
+  PointControl u;
+  u.mean = b_;
+  u.mean.noalias() += w_ * x;
+  u.variance = Vec::Zero(b_.size());
+  return u;
+}
+
 GaussianMap LinearPolicy::doPredict(const Vec& m, const Mat& s, Derivatives derivs) const {
   const Index E = w_.rows(), D = w_.cols();
   GaussianMap g;

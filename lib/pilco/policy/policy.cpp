@@ -1,20 +1,25 @@
 #include "pilco/policy/policy.hpp"
 
 #include "pilco/core/check.hpp"
+#include "pilco/core/error.hpp"
 
 namespace pilco {
 
-GaussianMap Policy::predict(const Vec& m, const Mat& s, Derivatives derivs) const {
+GaussianMap Policy::predict(const Vec& m, const Mat& sIn, Derivatives derivs) const {
   requireVectorSize(m, inputDim(), "policy: state mean");
-  requireGaussian(m, s, "policy: state");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "policy: state", repaired);
   return doPredict(m, s, derivs);
 }
 
-Vec Policy::control(const Vec& x) const {
+Policy::PointControl Policy::pointControl(const Vec& x) const {
   requireVectorSize(x, inputDim(), "policy: state");
   requireFinite(x, "policy: state");
-  const Index d = inputDim();
-  return doPredict(x, Mat::Zero(d, d), Derivatives::None).M;
+  PointControl u = doPointControl(x);
+  if (!u.mean.allFinite() || !u.variance.allFinite()) {
+    throw NumericalError("policy: the control at the state is not finite");
+  }
+  return u;
 }
 
 }  // namespace pilco

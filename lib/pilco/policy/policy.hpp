@@ -30,11 +30,20 @@ class Policy {
 
   /// The control at a known state: the mean of predict(x, 0), as the original package applies
   /// its policies in rollouts. (For the RBF policy this keeps its 1e-6 output variance, so a
-  /// squashed RBF policy returns E[sat(v)] for v ~ N(pi(x), 1e-6).)
-  [[nodiscard]] Vec control(const Vec& x) const;
+  /// squashed RBF policy returns E[sat(v)] for v ~ N(pi(x), 1e-6).) Computed on the mean path:
+  /// no covariance is formed, so there is nothing to lose definiteness.
+  [[nodiscard]] Vec control(const Vec& x) const { return pointControl(x).mean; }
+
+  /// The mean and the variance of each control dimension at a known state x.
+  struct PointControl {
+    Vec mean;
+    Vec variance;
+  };
+  [[nodiscard]] PointControl pointControl(const Vec& x) const;
 
  protected:
   [[nodiscard]] virtual GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const = 0;
+  [[nodiscard]] virtual PointControl doPointControl(const Vec& x) const = 0;
 };
 
 /// conlin: u = w x + b. Parameters ordered [b (E); vec(w) (E x D, column-major)].
@@ -56,6 +65,7 @@ class LinearPolicy final : public Policy {
 
  protected:
   [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
+  [[nodiscard]] PointControl doPointControl(const Vec& x) const override;
 
  private:
   Mat w_;
@@ -87,6 +97,8 @@ class RbfPolicy final : public Policy {
 
  protected:
   [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
+  /// The network's value pi(x), with the 1e-6 variance of every prediction of the policy.
+  [[nodiscard]] PointControl doPointControl(const Vec& x) const override;
 
  private:
   Mat centres_, targets_, hyp_;
@@ -116,6 +128,9 @@ class SquashedPolicy final : public Policy {
 
  protected:
   [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
+  /// The saturation acts on each control dimension alone, so the mean and variance of u_e
+  /// need only the inner policy's mean and variance of v_e (closed form, see the .cpp).
+  [[nodiscard]] PointControl doPointControl(const Vec& x) const override;
 
  private:
   std::unique_ptr<Policy> inner_;

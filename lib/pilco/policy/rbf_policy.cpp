@@ -84,6 +84,13 @@ GpModel RbfPolicy::model() const {
   return gp;
 }
 
+Policy::PointControl RbfPolicy::doPointControl(const Vec& x) const {
+  PointControl u;
+  u.mean = cachedPredictor(model()).mean(x.transpose()).row(0).transpose();
+  u.variance = Vec::Constant(targets_.cols(), kMeanOnlyVariance);
+  return u;
+}
+
 GaussianMap RbfPolicy::doPredict(const Vec& m, const Mat& s, Derivatives derivs) const {
   if (derivs != Derivatives::All) {
     return cachedPredictor(model()).predict(m, s, derivs);

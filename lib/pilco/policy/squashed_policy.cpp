@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "pilco/core/check.hpp"
@@ -154,6 +156,29 @@ GaussianMap SquashedPolicy::doPredict(const Vec& m, const Mat& s, Derivatives de
     chainProduct(y.z, v.dMdp, v.dSdp, v.dCdp, g.dMdp, g.dSdp, g.dCdp);
   }
   return g;
+}
+
+// For v ~ N(mu, sigma^2), E[sin(k v)] = exp(-k^2 sigma^2 / 2) sin(k mu) and likewise for cos, so
+// with u = a sin v + b sin 3v (a = 9 maxU / 8, b = maxU / 8) and the products written as sums,
+//   E[u]   = a e1 sin mu + b e9 sin 3mu,                     e_k = exp(-k sigma^2 / 2),
+//   E[u^2] = a^2 (1 - e4 cos 2mu) / 2 + a b (e4 cos 2mu - e16 cos 4mu) + b^2 (1 - e36 cos 6mu) / 2.
+Policy::PointControl SquashedPolicy::doPointControl(const Vec& x) const {
+  const PointControl v = inner_->pointControl(x);
+  PointControl u;
+  u.mean.resize(outputDim());
+  u.variance.resize(outputDim());
+  for (Index e = 0; e < outputDim(); ++e) {
+    const double mu = v.mean(e), var = v.variance(e);
+    const double a = 9.0 * maxU_(e) / 8.0, b = maxU_(e) / 8.0;
+    const auto decay = [var](double k) { return std::exp(-0.5 * k * var); };
+    const double mean = a * decay(1) * std::sin(mu) + b * decay(9) * std::sin(3 * mu);
+    const double c2 = decay(4) * std::cos(2 * mu);
+    const double second = 0.5 * a * a * (1 - c2) + a * b * (c2 - decay(16) * std::cos(4 * mu)) +
+                          0.5 * b * b * (1 - decay(36) * std::cos(6 * mu));
+    u.mean(e) = mean;
+    u.variance(e) = std::max(0.0, second - mean * mean);
+  }
+  return u;
 }
 
 }  // namespace pilco

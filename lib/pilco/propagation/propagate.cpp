@@ -53,10 +53,15 @@ void StateLayout::validate(Index controlDim, Index gpInputDim, Index gpOutputDim
 
 namespace detail {
 
+Index policyOutputMoments(const StateLayout& layout, const Policy& policy) {
+  const Index U = policy.outputDim();
+  return U + U * U + static_cast<Index>(layout.policyInputs.size()) * U;
+}
+
 StepResult propagateFromRoots(const Vec& m, const Mat& s, const Mat& dMdTheta,
                               const Mat& dSdTheta, Index policyParamOffset,
                               const StateLayout& layout, const GpPredictor& dynamics,
-                              const Policy& policy) {
+                              const Policy& policy, Mat* policyDp) {
   const Index D0 = layout.stateDim;
   const Index Da = static_cast<Index>(layout.angles.size());
   const Index U = policy.outputDim();
@@ -75,10 +80,22 @@ StepResult propagateFromRoots(const Vec& m, const Mat& s, const Mat& dMdTheta,
   if (Da > 0) joint.append(state, trigAugment(m, s, layout.angles, Vec(), inputDerivs));
 
   // 2) control distribution (the policy sees the predicted state itself, as the original does)
-  const std::vector<Index> control = joint.append(
-      layout.policyInputs,
-      policy.predict(joint.mean(layout.policyInputs), joint.covariance(layout.policyInputs), policyDerivs),
-      policyDerivs == Derivatives::All ? policyParamOffset : -1);
+  GaussianMap u =
+      policy.predict(joint.mean(layout.policyInputs), joint.covariance(layout.policyInputs), policyDerivs);
+  if (policyDp != nullptr && policyDerivs == Derivatives::All) {
+    // The output moments become roots: identity derivatives, the real ones handed out.
+    const Index r = policyOutputMoments(layout, policy), UU = U * U, CU = r - U - UU;
+    policyDp->resize(r, u.dMdp.cols());
+    *policyDp << u.dMdp, u.dSdp, u.dCdp;
+    u.dMdp.setZero(U, r);
+    u.dSdp.setZero(UU, r);
+    u.dCdp.setZero(CU, r);
+    u.dMdp.leftCols(U).setIdentity();
+    u.dSdp.middleCols(U, UU).setIdentity();
+    u.dCdp.rightCols(CU).setIdentity();
+  }
+  const std::vector<Index> control =
+      joint.append(layout.policyInputs, u, policyDerivs == Derivatives::All ? policyParamOffset : -1);
 
   // 3) GP prediction of the targets from the dynamics inputs and the control
   std::vector<Index> gpInputs = layout.dynamicsInputs;
@@ -103,11 +120,12 @@ StepResult propagateFromRoots(const Vec& m, const Mat& s, const Mat& dMdTheta,
 
 }  // namespace detail
 
-StepPrediction propagate(const Vec& m, const Mat& s, const StateLayout& layout,
+StepPrediction propagate(const Vec& m, const Mat& sIn, const StateLayout& layout,
                          const GpPredictor& dynamics, const Policy& policy, Derivatives derivs) {
   layout.validate(policy.outputDim(), dynamics.inputDim(), dynamics.outputDim(), policy.inputDim());
   requireVectorSize(m, layout.stateDim, "state mean");
-  requireGaussian(m, s, "state");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "state", repaired);
   const Index D0 = layout.stateDim;
   const Index P = derivs == Derivatives::All ? policy.numParams() : 0;
 

@@ -67,6 +67,13 @@ ScenarioRollout runScenarioRollout(const Scenario& sc, const RolloutRequest& req
     result.actionSource = "random";
   }
 
+  if (request.beforeStep) {
+    controller = [inner = std::move(controller), before = request.beforeStep](const Vec& observed, Index t) {
+      before(t);
+      return inner(observed, t);
+    };
+  }
+
   RolloutSettings settings = buildRolloutSettings(sc);
   settings.horizon = request.horizon;
   if (!request.noise) settings.noiseCovariance = Mat();
@@ -88,7 +95,8 @@ TrajectoryTable trajectoryTable(const Scenario& sc, const ScenarioRollout& resul
   table.comments = {
       "pilco rollout of scenario '" + sc.name + "' (" + sc.source + ")",
       "seed " + std::to_string(result.seed) + ", actions: " + result.actionSource + ", steps: " +
-          std::to_string(steps) + (r.stoppedByConstraint ? " (stopped by a state constraint)" : ""),
+          std::to_string(steps) + (r.stoppedByConstraint ? " (stopped by a state constraint)" : "") +
+          (r.failure.empty() ? "" : " (stopped by a numerical failure at " + r.failure + ")"),
       "row t: observed and latent state at time t, the action applied from t to t+1 (0 in the "
       "last row), the cost of the latent state"};
   table.columns = {"step", "time"};

@@ -8,6 +8,7 @@
 // controls are the action applied from t to t+1 (0 in the last row, where none is applied),
 // and cost is the scenario cost of the latent state at t.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,6 +30,9 @@ struct RolloutRequest {
   std::optional<Mat> actions;      ///< horizon x controls, replayed
   std::unique_ptr<Policy> policy;  ///< applied at the observed state
   std::string policySource;        ///< for the file's comments
+  /// Called before every control step with the step (optional). A NumericalError it throws
+  /// ends the rollout there, as a failure of the controller would.
+  std::function<void(Index step)> beforeStep;
 };
 
 struct ScenarioRollout {

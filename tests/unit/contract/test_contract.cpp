@@ -10,7 +10,7 @@ using namespace pilco::test;
 
 namespace {
 
-constexpr double kStep = 1e-5;
+constexpr double kStep = 3e-5;
 
 std::vector<BlockCase> allBlocks() {
   std::vector<BlockCase> all;
@@ -22,8 +22,10 @@ std::vector<BlockCase> allBlocks() {
 }
 
 void requireGradientsMatch(const BlockCase& block) {
-  // Step 1e-5: the GP moments carry rounding noise of ~1e-12 (cancellation in E[ff] - M M'), so
-  // smaller steps measure noise rather than the derivative.
+  // Step 3e-5: the GP moments carry rounding noise of ~1e-12 (cancellation in E[ff] - M M'),
+  // which a central difference divides by the step; truncation error grows with its square.
+  // Near the cube root of the noise both stay well below the tolerance (at 1e-5 the noise of
+  // a GP with larger weights already reaches 3e-6, at 2e-6 1e-5).
   const auto entries = checkBlockGradients(block.eval, block.m, block.s, block.p, kStep);
   REQUIRE(!entries.empty());
   for (const auto& e : entries) {

@@ -1,4 +1,5 @@
-// Every cost rejects bad states and bad construction arguments with InvalidArgument.
+// Every cost rejects bad states and bad construction arguments with InvalidArgument, and a
+// state covariance that lost definiteness with NumericalError.
 #include <catch2/catch.hpp>
 
 #include <limits>
@@ -42,13 +43,13 @@ TEST_CASE("costs reject invalid states", "[cost][invalid]") {
     CHECK_THROWS_AS(cost->evaluate(m, (Mat(2, 2) << 0.5, 0.3, 0.1, 0.4).finished()),
                     InvalidArgument);  // not symmetric
     CHECK_THROWS_AS(cost->evaluate(m, (Mat(2, 2) << 0.1, 0.5, 0.5, 0.1).finished()),
-                    InvalidArgument);  // not positive semi-definite
+                    NumericalError);  // lost positive definiteness
     CHECK_THROWS_AS(cost->pointCost(Vec::Zero(1)), InvalidArgument);
     CHECK_THROWS_AS(cost->pointCost((Vec(2) << 0.0, kInf).finished()), InvalidArgument);
   }
   const HingeCost hinge(1.0, -1.0, 1.0);
   CHECK_THROWS_AS(hinge.evaluate(m, s), InvalidArgument);
-  CHECK_THROWS_AS(hinge.evaluate(Vec::Constant(1, 0.0), Mat::Constant(1, 1, -0.1)), InvalidArgument);
+  CHECK_THROWS_AS(hinge.evaluate(Vec::Constant(1, 0.0), Mat::Constant(1, 1, -0.1)), NumericalError);
   CHECK_THROWS_AS(hinge.evaluate(Vec::Constant(1, kNan), Mat::Constant(1, 1, 0.1)), InvalidArgument);
   CHECK_THROWS_AS(hinge.dLdb(0.0, -1.0), InvalidArgument);
   CHECK_THROWS_AS(hinge.dLdb(kNan, 1.0), InvalidArgument);

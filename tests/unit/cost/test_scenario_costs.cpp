@@ -183,7 +183,7 @@ TEST_CASE("scenario costs reject invalid arguments", "[cost][scenario][invalid]"
   CHECK_THROWS_AS(mapped.evaluate(t, Mat::Identity(2, 2)), InvalidArgument);
   const DistanceCost unicycle = DistanceCost::unicycle(0.22, 0.81);
   CHECK_THROWS_AS(unicycle.evaluate(Vec::Zero(12), Mat::Identity(12, 12)), InvalidArgument);
-  CHECK_THROWS_AS(unicycle.evaluate(Vec::Zero(10), -Mat::Identity(10, 10)), InvalidArgument);
+  CHECK_THROWS_AS(unicycle.evaluate(Vec::Zero(10), -Mat::Identity(10, 10)), NumericalError);
 }
 
 TEST_CASE("a cost on a linear map is the cost of the mapped Gaussian", "[cost][scenario]") {

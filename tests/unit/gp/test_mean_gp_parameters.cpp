@@ -152,7 +152,7 @@ TEST_CASE("mean-only GP parameter derivatives reject invalid arguments", "[gp][g
   CHECK_THROWS_AS(meanGpPredictWithParameterDerivatives(model, m, asym), InvalidArgument);
   Mat indefinite = s;
   indefinite(0, 0) = -1.0;
-  CHECK_THROWS_AS(meanGpPredictWithParameterDerivatives(model, m, indefinite), InvalidArgument);
+  CHECK_THROWS_AS(meanGpPredictWithParameterDerivatives(model, m, indefinite), NumericalError);
   Vec nanMean = m;
   nanMean(1) = std::nan("");
   CHECK_THROWS_AS(meanGpPredictWithParameterDerivatives(model, nanMean, s), InvalidArgument);

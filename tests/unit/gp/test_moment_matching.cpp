@@ -113,7 +113,7 @@ TEST_CASE("GP prediction rejects invalid arguments", "[gp][invalid]") {
   CHECK_THROWS_WITH(gp.predict(m, asym), Catch::Contains("not symmetric"));
   Mat indefinite = s;
   indefinite(2, 2) = -1.0;
-  CHECK_THROWS_WITH(gp.predict(m, indefinite), Catch::Contains("positive semi-definite"));
+  CHECK_THROWS_WITH(gp.predict(m, indefinite), Catch::Contains("lost positive definiteness"));
   GpModel wrong = model;
   wrong.hyp.conservativeResize(4, 2);
   CHECK_THROWS_AS(GpPredictor(wrong, GpKind::Full), InvalidArgument);

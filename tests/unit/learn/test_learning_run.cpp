@@ -2,7 +2,9 @@
 // (the same result as an uninterrupted run), and the checks of run folders.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -13,6 +15,8 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/io_error.hpp"
+#include "pilco/io/model_file.hpp"
+#include "pilco/io/trajectory_file.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/scenario/scenario.hpp"
 
@@ -179,4 +183,102 @@ TEST_CASE("run: resuming a folder that is not a run is an error naming it", "[le
   writeFileAtomically(dir / "run.yaml", "seed: [1\n");
   CHECK_THROWS_AS(resumeRun(options), IoError);
   fs::remove_all(dir);
+}
+
+namespace {
+
+/// Makes chosen stages fail with a NumericalError, as the numbers of a hard scenario can.
+void failingStages(RunStage stage, Index iteration, Index step) {
+  const bool fail = (stage == RunStage::Train && (iteration == 1 || iteration == 3)) ||
+                    (stage == RunStage::Prediction && iteration == 1) ||
+                    (stage == RunStage::Learn && iteration == 2) ||
+                    (stage == RunStage::TrialOutcome && iteration == 2) ||
+                    (stage == RunStage::Apply && iteration == 3 && step == 5);
+  if (fail) throw NumericalError("injected failure");
+}
+
+class WarningLog final : public RunObserver {
+ public:
+  std::atomic<bool> stop{false};
+  std::string stopAtInfo;
+  std::vector<std::string> warnings;
+  void info(const std::string& m) override {
+    if (!stopAtInfo.empty() && m.find(stopAtInfo) != std::string::npos) stop = true;
+  }
+  void warning(const std::string& m) override { warnings.push_back(m); }
+  bool said(const std::string& text) const {
+    return std::any_of(warnings.begin(), warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  }
+};
+
+}  // namespace
+
+TEST_CASE("run: a numerical failure in any stage is recovered, reported, and resumes to the same files",
+          "[learn][run][recovery]") {
+  const Scenario sc = smallPendulum();
+  RunOptions options;
+  options.seed = 3;
+  options.iterations = 3;
+  options.directory = freshDir("recovery");
+  options.probe = failingStages;
+  WarningLog log;
+  options.observer = &log;
+  const RunSummary s = startRun(sc, "small_pendulum.yaml", options);
+  REQUIRE(s.status == RunStatus::Completed);
+  REQUIRE(s.trials.size() == 4);
+  const fs::path& dir = options.directory;
+
+  // Train, iteration 1 (no previous model): the untrained model at train.m's start.
+  CHECK(log.said("iteration 1: training failed (injected failure); the untrained model"));
+  CHECK(text(dir / "model_001.yaml").find("Training_Failed") != std::string::npos);
+  // Prediction, iteration 1: no prediction file, the policy is still learned.
+  CHECK(log.said("iteration 1: the prediction failed"));
+  CHECK_FALSE(fs::exists(dir / "prediction_001.csv"));
+  CHECK(fs::exists(dir / "policy_001.yaml"));
+  // Learn, iteration 2: the previous policy is kept, the figures say so.
+  CHECK(log.said("iteration 2: the policy search failed (injected failure); the previous policy is kept"));
+  CHECK(data(dir / "policy_002.yaml") == data(dir / "policy_001.yaml"));
+  CHECK(YAML::Load(text(dir / "learning_002.yaml"))["status"].as<std::string>() == "Failed");
+  CHECK_FALSE(fs::exists(dir / "prediction_002.csv"));
+  // Trial outcome, iteration 2: recorded without costs, not solved.
+  CHECK(log.said("trial 2: its cost cannot be computed"));
+  CHECK(std::isnan(s.trials[2].realCost));
+  CHECK_FALSE(s.trials[2].solved);
+  // Train, iteration 3: the previous model is used again.
+  CHECK(log.said("iteration 3: training failed (injected failure); the previous model is used again"));
+  CHECK(data(dir / "model_003.yaml") == data(dir / "model_002.yaml"));
+  // Apply, iteration 3: the rollout keeps its first 5 steps.
+  CHECK(log.said("trial 3: the rollout stopped on a numerical failure at step 5: injected failure"));
+  CHECK(s.trials[3].steps == 5);
+  CHECK_FALSE(s.trials[3].solved);
+  CHECK(readCsv((dir / "trial_003.csv").string()).values.rows() == 6);
+
+  // Interrupted in iteration 3's training and resumed: the same files.
+  WarningLog partLog;
+  partLog.stopAtInfo = "iteration 3: training";
+  RunOptions parted = options;
+  parted.directory = freshDir("recovery_parted");
+  parted.observer = &partLog;
+  parted.stop = &partLog.stop;
+  CHECK(startRun(sc, "small_pendulum.yaml", parted).status == RunStatus::Interrupted);
+  RunOptions resume;
+  resume.directory = parted.directory;
+  resume.probe = failingStages;
+  const RunSummary resumed = resumeRun(resume);
+  CHECK(resumed.status == RunStatus::Completed);
+  REQUIRE(resumed.trials.size() == 4);
+  for (const char* f : {"trial_000.csv", "trial_001.csv", "trial_002.csv", "trial_003.csv", "policy_001.yaml",
+                        "policy_002.yaml", "policy_003.yaml", "prediction_003.csv"})
+    CHECK(data(parted.directory / f) == data(dir / f));
+  for (const char* f : {"model_001.yaml", "model_002.yaml", "model_003.yaml"})
+    CHECK(readModelFile(parted.directory / f).hyper_parameters == readModelFile(dir / f).hyper_parameters);
+  for (std::size_t k = 0; k < 4; ++k) {
+    CHECK(resumed.trials[k].steps == s.trials[k].steps);
+    CHECK(resumed.trials[k].solved == s.trials[k].solved);
+  }
+  CHECK(std::isnan(resumed.trials[2].realCost));
+  CHECK(resumed.trials[3].realCost == s.trials[3].realCost);
+  fs::remove_all(dir);
+  fs::remove_all(parted.directory);
 }

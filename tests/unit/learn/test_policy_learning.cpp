@@ -229,8 +229,10 @@ TEST_CASE("policy evaluation: the UCB exploration term adds kappa times the cost
   // Central differences of the exploring J in a few parameters (the centres and targets).
   const Vec p0 = policy->params();
   auto moved = policy->clone();
+  // Step 3e-5: this model is ill-conditioned (J carries rounding noise of about 1e-10 relative,
+  // where the GP prediction repairs covariances that rounding made indefinite).
   for (const Index i : {Index{7}, Index{20}, Index{45}, Index{58}, Index{66}}) {
-    constexpr double h = 1e-5;
+    constexpr double h = 3e-5;
     Vec q = p0;
     q(i) += h;
     moved->setParams(q);
@@ -239,6 +241,7 @@ TEST_CASE("policy evaluation: the UCB exploration term adds kappa times the cost
     moved->setParams(q);
     const double down = evaluatePolicy(problem, *moved, false).J;
     const double fd = (up - down) / (2 * h);
+    INFO("parameter " << i << ": fd " << fd << ", analytic " << explored.dJdp(i) << ", J " << explored.J);
     CHECK(std::abs(fd - explored.dJdp(i)) <= 1e-5 * std::max(1.0, explored.dJdp.cwiseAbs().maxCoeff()));
   }
 }

@@ -117,7 +117,7 @@ TEST_CASE("saturate rejects invalid arguments", "[moments][saturation][invalid]"
   CHECK_THROWS_AS(saturate(m, (Mat(2, 2) << 0.5, 0.2, 0.1, 0.4).finished(), {0}, u),
                   InvalidArgument);
   CHECK_THROWS_AS(saturate(m, (Mat(2, 2) << -0.5, 0.1, 0.1, 0.4).finished(), {0}, u),
-                  InvalidArgument);
+                  NumericalError);  // lost definiteness
   CHECK_THROWS_AS(saturate(m, s, {3}, u), InvalidArgument);
   CHECK_THROWS_AS(saturate(m, s, {0}, Vec()), InvalidArgument);
   CHECK_THROWS_AS(saturate(m, s, {0, 1}, Vec::Ones(3)), InvalidArgument);

@@ -159,7 +159,7 @@ TEST_CASE("trigAugment and sineMoments reject invalid arguments", "[moments][tri
   CHECK_THROWS_AS(trigAugment(m, (Mat(2, 2) << 0.5, 0.3, 0.1, 0.4).finished(), {0}),
                   InvalidArgument);
   CHECK_THROWS_AS(trigAugment(m, (Mat(2, 2) << 0.1, 0.5, 0.5, 0.1).finished(), {0}),
-                  InvalidArgument);  // eigenvalue -0.4
+                  NumericalError);  // eigenvalue -0.4: lost definiteness
   CHECK_THROWS_AS(trigAugment(m, s, {2}), InvalidArgument);
   CHECK_THROWS_AS(trigAugment(m, s, {-1}), InvalidArgument);
   CHECK_THROWS_AS(trigAugment(m, s, {0, 1}, Vec::Ones(3)), InvalidArgument);

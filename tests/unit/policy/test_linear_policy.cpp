@@ -80,7 +80,7 @@ TEST_CASE("linear policy rejects invalid arguments", "[policy][linear][invalid]"
   CHECK_THROWS_AS(policy.predict(m, asym, Derivatives::All), InvalidArgument);
   Mat indefinite = s;
   indefinite(1, 1) = -0.5;
-  CHECK_THROWS_AS(policy.predict(m, indefinite), InvalidArgument);
+  CHECK_THROWS_AS(policy.predict(m, indefinite), NumericalError);  // lost definiteness
   Vec nanM = m;
   nanM(0) = std::nan("");
   CHECK_THROWS_AS(policy.predict(nanM, s), InvalidArgument);

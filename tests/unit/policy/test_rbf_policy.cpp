@@ -116,7 +116,7 @@ TEST_CASE("RBF policy rejects invalid arguments", "[policy][rbf][invalid]") {
   CHECK_THROWS_AS(policy->predict(m, asym, Derivatives::All), InvalidArgument);
   Mat indefinite = s;
   indefinite(2, 2) = -1.0;
-  CHECK_THROWS_AS(policy->predict(m, indefinite), InvalidArgument);
+  CHECK_THROWS_AS(policy->predict(m, indefinite), NumericalError);  // lost definiteness
   Vec nanM = m;
   nanM(2) = std::nan("");
   CHECK_THROWS_AS(policy->predict(nanM, s, Derivatives::Input), InvalidArgument);

@@ -170,7 +170,7 @@ TEST_CASE("squashed RBF policy moments agree with Monte Carlo", "[policy][squash
   SECTION("at a wide state distribution, the saturation of the joint Gaussian [x; v]") {
     // Far into the nonlinear range the squashed moments are exact for the Gaussian
     // [x; v] ~ N([m; M], [[s, s C], [C' s, S]]) built from the RBF moments.
-    const Mat s = rng.spdMatrix(D, 0.3);
+    const Mat s = rng.spdMatrix(D, 0.5);
     const GaussianMap gv = inner.predict(m, s);
     Vec mj(D + E);
     mj << m, gv.M;
@@ -219,7 +219,7 @@ TEST_CASE("squashed policy rejects invalid arguments", "[policy][squashed][inval
   CHECK_THROWS_AS(policy.predict(m, asym, Derivatives::All), InvalidArgument);
   Mat indefinite = s;
   indefinite(0, 0) = -0.1;
-  CHECK_THROWS_AS(policy.predict(m, indefinite), InvalidArgument);
+  CHECK_THROWS_AS(policy.predict(m, indefinite), NumericalError);  // lost definiteness
   Vec nanM = m;
   nanM(1) = std::nan("");
   CHECK_THROWS_AS(policy.predict(nanM, s), InvalidArgument);
