@@ -64,6 +64,7 @@ pilco_cli_test("rollout: --no-noise, --start, --actions, --policy, --horizon and
 pilco_cli_test("every broken scenario file exits 2 with its message and writes nothing" broken)
 pilco_cli_test("train and predict: model files, diagnostics, held-out errors, bad trajectories" train-predict)
 pilco_cli_test("learn and evaluate from hand-written model and policy files; bad files" learn-evaluate)
+pilco_cli_test("a run gives the same bytes whatever the BLAS and OpenMP thread variables say" environment-independent)
 pilco_cli_test("run: the run folder, one line per trial, --resume, Ctrl-C" run-resume)
 
 # ------------------------------------------------------------------------------------------------

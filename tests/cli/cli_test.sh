@@ -29,6 +29,11 @@ run() {
   code=$?
 }
 
+# A run folder's file without its timings (seconds: ...) and comment lines.
+timeless() {
+  grep -v '^#' "$1" | sed -E 's/seconds: [0-9.e+-]+/seconds: -/g'
+}
+
 expect_code() {
   [[ $code -eq $1 ]] || fail "expected exit code $1, got $code"
 }
@@ -379,6 +384,31 @@ YAML
     run run --resume "$work/int"
     expect_code 0
     [[ $(grep -vc '^#' "$work/int/trials.csv") -eq 4 ]] || fail "the resumed run did not finish its trials"
+    ;;
+  environment-independent)
+    # The same scenario, seed and PILCO_THREADS give the same bytes whatever the BLAS and OpenMP
+    # thread variables say: one cart-pole iteration (random trial, training, a full policy
+    # optimisation, trial) under each setting. Under a threaded BLAS (OpenBLAS) Ipopt's linear
+    # algebra would otherwise round differently with 1 and 2 threads, and the optimisation
+    # take another path.
+    settings=("" "OPENBLAS_NUM_THREADS=1" "OPENBLAS_NUM_THREADS=2 OMP_NUM_THREADS=2 GOTO_NUM_THREADS=2"
+      "OMP_NUM_THREADS=1 GOTO_NUM_THREADS=1")
+    for k in "${!settings[@]}"; do
+      # shellcheck disable=SC2086
+      env PILCO_THREADS=2 ${settings[$k]} "$pilco" run configs/cartpole.yaml --iterations 1 --seed 2 \
+        --out "$work/run$k" >"$out" 2>"$err"
+      code=$?
+      expect_code 0
+    done
+    for k in 1 2 3; do
+      for f in "$work/run0"/trial_*.csv "$work/run0"/policy_*.yaml "$work/run0"/model_*.yaml \
+        "$work/run0"/prediction_*.csv; do
+        name=$(basename "$f")
+        # Model files also record how long training took, and comments name the run folder;
+        # every other byte must agree.
+        cmp -s <(timeless "$f") <(timeless "$work/run$k/$name") || fail "$name differs under '${settings[$k]}'"
+      done
+    done
     ;;
   *)
     echo "unknown test case '$case_name'" >&2

@@ -1,5 +1,9 @@
 #pragma once
-// The one source of randomness: a seeded 64-bit Mersenne twister. Same seed, same numbers.
+// The one source of randomness: a seeded 64-bit Mersenne twister (its output is fixed by the
+// C++ standard) and distributions computed here from its bits, not the standard library's,
+// whose algorithms differ between implementations. Same seed, same numbers, with any standard
+// library.
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -11,10 +15,28 @@ class Rng {
  public:
   explicit Rng(std::uint64_t seed) : engine_(seed) {}
 
-  double uniform(double lo = 0.0, double hi = 1.0) {
-    return std::uniform_real_distribution<double>(lo, hi)(engine_);
+  /// Uniform in [lo, hi): lo + (hi - lo) u, with u the top 53 bits of one draw times 2^-53.
+  double uniform(double lo = 0.0, double hi = 1.0) { return lo + (hi - lo) * unit(); }
+
+  /// Standard normal, by Marsaglia's polar method: pairs (a, b) uniform in the unit disc give
+  /// two independent normals a f, b f with f = sqrt(-2 log r / r), r = a^2 + b^2; the second is
+  /// kept for the next call.
+  double normal() {
+    if (hasSpare_) {
+      hasSpare_ = false;
+      return spare_;
+    }
+    double a = 0, b = 0, r = 0;
+    do {
+      a = 2.0 * unit() - 1.0;
+      b = 2.0 * unit() - 1.0;
+      r = a * a + b * b;
+    } while (r >= 1.0 || r == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(r) / r);
+    spare_ = b * f;
+    hasSpare_ = true;
+    return a * f;
   }
-  double normal() { return std::normal_distribution<double>(0.0, 1.0)(engine_); }
 
   Vec normalVector(Index n) {
     Vec v(n);
@@ -36,7 +58,11 @@ class Rng {
   std::mt19937_64& engine() { return engine_; }
 
  private:
+  double unit() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+
   std::mt19937_64 engine_;
+  double spare_ = 0;
+  bool hasSpare_ = false;
 };
 
 }  // namespace pilco

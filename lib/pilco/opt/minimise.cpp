@@ -5,6 +5,8 @@
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -25,6 +27,23 @@ constexpr double kNoBound = 2e19;
 std::mutex& ipoptMutex() {
   static std::mutex mutex;
   return mutex;
+}
+
+/// The BLAS under Ipopt (MUMPS) runs one thread. The project's own pool is its parallelism:
+/// BLAS threads on these small problems only spin, and their number changes the rounding of
+/// Ipopt's linear algebra, so an environment variable (OPENBLAS_NUM_THREADS, OMP_NUM_THREADS,
+/// GOTO_NUM_THREADS) would change the optimisation's path. Whichever threaded BLAS or OpenMP
+/// runtime the process has loaded is told so through its own entry point, looked up at run
+/// time (a reference BLAS has none, and needs none).
+void limitBlasThreads() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const char* name : {"openblas_set_num_threads", "goto_set_num_threads",
+                             "bli_thread_set_num_threads", "MKL_Set_Num_Threads",
+                             "omp_set_num_threads"}) {
+      if (void* symbol = dlsym(RTLD_DEFAULT, name)) reinterpret_cast<void (*)(int)>(symbol)(1);
+    }
+  });
 }
 
 const char* statusName(Ipopt::ApplicationReturnStatus status) {
@@ -317,6 +336,7 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
                         const MinimiseSettings& settings) {
   validate(x0, settings);
   if (!f) throw InvalidArgument("minimise: the objective is empty");
+  limitBlasThreads();
 
   // The start point, outside Ipopt: its failure is the caller's problem, not a step to cut back.
   Evaluation start = evaluate(f, x0, nullptr);

@@ -66,9 +66,12 @@ TEST_CASE("value: J and dJ/dp over H = 5 match value.m", "[propagation][referenc
       // The parameter vector in our order is the original's unwrap order.
       requireClose(policy->params(), matrix(out["p_unwrapped"]), 0.0, 0.0, name + " parameter order");
 
-      const ValueResult withGrad = value(m0, S0, layout, gp, *policy, *cost, H, gamma, true);
-      requireClose(Mat::Constant(1, 1, withGrad.J), matrix(out["J"]), kRel, kAbs, name + " J");
-      requireClose(withGrad.dJdp, matrix(out["dJdp_unwrapped"]), kRel, kAbs, name + " dJdp");
+      for (const GradientMode mode : {GradientMode::Reverse, GradientMode::Forward}) {
+        const std::string how = mode == GradientMode::Reverse ? " (reverse mode)" : " (forward mode)";
+        const ValueResult withGrad = value(m0, S0, layout, gp, *policy, *cost, H, gamma, true, mode);
+        requireClose(Mat::Constant(1, 1, withGrad.J), matrix(out["J"]), kRel, kAbs, name + " J" + how);
+        requireClose(withGrad.dJdp, matrix(out["dJdp_unwrapped"]), kRel, kAbs, name + " dJdp" + how);
+      }
 
       const ValueResult plain = value(m0, S0, layout, gp, *policy, *cost, H, gamma, false);
       requireClose(Mat::Constant(1, 1, plain.J), matrix(out["J_no_derivs"]), kRel, kAbs, name + " J (no derivatives)");
@@ -125,11 +128,13 @@ TEST_CASE("value: the cart-pole pipeline's trained model and initial policy over
     requireClose(Mat::Constant(1, 1, traj.costStd[k]), Mat::Constant(1, 1, fantasyStd(0, t)), kPipelineRel, kPipelineAbs, "fantasy std step " + std::to_string(t));
   }
 
-  const ValueResult r = value(m0, S0, layout, gp, *policy, *cost, H, 1.0, true);
-  requireClose(Mat::Constant(1, 1, r.J), matrix(out["initial_policy"]["J"]), 1e-8, 1e-10, "J");
-  // Gradient entries are compared relative to the gradient's scale (the conditioning above).
-  const Mat dJdpRef = matrix(out["initial_policy"]["dJdp_unwrapped"]);
-  requireClose(r.dJdp, dJdpRef, kPipelineRel, kPipelineRel * dJdpRef.cwiseAbs().maxCoeff(), "dJdp");
+  for (const GradientMode mode : {GradientMode::Reverse, GradientMode::Forward}) {
+    const ValueResult r = value(m0, S0, layout, gp, *policy, *cost, H, 1.0, true, mode);
+    requireClose(Mat::Constant(1, 1, r.J), matrix(out["initial_policy"]["J"]), 1e-8, 1e-10, "J");
+    // Gradient entries are compared relative to the gradient's scale (the conditioning above).
+    const Mat dJdpRef = matrix(out["initial_policy"]["dJdp_unwrapped"]);
+    requireClose(r.dJdp, dJdpRef, kPipelineRel, kPipelineRel * dJdpRef.cwiseAbs().maxCoeff(), "dJdp");
+  }
   const ValueResult plain = value(m0, S0, layout, gp, *policy, *cost, H, 1.0, false);
   requireClose(Mat::Constant(1, 1, plain.J), matrix(out["initial_policy"]["J_no_derivs"]), 1e-8, 1e-10, "J (no derivatives)");
 }
