@@ -386,13 +386,13 @@ YAML
     [[ $(grep -vc '^#' "$work/int/trials.csv") -eq 4 ]] || fail "the resumed run did not finish its trials"
     ;;
   environment-independent)
-    # The same scenario, seed and PILCO_THREADS give the same bytes whatever the BLAS and OpenMP
-    # thread variables say: one cart-pole iteration (random trial, training, a full policy
+    # The same scenario and seed give the same bytes whatever the BLAS and OpenMP thread
+    # variables and PILCO_THREADS say: one cart-pole iteration (random trial, training, a full policy
     # optimisation, trial) under each setting. Under a threaded BLAS (OpenBLAS) Ipopt's linear
     # algebra would otherwise round differently with 1 and 2 threads, and the optimisation
     # take another path.
     settings=("" "OPENBLAS_NUM_THREADS=1" "OPENBLAS_NUM_THREADS=2 OMP_NUM_THREADS=2 GOTO_NUM_THREADS=2"
-      "OMP_NUM_THREADS=1 GOTO_NUM_THREADS=1")
+      "OMP_NUM_THREADS=1 GOTO_NUM_THREADS=1" "PILCO_THREADS=1 OPENBLAS_NUM_THREADS=2")
     for k in "${!settings[@]}"; do
       # shellcheck disable=SC2086
       env PILCO_THREADS=2 ${settings[$k]} "$pilco" run configs/cartpole.yaml --iterations 1 --seed 2 \
@@ -400,7 +400,7 @@ YAML
       code=$?
       expect_code 0
     done
-    for k in 1 2 3; do
+    for k in 1 2 3 4; do
       for f in "$work/run0"/trial_*.csv "$work/run0"/policy_*.yaml "$work/run0"/model_*.yaml \
         "$work/run0"/prediction_*.csv; do
         name=$(basename "$f")

@@ -49,7 +49,8 @@ namespace {
 
 /// Quantities of one output that depend on the model only.
 struct ModelTerms {
-  Vec lambda;        ///< squared length-scales, D
+  Vec logEll;        ///< log length-scales, D
+  Vec lambda;        ///< squared length-scales, D (infinite for a length-scale beyond 1e154)
   double sf2 = 0;
   double sn2 = 0;
   Vec beta;          ///< n, the predictor's K^{-1} y
@@ -88,7 +89,8 @@ ModelTerms modelTerms(const GpModel& model, const GpPredictor::Output& po, Index
   const Index D = model.inputDim();
   const Mat& X = model.inputs;
   ModelTerms o;
-  o.lambda = (2.0 * model.hyp.col(a).head(D)).array().exp();
+  o.logEll = model.hyp.col(a).head(D);
+  o.lambda = (2.0 * o.logEll).array().exp();
   o.sf2 = std::exp(2.0 * model.hyp(D, a));
   o.sn2 = std::exp(2.0 * model.hyp(D + 1, a));
   o.beta = po.beta;
@@ -134,25 +136,37 @@ const ModelCache& modelCache(const GpModel& model) {
   return cache;
 }
 
-/// Quantities of one output at the input distribution.
+/// Quantities of one output at the input distribution. They are computed in the coordinates
+/// scaled by the length-scales, B = I + L^{-1} s L^{-1} (L = diag(ell)), so that they stay
+/// finite where the mathematics does: a length-scale so long that ell^2 overflows makes the
+/// kernel constant along that input, with A, t and q finite, and the products of lambda with
+/// them, which the derivatives need, are formed from the scaled terms instead.
 struct InputTerms {
-  Mat A;   ///< (s + Lambda)^{-1}, D x D
-  Mat t;   ///< n x D, row p = (A zeta_p)'
-  Vec q;   ///< n
-  Vec bq;  ///< n, beta o q
+  Mat A;     ///< (s + Lambda)^{-1} = L^{-1} B^{-1} L^{-1}, D x D
+  Mat Binv;  ///< B^{-1}; lambda_i A_ij lambda_j = ell_i Binv_ij ell_j
+  Mat t;     ///< n x D, row p = (A zeta_p)'
+  Mat tl;    ///< n x D, t L (row p = (B^{-1} L^{-1} zeta_p)'): lambda_d t_pd^2 = tl_pd^2
+  Vec q;     ///< n
+  Vec bq;    ///< n, beta o q
+  Vec invEll;  ///< D, 1 / ell
 };
 
 InputTerms inputTerms(const ModelTerms& o, const Mat& zeta, const Mat& s) {
   const Index D = s.rows();
   InputTerms it;
-  Mat sl = s;
-  sl.diagonal() += o.lambda;
-  const Eigen::LLT<Mat> llt(sl);  // s + Lambda is positive definite since Lambda is
-  it.A = symmetricPart(llt.solve(Mat::Identity(D, D)));
-  const double logDet = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
-  const double c = o.sf2 * std::exp(0.5 * (o.lambda.array().log().sum() - logDet));
-  it.t.noalias() = zeta * it.A;
-  it.q = c * (-0.5 * (zeta.array() * it.t.array()).rowwise().sum()).exp();
+  it.invEll = (-o.logEll.array()).exp().matrix();
+  Mat B = it.invEll.asDiagonal() * s * it.invEll.asDiagonal();
+  B.diagonal().array() += 1.0;
+  const Eigen::LLT<Mat> llt(B);  // I + L^{-1} s L^{-1} is positive definite
+  if (llt.info() != Eigen::Success) throw NumericalError("mean-only GP: I + L^-1 s L^-1 is not positive definite");
+  it.Binv = symmetricPart(llt.solve(Mat::Identity(D, D)));
+  it.A = it.invEll.asDiagonal() * it.Binv * it.invEll.asDiagonal();
+  const double logDetB = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
+  const double c = o.sf2 * std::exp(-0.5 * logDetB);  // sf^2 |Lambda|^{1/2} |s + Lambda|^{-1/2}
+  const Mat zetaScaled = zeta * it.invEll.asDiagonal();
+  it.tl.noalias() = zetaScaled * it.Binv;
+  it.t = it.tl * it.invEll.asDiagonal();
+  it.q = c * (-0.5 * (zetaScaled.array() * it.tl.array()).rowwise().sum()).exp();
   it.bq = o.beta.cwiseProduct(it.q);
   return it;
 }
@@ -287,16 +301,18 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
     const Vec& bq = it.bq;
     M(a) = bq.sum();
     const Vec V = it.t.transpose() * bq;
-    // d log q_p / d log ell_d = 1 - lambda_d A_dd + lambda_d t_pd^2
-    Mat gl = it.t.array().square().matrix() * o.lambda.asDiagonal();
-    gl.rowwise() += (Vec::Ones(D) - o.lambda.cwiseProduct(it.A.diagonal())).transpose();
+    const Vec Vl = it.tl.transpose() * bq;  // L V
+    // d log q_p / d log ell_d = 1 - lambda_d A_dd + lambda_d t_pd^2 = 1 - Binv_dd + tl_pd^2
+    Mat gl = it.tl.array().square().matrix();
+    gl.rowwise() += (Vec::Ones(D) - it.Binv.diagonal()).transpose();
 
     const RowVec dMdEll = bq.transpose() * gl;
     const Mat dVdEll = it.t.transpose() * (gl.array().colwise() * bq.array()).matrix();
     for (Index d = 0; d < D; ++d) {
       dMdp(a, hypCol(d, a)) = dMdEll(d);
       for (Index i = 0; i < D; ++i) {
-        dCdp(i + a * D, hypCol(d, a)) = dVdEll(i, d) - 2.0 * o.lambda(d) * it.A(i, d) * V(d);
+        // lambda_d A_id V_d = (1 / ell_i) Binv_id (ell_d V_d)
+        dCdp(i + a * D, hypCol(d, a)) = dVdEll(i, d) - 2.0 * it.invEll(i) * it.Binv(i, d) * Vl(d);
       }
     }
     dMdp(a, hypCol(D, a)) = 2.0 * M(a);

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "pilco/core/error.hpp"
 #include "pilco/learn/start_state.hpp"
@@ -39,6 +41,9 @@ PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
   s.maxEvaluations = o.maxIterations * o.evaluationsPerIteration;
   s.tolerance = o.tolerance;
   s.memory = o.memory;
+  s.stallIterations = o.stallIterations;
+  s.stallTolerance = o.stallTolerance;
+  s.maxSeconds = o.maxSeconds;
   s.parameterMin = o.parameterMin;
   s.parameterMax = o.parameterMax;
   return s;
@@ -51,10 +56,17 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - began).count(); };
 
   std::unique_ptr<Policy> candidate = start.clone();
+  double evaluationSeconds = 0;
   // Every numerical breakdown of one evaluation (including a covariance that lost its
   // positive definiteness, which the cost reports as an invalid argument) fails that point only.
   const ObjectiveFunction objective = [&](const Vec& p, Vec* gradient) {
     candidate->setParams(p);
+    const auto evaluationBegan = Clock::now();
+    struct Timer {
+      Clock::time_point began;
+      double& total;
+      ~Timer() { total += std::chrono::duration<double>(Clock::now() - began).count(); }
+    } timer{evaluationBegan, evaluationSeconds};
     try {
       const ValueResult r = evaluatePolicy(problem, *candidate, gradient != nullptr);
       if (gradient != nullptr) *gradient = r.dJdp;
@@ -78,10 +90,27 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     ms.upper = Vec::Constant(x0.size(), settings.parameterMax);
     x0 = x0.cwiseMax(ms.lower).cwiseMin(ms.upper);
   }
+  // The best J after each iteration, for the stopping rule.
+  std::vector<double> best;
+  std::string ownStop;  // why the optimisation was ended here, if it was
   ms.progress = [&](const MinimiseProgress& p) {
-    if (settings.progress)
-      settings.progress({p.iteration, p.evaluations, p.value, p.bestValue, elapsed()});
-    return settings.stop == nullptr || !settings.stop->load();
+    const double seconds = elapsed();
+    if (settings.progress) settings.progress({p.iteration, p.evaluations, p.value, p.bestValue, seconds});
+    if (settings.stop != nullptr && settings.stop->load()) return false;
+    best.push_back(p.bestValue);
+    const auto k = static_cast<std::size_t>(settings.stallIterations);
+    if (k > 0 && best.size() > k) {
+      const double before = best[best.size() - 1 - k], now = best.back();
+      if (before - now <= settings.stallTolerance * std::abs(now)) {
+        ownStop = "Stalled";
+        return false;
+      }
+    }
+    if (settings.maxSeconds > 0 && seconds >= settings.maxSeconds) {
+      ownStop = "Time_Limit";
+      return false;
+    }
+    return true;
   };
 
   PolicyLearningResult result;
@@ -94,8 +123,8 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     result.iterations = r.iterations;
     result.evaluations = r.evaluations;
     result.failedEvaluations = r.failedEvaluations;
-    result.status = r.status;
-    result.interrupted = r.status == "Stopped_By_Caller";
+    result.status = r.status == "Stopped_By_Caller" && !ownStop.empty() ? ownStop : r.status;
+    result.interrupted = result.status == "Stopped_By_Caller";
   } catch (const NumericalError&) {
     // The start itself cannot be evaluated: keep it, so that a long run goes on.
     result.policy = start.clone();
@@ -106,6 +135,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     result.status = "Start_Point_Failed";
   }
   result.seconds = elapsed();
+  result.evaluationSeconds = evaluationSeconds;
   return result;
 }
 

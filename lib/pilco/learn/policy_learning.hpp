@@ -57,6 +57,12 @@ struct PolicyLearningSettings {
   Index maxEvaluations = 4500;  ///< 0: no limit
   double tolerance = 1e-6;
   Index memory = 100;  // quasi-Newton pairs kept (fewer stall policy search in poor local optima)
+  /// Stopping rule: the optimisation ends (status "Stalled") once the best J improved by less
+  /// than stallTolerance |best J| over the last stallIterations iterations (0: never).
+  Index stallIterations = 0;
+  double stallTolerance = 1e-4;
+  /// Wall-time cap in seconds (status "Time_Limit"; 0: none).
+  double maxSeconds = 0;
   /// Box bounds on every parameter (infinite: none). A start outside is moved into the box.
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();
@@ -76,9 +82,10 @@ struct PolicyLearningResult {
   double initialValue = 0;         ///< J at the start (NaN when it could not be evaluated)
   double value = 0;                ///< J of `policy`
   Index iterations = 0, evaluations = 0, failedEvaluations = 0;
-  std::string status;              ///< Ipopt's status, "Stopped_By_Caller", ...
+  std::string status;              ///< Ipopt's status, "Stopped_By_Caller", "Stalled", ...
   bool interrupted = false;        ///< stopped through settings.stop
   double seconds = 0;
+  double evaluationSeconds = 0;    ///< of `seconds`, spent evaluating J and dJ/dp
 };
 
 PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const Policy& start,

@@ -120,7 +120,21 @@ spec::NodePtr buildScenarioSpec() {
                                                     "iteration on average: the optimisation stops "
                                                     "after max_iterations x this many (the "
                                                     "original's MFEPLS)",
-                                                    Range{1.0, std::nullopt}, 30))})),
+                                                    Range{1.0, std::nullopt}, 30)),
+                             optional("stall_iterations",
+                                      spec::integer("stop when the best J improved by less than "
+                                                    "stall_tolerance (relative) over this many "
+                                                    "iterations (0: never)",
+                                                    Range{0.0, std::nullopt}, 20)),
+                             optional("stall_tolerance",
+                                      spec::number("relative improvement of the best J over "
+                                                   "stall_iterations below which the "
+                                                   "optimisation stops",
+                                                   Range{0.0, std::nullopt}, 1e-4)),
+                             optional("max_seconds",
+                                      spec::number("wall-time cap of one policy optimisation in "
+                                                   "seconds (0: none)",
+                                                   Range{0.0, std::nullopt}, 0.0))})),
                optional("parameter_bounds",
                         spec::object("box bounds on every policy parameter during policy "
                                      "optimisation (default: none)",
@@ -476,6 +490,9 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   sc.learning.optimiser.memory = learning["optimiser"]["memory"].as<Index>();
   sc.learning.optimiser.evaluationsPerIteration =
       learning["optimiser"]["evaluations_per_iteration"].as<Index>();
+  sc.learning.optimiser.stallIterations = learning["optimiser"]["stall_iterations"].as<Index>();
+  sc.learning.optimiser.stallTolerance = learning["optimiser"]["stall_tolerance"].as<double>();
+  sc.learning.optimiser.maxSeconds = learning["optimiser"]["max_seconds"].as<double>();
   if (learning["parameter_bounds"]) {
     sc.learning.optimiser.parameterMin = learning["parameter_bounds"]["min"].as<double>();
     sc.learning.optimiser.parameterMax = learning["parameter_bounds"]["max"].as<double>();

@@ -40,6 +40,9 @@ struct OptimiserSettings {
   double tolerance = 1e-6;
   Index memory = 100;
   Index evaluationsPerIteration = 30;  ///< the evaluation limit is maxIterations x this
+  Index stallIterations = 20;          ///< stop when the best J moved by less than
+  double stallTolerance = 1e-4;        ///< stallTolerance (relative) over stallIterations
+  double maxSeconds = 0;               ///< wall-time cap per optimisation (0: none)
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();
 };

@@ -245,3 +245,45 @@ TEST_CASE("policy evaluation: the UCB exploration term adds kappa times the cost
     CHECK(std::abs(fd - explored.dJdp(i)) <= 1e-5 * std::max(1.0, explored.dJdp.cwiseAbs().maxCoeff()));
   }
 }
+
+TEST_CASE("policy optimisation: the stopping rule ends a search that no longer improves", "[learn][stop]") {
+  const Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  // Without the rule: 12 iterations, the best J after each.
+  PolicyLearningSettings free;
+  free.maxIterations = 12;
+  std::vector<double> best;
+  free.progress = [&](const PolicyLearningProgress& pr) { best.push_back(pr.bestValue); };
+  const PolicyLearningResult all = learnPolicy(p.problem, *start, free);
+  REQUIRE(best.size() >= 8);
+  // The rule with a window of 3 and a tolerance just above the relative improvement over the
+  // window ending at iteration 6 stops there or earlier, with its own status; the result is the
+  // best point so far.
+  const std::size_t stopAt = 6;
+  const double improvement = (best[stopAt - 3] - best[stopAt]) / std::abs(best[stopAt]);
+  PolicyLearningSettings rule = free;
+  rule.stallIterations = 3;
+  rule.stallTolerance = improvement * 1.0001;
+  std::vector<double> seen;
+  rule.progress = [&](const PolicyLearningProgress& pr) { seen.push_back(pr.bestValue); };
+  const PolicyLearningResult stopped = learnPolicy(p.problem, *start, rule);
+  CHECK(stopped.status == "Stalled");
+  CHECK_FALSE(stopped.interrupted);
+  CHECK(seen.size() <= stopAt + 1);
+  CHECK(seen.size() >= 4);
+  CHECK(stopped.value == Approx(seen.back()).epsilon(1e-12));
+  // Every window before the stop improved by more than the tolerance.
+  for (std::size_t k = 3; k + 1 < seen.size(); ++k)
+    CHECK(seen[k - 3] - seen[k] > rule.stallTolerance * std::abs(seen[k]));
+  // A tolerance of zero never stops a search that still improves.
+  rule.stallTolerance = 0.0;
+  CHECK(learnPolicy(p.problem, *start, rule).status == all.status);
+  // The wall-time cap.
+  PolicyLearningSettings capped = free;
+  capped.maxSeconds = 1e-9;
+  const PolicyLearningResult timed = learnPolicy(p.problem, *start, capped);
+  CHECK(timed.status == "Time_Limit");
+  CHECK(timed.iterations <= 1);
+  CHECK(timed.evaluationSeconds <= timed.seconds);
+  CHECK(timed.evaluationSeconds > 0);
+}

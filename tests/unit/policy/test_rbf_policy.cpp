@@ -126,3 +126,30 @@ TEST_CASE("RBF policy rejects invalid arguments", "[policy][rbf][invalid]") {
   bad(0) = std::nan("");
   CHECK_THROWS_AS(policy->setParams(bad), InvalidArgument);
 }
+
+TEST_CASE("RBF policy: finite moments and derivatives at extreme length-scales", "[policy][rbf][stable]") {
+  // A log length-scale of 800 overflows ell^2; mathematically the kernel is then constant along
+  // that input, as it nearly is at log length-scale 40. Both must give the same finite numbers.
+  Rng rng(404);
+  const Index D = 4, E = 1, n = 12;
+  auto policy = randomRbf(rng, D, E, n);
+  const Vec m = 0.3 * rng.normalVector(D);
+  const Mat s = rng.spdMatrix(D, 0.05);
+  Mat hyp = policy->hyp();
+  hyp(1, 0) = 800.0;
+  const RbfPolicy extreme(policy->centres(), policy->targets(), hyp);
+  hyp(1, 0) = 40.0;
+  const RbfPolicy longScale(policy->centres(), policy->targets(), hyp);
+  const GaussianMap a = extreme.predict(m, s, Derivatives::All);
+  const GaussianMap b = longScale.predict(m, s, Derivatives::All);
+  CHECK(a.M.allFinite());
+  for (const Mat* x : {&a.S, &a.C, &a.dMdm, &a.dMds, &a.dSdm, &a.dSds, &a.dCdm, &a.dCds, &a.dMdp, &a.dSdp, &a.dCdp})
+    CHECK(x->allFinite());
+  CHECK((a.M - b.M).cwiseAbs().maxCoeff() <= 1e-12);
+  CHECK((a.S - b.S).cwiseAbs().maxCoeff() <= 1e-12);
+  CHECK((a.dMdp - b.dMdp).cwiseAbs().maxCoeff() <= 1e-10 * std::max(1.0, b.dMdp.cwiseAbs().maxCoeff()));
+  CHECK((a.dSdp - b.dSdp).cwiseAbs().maxCoeff() <= 1e-10 * std::max(1.0, b.dSdp.cwiseAbs().maxCoeff()));
+  CHECK((a.dCdp - b.dCdp).cwiseAbs().maxCoeff() <= 1e-10 * std::max(1.0, b.dCdp.cwiseAbs().maxCoeff()));
+  // The derivative with respect to that log length-scale vanishes in the limit.
+  CHECK(std::abs(a.dMdp(0, 1)) <= 1e-12);
+}
