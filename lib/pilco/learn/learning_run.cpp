@@ -449,7 +449,8 @@ class Run {
           predictTrajectory(problem.startMeans.col(0), problem.startCovariance, problem.layout,
                             dynamics, *r.policy, *cost_, problem.horizon);
       writeCsv(file(stageFileName("prediction", i, "csv")), predictionTable(sc_, prediction));
-    } catch (const NumericalError& e) {
+    } catch (const Error& e) {
+      // A diagnostic output: whatever stops it must not end the run.
       obs_.warning(iterationText(i) + ": the prediction failed (" + e.what() + "); no prediction file");
     }
     f.initialCost = r.initialValue;

@@ -54,6 +54,11 @@ std::vector<Index> JointGaussian::append(const std::vector<Index>& idx, const Ga
   if (g.C.rows() != Di || g.C.cols() != E || g.S.rows() != E) {
     throw InvalidArgument("JointGaussian: block output does not fit its input variables");
   }
+  // Whatever a block computed enters the next one through here: a non-finite moment is a
+  // numerical failure of the chain, not a bad argument of the next block.
+  if (!g.M.allFinite() || !g.S.allFinite() || !g.C.allFinite()) {
+    throw NumericalError("a block of the prediction produced non-finite moments");
+  }
   std::vector<Index> out(static_cast<std::size_t>(E));
   for (Index e = 0; e < E; ++e) out[static_cast<std::size_t>(e)] = n_ + e;
 

@@ -103,6 +103,9 @@ SquashedPolicy::SquashedPolicy(const SquashedPolicy& other)
 GaussianMap SquashedPolicy::doPredict(const Vec& m, const Mat& s, Derivatives derivs) const {
   const Index D = inputDim(), E = outputDim(), F = D + E;
   const GaussianMap v = inner_->predict(m, s, derivs);
+  if (!v.M.allFinite() || !v.S.allFinite() || !v.C.allFinite()) {
+    throw NumericalError("squashed policy: the inner policy produced non-finite moments");
+  }
 
   // Joint Gaussian of [x; v]: cov(x, v) = s Cv.
   Vec Mj(F);
