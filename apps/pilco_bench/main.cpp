@@ -147,12 +147,14 @@ void benchTraining() {
   }
 }
 
-/// One policy optimisation per training-set size, on a GP trained on cart-pole rollouts.
+/// One policy optimisation per training-set size and quasi-Newton memory, on a GP trained on
+/// cart-pole rollouts: the time in evaluations of J and dJ/dp against the whole, and the
+/// optimiser's own work per iteration against one evaluation.
 void benchLearning() {
-  std::printf("policy optimisation (Ipopt L-BFGS, memory 100, at most 150 iterations), cart-pole, H = 40,\n"
+  std::printf("policy optimisation (Ipopt L-BFGS, at most 150 iterations), cart-pole, H = 40,\n"
               "squashed RBF policy with 10 basis functions, GP trained on random-action rollouts\n\n");
-  std::printf("%6s %10s %12s %12s %10s %10s %14s\n", "n", "iterations", "evaluations", "ms/eval", "J start", "J end",
-              "time [s]");
+  std::printf("%6s %6s %10s %12s %10s %10s %10s %10s %12s %12s\n", "n", "memory", "iterations", "evaluations",
+              "J start", "J end", "time [s]", "in evals", "ms/eval", "overhead/it");
   for (const Index n : {Index{40}, Index{120}, Index{300}}) {
     Rng rng(static_cast<std::uint64_t>(7 * n));
     Problem p = cartPoleProblem(n, 10, rng);
@@ -165,11 +167,21 @@ void benchLearning() {
     problem.dynamics = &gp;
     problem.cost = p.cost.get();
     problem.horizon = 40;
-    const PolicyLearningResult r = learnPolicy(problem, *p.policy, PolicyLearningSettings{});
-    std::printf("%6ld %10ld %12ld %12.2f %10.4f %10.4f %14.2f\n", static_cast<long>(n), static_cast<long>(r.iterations),
-                static_cast<long>(r.evaluations), 1e3 * r.seconds / static_cast<double>(r.evaluations), r.initialValue,
-                r.value, r.seconds);
+    for (const Index memory : {Index{10}, Index{100}}) {
+      PolicyLearningSettings settings;
+      settings.memory = memory;
+      const PolicyLearningResult r = learnPolicy(problem, *p.policy, settings);
+      const double perEval = r.evaluationSeconds / static_cast<double>(r.evaluations);
+      const double overheadPerIteration =
+          (r.seconds - r.evaluationSeconds) / static_cast<double>(std::max<Index>(1, r.iterations));
+      std::printf("%6ld %6ld %10ld %12ld %10.4f %10.4f %10.2f %9.1f%% %12.2f %11.1f%%\n", static_cast<long>(n),
+                  static_cast<long>(memory), static_cast<long>(r.iterations), static_cast<long>(r.evaluations),
+                  r.initialValue, r.value, r.seconds, 100.0 * r.evaluationSeconds / r.seconds, 1e3 * perEval,
+                  100.0 * overheadPerIteration / perEval);
+    }
   }
+  std::printf("\nin evals: share of the time spent evaluating J and dJ/dp; overhead/it: the optimiser's own\n"
+              "time per iteration (everything but the evaluations) relative to one evaluation\n");
 }
 
 }  // namespace

@@ -434,11 +434,21 @@ class Run {
     };
     obs_.info("iteration " + std::to_string(i) + ": optimising " + std::to_string(start.numParams()) +
               " policy parameters");
-    const PolicyLearningResult r = learnPolicy(problem, start, settings);
+    PolicyLearningResult r = learnPolicy(problem, start, settings);
     if (r.interrupted) return false;
+    if (r.status == "Start_Point_Failed" && i > 1) {
+      // The new model's predictions under the previous policy overflow: search again from the
+      // run's initial policy rather than keep a policy the model cannot assess.
+      obs_.warning(iterationText(i) + ": the previous policy cannot be evaluated on the new model; "
+                   "the search starts again from the initial policy");
+      const std::string initialName = stageFileName("policy", 0, "yaml");
+      const auto initial =
+          policyFromFile(sc_, readPolicyFile(file(initialName)), file(initialName).string());
+      r = learnPolicy(problem, *initial, settings);
+      if (r.interrupted) return false;
+    }
     if (r.status == "Start_Point_Failed")
-      obs_.warning("iteration " + std::to_string(i) +
-                   ": the previous policy cannot be evaluated on the new model; it is kept");
+      obs_.warning(iterationText(i) + ": the start policy cannot be evaluated on the new model; it is kept");
     else if (r.failedEvaluations > 0)
       obs_.warning("iteration " + std::to_string(i) + ": " + std::to_string(r.failedEvaluations) +
                    " evaluations failed and were cut back");

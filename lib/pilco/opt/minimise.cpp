@@ -362,6 +362,11 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   setOption(options, "sb", std::string("yes"));
   setOption(options, "hessian_approximation", std::string("limited-memory"));
   setOption(options, "limited_memory_max_history", settings.memory);
+  // The quasi-Newton matrix enters the step's linear system as extra rows and columns, solved
+  // in one factorisation, instead of by Sherman-Morrison with two solves per stored pair:
+  // MUMPS's fixed cost per solve dominated Ipopt's own time (with 100 pairs, 1.4 evaluations'
+  // worth per iteration at cart-pole sizes with 40 training points; 0.5 this way).
+  setOption(options, "limited_memory_aug_solver", std::string("extended"));
   setOption(options, "max_iter", settings.maxIterations);
   setOption(options, "tol", settings.tolerance);
   setOption(options, "acceptable_tol",
