@@ -2,7 +2,8 @@
 // uncertain input with all derivatives, one propagation step with derivatives, and the
 // horizon value with its gradient. Prints the median wall-clock time per call.
 //
-//   pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train|learn]
+//   pilco_bench [--quick] [--threads N] [--n N] [--basis B]
+//               [--call gp|step|value|plain|train|learn|scenarios] [--csv FILE] [--configs DIR]
 //
 // The GP has n training points, 6 inputs (x, v, dtheta, sin theta, cos theta, u) and 4
 // outputs; the policy is a squashed RBF network on 5 inputs with 10 or 100 basis functions.
@@ -10,6 +11,9 @@
 // random-action cart-pole rollouts, and the FITC GP on n = 1000 points with 300 inducing inputs.
 // `--call learn` times one policy optimisation (Ipopt, 150 iterations, the cart-pole
 // settings) per n on a GP trained on random-action cart-pole rollouts.
+// `--call scenarios` times, for each of the six configs at its own sizes with n = 300 (or --n)
+// training points from random rollouts, one GP training, J and J with dJ/dp (min, median,
+// max), and writes them as CSV with --csv.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,7 +34,12 @@
 #include "pilco/gp/moment_matching.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/policy/policy.hpp"
+#include "pilco/io/atomic_file.hpp"
+#include "pilco/learn/learning_run.hpp"
 #include "pilco/propagation/value.hpp"
+#include "pilco/scenario/trajectory.hpp"
+#include "pilco/train/model_io.hpp"
+#include "pilco/train/training_data.hpp"
 
 using namespace pilco;
 
@@ -122,29 +131,58 @@ TrainingData cartPoleTrainingData(Index n, Rng& rng) {
   return data;
 }
 
-void benchTraining() {
-  std::printf("GP training (penalised evidence, Ipopt L-BFGS; one run each), cart-pole data\n\n");
-  std::printf("%-44s %6s %8s %12s\n", "model", "n", "inducing", "time [s]");
-  for (const Index n : {Index{300}, Index{1000}}) {
-    Rng rng(static_cast<std::uint64_t>(n));
-    const TrainingData data = cartPoleTrainingData(n, rng);
-    GpTrainingSettings settings;
-    settings.inducingPoints = 300;
-    const auto t0 = std::chrono::steady_clock::now();
-    const GpTrainingResult r = trainDynamicsModel(data, settings);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%-44s %6ld %8s %12.2f\n", r.sparse ? "FITC GP (full GP hyper-parameters first)" : "full GP, 4 outputs",
-                static_cast<long>(n), r.sparse ? "300" : "-", seconds);
-    for (const auto& o : r.outputs) {
-      std::printf("    output %-8s %5ld iterations %8.2f s  %s\n", o.name.c_str(), static_cast<long>(o.iterations),
-                  o.seconds, o.status.c_str());
-    }
-    if (r.sparse) {
-      std::printf("    inducing inputs %5ld iterations  %s  (FITC objective %.6g -> %.6g)\n",
-                  static_cast<long>(r.sparseIterations), r.sparseStatus.c_str(), r.sparseObjectiveBefore,
-                  r.sparseObjectiveAfter);
-    }
+/// One-step RMSE of a model's posterior mean on held-out transitions, averaged over outputs
+/// relative to each target's spread.
+double heldOutError(const GpModel& model, const TrainingData& test) {
+  const GpPredictor predictor(model, model.induce.empty() ? GpKind::Full : GpKind::Sparse);
+  const Mat predicted = predictor.mean(test.inputs);
+  double total = 0;
+  for (Index a = 0; a < test.targets.cols(); ++a) {
+    const Vec err = predicted.col(a) - test.targets.col(a);
+    const double spread = std::sqrt((test.targets.col(a).array() - test.targets.col(a).mean()).square().mean());
+    total += std::sqrt(err.squaredNorm() / static_cast<double>(err.size())) / spread;
   }
+  return total / static_cast<double>(test.targets.cols());
+}
+
+TrainingData firstRows(const TrainingData& d, Index n) {
+  TrainingData out = d;
+  out.inputs = d.inputs.topRows(n);
+  out.targets = d.targets.topRows(n);
+  return out;
+}
+
+void benchTraining() {
+  std::printf("GP training (penalised evidence, Ipopt L-BFGS; one run each), cart-pole data, 300 inducing\n"
+              "inputs; held-out: one-step RMSE / target spread on 400 other transitions, mean over outputs\n\n");
+  std::printf("%-40s %6s %10s %10s %14s %14s %10s\n", "model", "n", "time [s]", "FITC its", "FITC before",
+              "FITC after", "held-out");
+  Rng rng(2026);
+  const TrainingData all = cartPoleTrainingData(1440, rng);
+  TrainingData test = all;
+  test.inputs = all.inputs.bottomRows(400);
+  test.targets = all.targets.bottomRows(400);
+  GpTrainingSettings settings;
+  settings.inducingPoints = 300;
+  const auto run = [&](const char* name, Index n, const GpModel* previous) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const GpTrainingResult r = trainDynamicsModel(firstRows(all, n), settings, previous);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r.sparse) {
+      std::printf("%-40s %6ld %10.2f %10ld %14.6g %14.6g %10.4f\n", name, static_cast<long>(n), seconds,
+                  static_cast<long>(r.sparseIterations), r.sparseObjectiveBefore, r.sparseObjectiveAfter,
+                  heldOutError(r.model, test));
+      std::printf("    %s\n", r.sparseStatus.c_str());
+    } else {
+      std::printf("%-40s %6ld %10.2f %10s %14s %14s %10.4f\n", name, static_cast<long>(n), seconds, "-", "-", "-",
+                  heldOutError(r.model, test));
+    }
+    return r.model;
+  };
+  run("full GP, 4 outputs", 300, nullptr);
+  const GpModel first = run("FITC, first fit (k-means start)", 400, nullptr);
+  run("FITC, warm refit after 40 new points", 440, &first);
+  run("FITC, first fit (k-means start)", 1000, nullptr);
 }
 
 /// One policy optimisation per training-set size and quasi-Newton memory, on a GP trained on
@@ -184,6 +222,97 @@ void benchLearning() {
               "time per iteration (everything but the evaluations) relative to one evaluation\n");
 }
 
+struct Spread {
+  double min = 0, median = 0, max = 0;
+  int reps = 0;
+};
+
+/// Wall-clock milliseconds of f over repeated calls (after one warm-up): min, median, max.
+Spread timeCalls(const std::function<void()>& f, double budgetSeconds, int minReps, int maxReps) {
+  using clock = std::chrono::steady_clock;
+  f();
+  std::vector<double> times;
+  const auto start = clock::now();
+  while (static_cast<int>(times.size()) < maxReps) {
+    const auto t0 = clock::now();
+    f();
+    const auto t1 = clock::now();
+    times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (std::chrono::duration<double>(t1 - start).count() > budgetSeconds &&
+        static_cast<int>(times.size()) >= minReps)
+      break;
+  }
+  std::sort(times.begin(), times.end());
+  return {times.front(), times[times.size() / 2], times.back(), static_cast<int>(times.size())};
+}
+
+/// For each config at its own sizes, with n training points from random-action rollouts of its
+/// plant: one GP training, J alone and J with dJ/dp of the scenario's initial policy.
+void benchScenarios(const std::string& configDir, Index n, const std::string& csvPath, bool quick) {
+  const char* names[] = {"pendulum", "cartpole", "pendubot", "double_pendulum", "cart_double_pendulum", "unicycle"};
+  std::printf("per scenario, n = %ld training points (FITC where the config's inducing_points < n), the\n"
+              "scenario's initial policy; times in ms (min / median / max over repeated calls), threads: %d\n\n",
+              static_cast<long>(n), parallelThreads());
+  std::printf("%-21s %3s %3s %3s %4s %4s %5s %7s %10s %26s %26s %6s\n", "scenario", "D", "Dpi", "U", "nc", "H", "P",
+              "model", "train [s]", "value [ms]", "value+gradient [ms]", "ratio");
+  std::string csv =
+      "scenario,state_dim,policy_inputs,controls,basis_functions,horizon,parameters,training_points,model,"
+      "train_seconds,value_min_ms,value_median_ms,value_max_ms,gradient_min_ms,gradient_median_ms,gradient_max_ms\n";
+  for (const char* name : names) {
+    const Scenario sc = loadScenario(configDir + "/" + name + ".yaml");
+    std::vector<TrajectoryTable> tables;
+    std::vector<std::string> sources;
+    Index transitions = 0;
+    for (std::uint64_t seed = 1; transitions < n; ++seed) {
+      RolloutRequest request;
+      request.seed = seed;
+      request.horizon = sc.learning.horizon;
+      const ScenarioRollout r = runScenarioRollout(sc, request);
+      if (r.rollout.steps < 1) continue;
+      tables.push_back(trajectoryTable(sc, r));
+      sources.push_back("rollout " + std::to_string(seed));
+      transitions += r.rollout.steps;
+    }
+    TrainingData data = trainingData(sc, tables, sources);
+    data.inputs.conservativeResize(n, Eigen::NoChange);
+    data.targets.conservativeResize(n, Eigen::NoChange);
+    GpTrainingSettings settings = trainingSettings(sc);
+    const auto t0 = std::chrono::steady_clock::now();
+    const GpTrainingResult trained = trainDynamicsModel(data, settings);
+    const double trainSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const GpPredictor gp(trained.model, GpKind::Sparse);
+    const auto cost = buildCost(sc);
+    const PolicyEvaluationProblem problem = evaluationProblem(sc, gp, *cost);
+    const auto policy = initialPolicy(sc, 1);
+    const double budget = quick ? 1.0 : 4.0;
+    const Spread plain = timeCalls([&] { (void)evaluatePolicy(problem, *policy, false); }, budget, 3, 200);
+    const Spread grad = timeCalls([&] { (void)evaluatePolicy(problem, *policy, true); }, budget, 3, 200);
+    const auto* rbf = dynamic_cast<const SquashedPolicy*>(policy.get());
+    const auto* inner = rbf != nullptr ? dynamic_cast<const RbfPolicy*>(&rbf->inner()) : nullptr;
+    const Index nc = inner != nullptr ? inner->centres().rows() : 0;
+    const std::string model = trained.sparse ? "FITC " + std::to_string(settings.inducingPoints) : "full";
+    char line[512];
+    std::snprintf(line, sizeof line, "%-21s %3ld %3ld %3ld %4ld %4ld %5ld %7s %10.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %6.2f\n",
+                  name, static_cast<long>(sc.layout.stateDim), static_cast<long>(policy->inputDim()),
+                  static_cast<long>(policy->outputDim()), static_cast<long>(nc), static_cast<long>(sc.learning.horizon),
+                  static_cast<long>(policy->numParams()), model.c_str(), trainSeconds, plain.min, plain.median,
+                  plain.max, grad.min, grad.median, grad.max, grad.median / plain.median);
+    std::fputs(line, stdout);
+    std::fflush(stdout);
+    std::snprintf(line, sizeof line, "%s,%ld,%ld,%ld,%ld,%ld,%ld,%ld,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", name,
+                  static_cast<long>(sc.layout.stateDim), static_cast<long>(policy->inputDim()),
+                  static_cast<long>(policy->outputDim()), static_cast<long>(nc), static_cast<long>(sc.learning.horizon),
+                  static_cast<long>(policy->numParams()), static_cast<long>(n), model.c_str(), trainSeconds, plain.min,
+                  plain.median, plain.max, grad.min, grad.median, grad.max);
+    csv += line;
+  }
+  std::printf("\nratio: median of value+gradient over median of value\n");
+  if (!csvPath.empty()) {
+    writeFileAtomically(csvPath, csv);
+    std::printf("CSV written to %s\n", csvPath.c_str());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -191,6 +320,7 @@ int main(int argc, char** argv) {
   int threads = 0;
   long onlyN = 0, onlyBasis = 0;
   std::string onlyCall;  // gp, step, value or plain (value without gradient)
+  std::string csvPath, configDir = "configs";
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
@@ -202,8 +332,13 @@ int main(int argc, char** argv) {
       onlyCall = argv[++i];
     } else if (std::strcmp(argv[i], "--basis") == 0 && i + 1 < argc) {
       onlyBasis = std::atol(argv[++i]);
+    } else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
+      csvPath = argv[++i];
+    } else if (std::strcmp(argv[i], "--configs") == 0 && i + 1 < argc) {
+      configDir = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train|learn]\n");
+      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train|learn|scenarios]\n"
+                           "                   [--csv FILE] [--configs DIR]\n");
       return 2;
     }
   }
@@ -215,6 +350,10 @@ int main(int argc, char** argv) {
   }
   if (onlyCall == "learn") {
     benchLearning();
+    return 0;
+  }
+  if (onlyCall == "scenarios") {
+    benchScenarios(configDir, onlyN > 0 ? onlyN : 300, csvPath, quick);
     return 0;
   }
   const double budget = quick ? 0.3 : 2.0;

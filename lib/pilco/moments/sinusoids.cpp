@@ -90,14 +90,24 @@ GaussianMap sinusoidMoments(const Vec& m, const Mat& s, const std::vector<Sinuso
       const double fa = ta.frequency;
       const double fb = tb.frequency;
       const double c = fa * fb * s(a, b);
-      const double weight = 0.5 * ta.amplitude * tb.amplitude * state[t].decay * state[r].decay;
+      const double w0 = 0.5 * ta.amplitude * tb.amplitude;
+      // weight = w0 exp(-(fa^2 s_aa + fb^2 s_bb) / 2), the product of the two decays.
+      const double logDecay = -0.5 * (fa * fa * s(a, a) + fb * fb * s(b, b));
+      const double weight = w0 * std::exp(logDecay);
       const SinCos minus =
           shiftedSinCos(state[t].mean - state[r].mean, ta.quarterTurns - tb.quarterTurns);
       const SinCos plus =
           shiftedSinCos(state[t].mean + state[r].mean, ta.quarterTurns + tb.quarterTurns);
-      const double em = std::expm1(c);
-      const double ep = std::expm1(-c);
-      const double cov = weight * (em * minus.cos - ep * plus.cos);
+      // weight (e^{+-c} - 1): by expm1 where |c| is small (no cancellation), else by one
+      // exponential of the sum of exponents, which stays <= 0 since |c| <= (fa^2 s_aa +
+      // fb^2 s_bb) / 2: wide distributions would otherwise multiply a decay that underflows to
+      // 0 by an e^c that overflows.
+      const double ewPlus = w0 * std::exp(logDecay + c);   // weight e^c
+      const double ewMinus = w0 * std::exp(logDecay - c);  // weight e^-c
+      const bool small = std::abs(c) <= 1.0;
+      const double wem = small ? weight * std::expm1(c) : ewPlus - weight;
+      const double wep = small ? weight * std::expm1(-c) : ewMinus - weight;
+      const double cov = wem * minus.cos - wep * plus.cos;
 
       const Index k = ta.output;
       const Index l = tb.output;
@@ -105,9 +115,9 @@ GaussianMap sinusoidMoments(const Vec& m, const Mat& s, const std::vector<Sinuso
       const Index bb = vecIndex(b, b, d);
       const Index ab = vecIndex(a, b, d);
       const Index ba = vecIndex(b, a, d);
-      const double dma = weight * fa * (-em * minus.sin + ep * plus.sin);
-      const double dmb = weight * fb * (em * minus.sin + ep * plus.sin);
-      const double dc = 0.5 * fa * fb * weight * ((em + 1.0) * minus.cos + (ep + 1.0) * plus.cos);
+      const double dma = fa * (-wem * minus.sin + wep * plus.sin);
+      const double dmb = fb * (wem * minus.sin + wep * plus.sin);
+      const double dc = 0.5 * fa * fb * (ewPlus * minus.cos + ewMinus * plus.cos);
 
       // Adds `times` copies of this pair's covariance (and its derivatives) to S(i, j).
       const auto add = [&](Index i, Index j, double times) {

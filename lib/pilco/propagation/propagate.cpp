@@ -58,10 +58,14 @@ Index policyOutputMoments(const StateLayout& layout, const Policy& policy) {
   return U + U * U + static_cast<Index>(layout.policyInputs.size()) * U;
 }
 
-StepResult propagateFromRoots(const Vec& m, const Mat& s, const Mat& dMdTheta,
+StepResult propagateFromRoots(const Vec& m, const Mat& sIn, const Mat& dMdTheta,
                               const Mat& dSdTheta, Index policyParamOffset,
                               const StateLayout& layout, const GpPredictor& dynamics,
                               const Policy& policy, Mat* policyDp) {
+  // The state covariance of the previous step carries its rounding: repaired once, here, so
+  // that the joint and every block see the same matrix.
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "state", repaired);
   const Index D0 = layout.stateDim;
   const Index Da = static_cast<Index>(layout.angles.size());
   const Index U = policy.outputDim();
@@ -124,8 +128,7 @@ StepPrediction propagate(const Vec& m, const Mat& sIn, const StateLayout& layout
                          const GpPredictor& dynamics, const Policy& policy, Derivatives derivs) {
   layout.validate(policy.outputDim(), dynamics.inputDim(), dynamics.outputDim(), policy.inputDim());
   requireVectorSize(m, layout.stateDim, "state mean");
-  Mat repaired;
-  const Mat& s = admitGaussian(m, sIn, "state", repaired);
+  const Mat& s = sIn;
   const Index D0 = layout.stateDim;
   const Index P = derivs == Derivatives::All ? policy.numParams() : 0;
 

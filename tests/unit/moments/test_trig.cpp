@@ -171,3 +171,33 @@ TEST_CASE("trigAugment and sineMoments reject invalid arguments", "[moments][tri
   CHECK_THROWS_AS(sineMoments(m, s, {5}), InvalidArgument);
   CHECK_THROWS_AS(sineMoments(m, s, {0, 1}, Vec::Ones(4)), InvalidArgument);
 }
+
+TEST_CASE("trigAugment: finite and exact at very wide angle distributions", "[moments][trig][stable]") {
+  // Variances of thousands (a predicted pendulum that spins): the decays underflow to zero
+  // while e^{cov} overflows; the moments are those of a uniform angle, in closed form.
+  for (const double var : {50.0, 800.0, 5000.0}) {
+    const Vec m = (Vec(2) << 0.7, -2.1).finished();
+    Mat s(2, 2);
+    s << var, 0.6 * var, 0.6 * var, 1.2 * var;
+    const GaussianMap g = trigAugment(m, s, {0, 1}, Vec(), Derivatives::Input);
+    REQUIRE(g.S.allFinite());
+    REQUIRE(g.dSds.allFinite());
+    REQUIRE(g.dSdm.allFinite());
+    // var(sin x) = (1 - e^{-2 v} cos 2 mu) / 2 - e^{-v} sin^2 mu, var(cos x) likewise with +.
+    const auto varSin = [](double mu, double v) {
+      return 0.5 * (1 - std::exp(-2 * v) * std::cos(2 * mu)) - std::exp(-v) * std::sin(mu) * std::sin(mu);
+    };
+    const auto varCos = [](double mu, double v) {
+      return 0.5 * (1 + std::exp(-2 * v) * std::cos(2 * mu)) - std::exp(-v) * std::cos(mu) * std::cos(mu);
+    };
+    CHECK(g.S(0, 0) == Approx(varSin(m(0), var)).margin(1e-12));
+    CHECK(g.S(1, 1) == Approx(varCos(m(0), var)).margin(1e-12));
+    CHECK(g.S(2, 2) == Approx(varSin(m(1), 1.2 * var)).margin(1e-12));
+    // cov(sin a, sin b) = e^{-(v_a + v_b)/2} ((e^c - 1) cos(mu_a - mu_b) - (e^{-c} - 1) cos(mu_a + mu_b)) / 2
+    const double c = s(0, 1), decay = std::exp(-0.5 * (s(0, 0) + s(1, 1)));
+    const double crossSin = 0.5 * (std::exp(-0.5 * (s(0, 0) + s(1, 1)) + c) * std::cos(m(0) - m(1)) -
+                                   std::exp(-0.5 * (s(0, 0) + s(1, 1)) - c) * std::cos(m(0) + m(1))) -
+                            decay * (0.5 * std::cos(m(0) - m(1)) - 0.5 * std::cos(m(0) + m(1)));
+    CHECK(g.S(0, 2) == Approx(crossSin).margin(1e-12));
+  }
+}
