@@ -6,7 +6,8 @@
 #
 # Usage: tests/learning/learning_runs.sh PILCO SCENARIO ITERATIONS SEED... [-- OUTDIR]
 #   e.g. tests/learning/learning_runs.sh build/release/apps/pilco configs/cartpole.yaml 15 1 2 3 4 5
-# Run folders go to OUTDIR (default: runs/learning-<scenario name>).
+# Run folders go to OUTDIR (default: runs/learning-<scenario name>). RUN_FLAGS (default
+# --stop-when-solved) are passed to `pilco run`; RUN_FLAGS= runs every iteration.
 set -euo pipefail
 
 if [[ $# -lt 4 ]]; then
@@ -41,8 +42,9 @@ for seed in "${seeds[@]}"; do
   dir=$outdir/seed$seed
   rm -rf "$dir"
   start=$(date +%s.%N)
-  "$pilco" run "$scenario" --seed "$seed" --iterations "$iterations" --stop-when-solved --out "$dir" \
-    >"$dir.out" 2>"$dir.log"
+  # shellcheck disable=SC2086
+  "$pilco" run "$scenario" --seed "$seed" --iterations "$iterations" ${RUN_FLAGS---stop-when-solved} \
+    --out "$dir" >"$dir.out" 2>"$dir.log"
   end=$(date +%s.%N)
   # trials.csv: trial,iteration,...,solved (8th column); the first solved policy trial.
   solved=$(awk -F, '!/^#/ && NR > 2 && $2 > 0 && $8 == 1 {print $1; exit}' "$dir/trials.csv")

@@ -238,7 +238,9 @@ Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inpu
     const Eigen::ArrayXd rootGamma = gamma.sqrt();
     const Mat v = v0 * rootGamma.inverse().matrix().asDiagonal();
     const Vec yt = y.array() / rootGamma;
-    Mat b = v * v.transpose();
+    // sn^2 I + V V', only its lower triangle (the factorisation reads no more).
+    Mat b = Mat::Zero(m, m);
+    b.selfadjointView<Eigen::Lower>().rankUpdate(v);
     b.diagonal().array() += sig;
     const Eigen::LLT<Mat> la(b);
     if (la.info() != Eigen::Success) {

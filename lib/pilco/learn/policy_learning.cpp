@@ -90,21 +90,15 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     ms.upper = Vec::Constant(x0.size(), settings.parameterMax);
     x0 = x0.cwiseMax(ms.lower).cwiseMin(ms.upper);
   }
-  // The best J after each iteration, for the stopping rule.
-  std::vector<double> best;
+  StallRule stall(settings.stallIterations, settings.stallTolerance);
   std::string ownStop;  // why the optimisation was ended here, if it was
   ms.progress = [&](const MinimiseProgress& p) {
     const double seconds = elapsed();
     if (settings.progress) settings.progress({p.iteration, p.evaluations, p.value, p.bestValue, seconds});
     if (settings.stop != nullptr && settings.stop->load()) return false;
-    best.push_back(p.bestValue);
-    const auto k = static_cast<std::size_t>(settings.stallIterations);
-    if (k > 0 && best.size() > k) {
-      const double before = best[best.size() - 1 - k], now = best.back();
-      if (before - now <= settings.stallTolerance * std::abs(now)) {
-        ownStop = "Stalled";
-        return false;
-      }
+    if (stall.stalled(p.bestValue)) {
+      ownStop = "Stalled";
+      return false;
     }
     if (settings.maxSeconds > 0 && seconds >= settings.maxSeconds) {
       ownStop = "Time_Limit";

@@ -332,6 +332,14 @@ void setOption(Ipopt::OptionsList& options, const std::string& name, double valu
 
 }  // namespace
 
+bool StallRule::stalled(double bestValue) {
+  best_.push_back(bestValue);
+  const auto k = static_cast<std::size_t>(window_);
+  if (k == 0 || best_.size() <= k) return false;
+  const double before = best_[best_.size() - 1 - k];
+  return before - bestValue <= tolerance_ * std::abs(bestValue);
+}
+
 MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
                         const MinimiseSettings& settings) {
   validate(x0, settings);

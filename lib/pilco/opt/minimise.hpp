@@ -40,6 +40,7 @@
 // linear algebra take turns. Code outside this function that calls Ipopt or MUMPS directly in
 // another thread is not covered by that mutex.
 #include <functional>
+#include <vector>
 #include <iosfwd>
 #include <string>
 
@@ -59,6 +60,21 @@ struct MinimiseProgress {
   Index evaluations = 0;  ///< calls of f so far, the start point included
   double value = 0;       ///< f at Ipopt's current iterate
   double bestValue = 0;   ///< lowest f evaluated so far
+};
+
+/// A stopping rule on the best value: fed after every iteration, it says "stalled" once the
+/// best value improved by less than `tolerance` of its size over the last `window` iterations
+/// (window 0: never).
+class StallRule {
+ public:
+  StallRule(Index window, double tolerance) : window_(window), tolerance_(tolerance) {}
+  /// Records the best value after one more iteration; true when the search has stalled.
+  bool stalled(double bestValue);
+
+ private:
+  Index window_;
+  double tolerance_;
+  std::vector<double> best_;
 };
 
 struct MinimiseSettings {

@@ -237,14 +237,22 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     ms.acceptableTolerance = 1e-3;
     ms.acceptableIterations = 5;
     ms.objectiveChangeTolerance = 1e-8;
-    ms.progress = continueUnlessStopped(settings.stop);
+    // And once the evidence stops improving: by less than sparseStallTolerance of itself over
+    // sparseStallIterations iterations.
+    StallRule stall(settings.sparseStallIterations, settings.sparseStallTolerance);
+    bool stalled = false;
+    ms.progress = [&](const MinimiseProgress& p) {
+      if (settings.stop != nullptr && settings.stop->load()) return false;
+      stalled = stall.stalled(p.bestValue);
+      return !stalled;
+    };
     try {
       const MinimiseResult r = minimise(objective, packInducing(inducing), ms);
       inducing = unpackInducing(r.x, m, d, sets);
       result.sparseObjectiveBefore = r.initialValue;
       result.sparseObjectiveAfter = r.value;
       result.sparseIterations = r.iterations;
-      result.sparseStatus = r.status;
+      result.sparseStatus = stalled ? "Stalled" : r.status;
     } catch (const NumericalError&) {
       // The start set cannot be used (e.g. coinciding inducing inputs): keep it untrained
       // rather than stop; the FITC posterior adds a ridge to Kmm.
