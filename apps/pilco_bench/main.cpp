@@ -90,9 +90,15 @@ Problem cartPoleProblem(Index n, Index basis, Rng& rng) {
   return p;
 }
 
-double medianMilliseconds(const std::function<void()>& f, double budgetSeconds, int maxReps) {
+struct Spread {
+  double min = 0, median = 0, max = 0;
+  int reps = 0;
+};
+
+/// Wall-clock milliseconds of f over repeated calls (after one warm-up): min, median, max.
+Spread timeCalls(const std::function<void()>& f, double budgetSeconds, int minReps, int maxReps) {
   using clock = std::chrono::steady_clock;
-  f();  // warm-up
+  f();
   std::vector<double> times;
   const auto start = clock::now();
   while (static_cast<int>(times.size()) < maxReps) {
@@ -100,10 +106,16 @@ double medianMilliseconds(const std::function<void()>& f, double budgetSeconds, 
     f();
     const auto t1 = clock::now();
     times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    if (std::chrono::duration<double>(t1 - start).count() > budgetSeconds && times.size() >= 5) break;
+    if (std::chrono::duration<double>(t1 - start).count() > budgetSeconds &&
+        static_cast<int>(times.size()) >= minReps)
+      break;
   }
-  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
-  return times[times.size() / 2];
+  std::sort(times.begin(), times.end());
+  return {times.front(), times[times.size() / 2], times.back(), static_cast<int>(times.size())};
+}
+
+double medianMilliseconds(const std::function<void()>& f, double budgetSeconds, int maxReps) {
+  return timeCalls(f, budgetSeconds, 5, maxReps).median;
 }
 
 /// n transitions of random-action cart-pole rollouts (40 steps from N(0, 0.1^2 I), actions
@@ -220,30 +232,6 @@ void benchLearning() {
   }
   std::printf("\nin evals: share of the time spent evaluating J and dJ/dp; overhead/it: the optimiser's own\n"
               "time per iteration (everything but the evaluations) relative to one evaluation\n");
-}
-
-struct Spread {
-  double min = 0, median = 0, max = 0;
-  int reps = 0;
-};
-
-/// Wall-clock milliseconds of f over repeated calls (after one warm-up): min, median, max.
-Spread timeCalls(const std::function<void()>& f, double budgetSeconds, int minReps, int maxReps) {
-  using clock = std::chrono::steady_clock;
-  f();
-  std::vector<double> times;
-  const auto start = clock::now();
-  while (static_cast<int>(times.size()) < maxReps) {
-    const auto t0 = clock::now();
-    f();
-    const auto t1 = clock::now();
-    times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    if (std::chrono::duration<double>(t1 - start).count() > budgetSeconds &&
-        static_cast<int>(times.size()) >= minReps)
-      break;
-  }
-  std::sort(times.begin(), times.end());
-  return {times.front(), times[times.size() / 2], times.back(), static_cast<int>(times.size())};
 }
 
 /// For each config at its own sizes, with n training points from random-action rollouts of its

@@ -25,4 +25,7 @@ std::vector<BlockCase> gpBlocks();
 std::vector<BlockCase> policyBlocks();
 std::vector<BlockCase> propagationBlocks();
 
+/// Every module's blocks, in the order above.
+std::vector<BlockCase> allBlocks();
+
 }  // namespace pilco::test

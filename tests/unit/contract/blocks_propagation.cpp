@@ -89,4 +89,13 @@ std::vector<BlockCase> propagationBlocks() {
   return out;
 }
 
+std::vector<BlockCase> allBlocks() {
+  std::vector<BlockCase> all;
+  for (auto list : {momentBlocks, costBlocks, gpBlocks, policyBlocks, propagationBlocks}) {
+    auto part = list();
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  return all;
+}
+
 }  // namespace pilco::test

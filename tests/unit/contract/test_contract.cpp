@@ -12,14 +12,6 @@ namespace {
 
 constexpr double kStep = 3e-5;
 
-std::vector<BlockCase> allBlocks() {
-  std::vector<BlockCase> all;
-  for (auto list : {momentBlocks, costBlocks, gpBlocks, policyBlocks, propagationBlocks}) {
-    auto part = list();
-    all.insert(all.end(), part.begin(), part.end());
-  }
-  return all;
-}
 
 void requireGradientsMatch(const BlockCase& block) {
   // Step 3e-5: the GP moments carry rounding noise of ~1e-12 (cancellation in E[ff] - M M'),

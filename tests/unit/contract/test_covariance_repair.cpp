@@ -15,14 +15,6 @@ using namespace pilco::test;
 
 namespace {
 
-std::vector<BlockCase> allBlocks() {
-  std::vector<BlockCase> all;
-  for (auto list : {momentBlocks, costBlocks, gpBlocks, policyBlocks, propagationBlocks}) {
-    auto part = list();
-    all.insert(all.end(), part.begin(), part.end());
-  }
-  return all;
-}
 
 /// s with its smallest eigenvalue moved to `lowest` (its eigenvector unchanged).
 Mat withLowestEigenvalue(const Mat& s, double lowest) {
