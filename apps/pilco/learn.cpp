@@ -77,8 +77,10 @@ Command setupLearn(CLI::App& parent) {
   sub->footer(
       "Minimises the expected cumulative cost J(p) = sum_t gamma^t E[c(x_t)] of the policy,\n"
       "predicted by moment matching on the model from the scenario's start distribution, with\n"
-      "its exact gradient, by Ipopt (limited-memory quasi-Newton). Limits come from\n"
-      "learning.optimiser (max_iterations, evaluations_per_iteration, tolerance, memory) and\n"
+      "its exact gradient (reverse mode), by Ipopt (limited-memory quasi-Newton). Limits come\n"
+      "from learning.optimiser (max_iterations, evaluations_per_iteration, tolerance, memory;\n"
+      "stall_iterations and stall_tolerance: stop once the best J improves by less than that\n"
+      "fraction over that many iterations; max_seconds: a wall-time cap) and\n"
       "learning.parameter_bounds. Progress is logged; the best parameters evaluated are written,\n"
       "whatever the optimiser's status. Ctrl-C stops the optimisation and writes the best so far.\n"
       "Exit code 4 when not even the start policy can be evaluated on the model.");
