@@ -132,7 +132,9 @@ Command setupRun(CLI::App& parent) {
       "data points, predicted and real cost, success (learning.success), seconds per stage.\n"
       "One line per trial goes to stdout, progress to stderr. Ctrl-C stops after saving what is\n"
       "finished (exit code 130); `pilco run --resume DIR` continues and reaches the same result\n"
-      "as an uninterrupted run.");
+      "as an uninterrupted run. Numerical trouble does not end a run: a failed training reuses\n"
+      "the previous model, a failed policy search keeps the previous policy, a rollout that\n"
+      "fails keeps its steps so far; each is logged as a warning and recorded in the folder.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
   sub->add_option("-o,--out", options->out, "Run folder (default: runs/<name>-seed<seed>)");
   sub->add_option("--resume", options->resume, "Continue the run in this folder")->check(CLI::ExistingDirectory);
