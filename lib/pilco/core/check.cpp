@@ -73,6 +73,17 @@ Mat liftedToPsd(const Mat& sym) {
   return 0.5 * (out + out.transpose());
 }
 
+/// max |s - s'|; InvalidArgument naming the covariance when it exceeds `tolerance`.
+double requireNearlySymmetric(const Mat& s, double tolerance, const std::string& name) {
+  const double asym = (s - s.transpose()).cwiseAbs().maxCoeff();
+  if (asym > tolerance) {
+    std::ostringstream o;
+    o << name << " covariance is not symmetric (max |s - s'| = " << asym << ")";
+    throw InvalidArgument(o.str());
+  }
+  return asym;
+}
+
 [[noreturn]] void throwIndefinite(const std::string& name, double lowest, double scale) {
   std::ostringstream o;
   o << name << " covariance lost positive definiteness (smallest eigenvalue " << lowest
@@ -86,12 +97,7 @@ void requireGaussian(const Vec& m, const Mat& s, std::string_view what) {
   const std::string name(what);
   requireShape(m, s, name);
   const double scale = std::max(1.0, largestVariance(s));
-  const double asym = (s - s.transpose()).cwiseAbs().maxCoeff();
-  if (asym > 1e-9 * scale) {
-    std::ostringstream o;
-    o << name << " covariance is not symmetric (max |s - s'| = " << asym << ")";
-    throw InvalidArgument(o.str());
-  }
+  requireNearlySymmetric(s, 1e-9 * scale, name);
   if (s.size() == 0) return;
   const double lowest = lowestEigenvalue(0.5 * (s + s.transpose()));
   if (lowest < -1e-8 * scale) {
@@ -107,12 +113,7 @@ const Mat& admitGaussian(const Vec& m, const Mat& s, std::string_view what, Mat&
   if (s.size() == 0) return s;
   const double scale = largestVariance(s);
   const double tolerance = kCovarianceRounding * scale + kCovarianceFloor;
-  const double asym = (s - s.transpose()).cwiseAbs().maxCoeff();
-  if (asym > tolerance) {
-    std::ostringstream o;
-    o << name << " covariance is not symmetric (max |s - s'| = " << asym << ")";
-    throw InvalidArgument(o.str());
-  }
+  const double asym = requireNearlySymmetric(s, tolerance, name);
   const bool symmetric = asym == 0.0;
   const Mat* sym = &s;
   if (!symmetric) {

@@ -342,7 +342,7 @@ class Run {
     settings.stop = opt_.stop;
     std::optional<GpModel> previous;
     if (i > 1) previous = readModel(i - 1);
-    obs_.info("iteration " + std::to_string(i) + ": training the dynamics model on " +
+    obs_.info(iterationText(i) + ": training the dynamics model on " +
               std::to_string(data.inputs.rows()) + " transitions" +
               (data.inputs.rows() > settings.inducingPoints
                    ? " (FITC, " + std::to_string(settings.inducingPoints) + " inducing inputs)"
@@ -352,10 +352,10 @@ class Run {
       const GpTrainingResult result = trainDynamicsModel(data, settings, previous ? &*previous : nullptr);
       if (result.interrupted) return false;
       if (result.sparse)
-        obs_.info("iteration " + std::to_string(i) + ": inducing inputs: FITC objective " +
+        obs_.info(iterationText(i) + ": inducing inputs: FITC objective " +
                   formatShortest(result.sparseObjectiveBefore) + " -> " + formatShortest(result.sparseObjectiveAfter) +
                   ", " + std::to_string(result.sparseIterations) + " iterations (" + result.sparseStatus + ")");
-      obs_.info("iteration " + std::to_string(i) + ": model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");
+      obs_.info(iterationText(i) + ": model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");
       for (const auto& o : result.outputs)
         if (o.signalToNoise > 500)
           obs_.warning(o.name + ": signal-to-noise ratio " + formatShortest(o.signalToNoise) +
@@ -430,9 +430,9 @@ class Run {
     Index failures = 0;
     settings.onFailure = [&](const std::string& message) {
       if (++failures <= 3)
-        obs_.warning("iteration " + std::to_string(i) + ": evaluation failed, step cut back: " + message);
+        obs_.warning(iterationText(i) + ": evaluation failed, step cut back: " + message);
     };
-    obs_.info("iteration " + std::to_string(i) + ": optimising " + std::to_string(start.numParams()) +
+    obs_.info(iterationText(i) + ": optimising " + std::to_string(start.numParams()) +
               " policy parameters");
     PolicyLearningResult r = learnPolicy(problem, start, settings);
     if (r.interrupted) return false;
@@ -450,7 +450,7 @@ class Run {
     if (r.status == "Start_Point_Failed")
       obs_.warning(iterationText(i) + ": the start policy cannot be evaluated on the new model; it is kept");
     else if (r.failedEvaluations > 0)
-      obs_.warning("iteration " + std::to_string(i) + ": " + std::to_string(r.failedEvaluations) +
+      obs_.warning(iterationText(i) + ": " + std::to_string(r.failedEvaluations) +
                    " evaluations failed and were cut back");
 
     try {

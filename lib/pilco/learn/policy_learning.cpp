@@ -57,8 +57,8 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
 
   std::unique_ptr<Policy> candidate = start.clone();
   double evaluationSeconds = 0;
-  // Every numerical breakdown of one evaluation (including a covariance that lost its
-  // positive definiteness, which the cost reports as an invalid argument) fails that point only.
+  // Every breakdown of one evaluation (a factorisation, a covariance that lost its positive
+  // definiteness, a non-finite moment) fails that point only.
   const ObjectiveFunction objective = [&](const Vec& p, Vec* gradient) {
     candidate->setParams(p);
     const auto evaluationBegan = Clock::now();
