@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "pilco/core/allocator.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/io_error.hpp"
 
@@ -51,6 +52,7 @@ int runGuarded(const Command& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pilco::keepFreedMemoryForReuse();
   CLI::App app{"pilco: model-based policy search with Gaussian-process dynamics models (PILCO)",
                "pilco"};
   app.set_version_flag("--version", std::string("pilco ") + PILCO_VERSION,

@@ -25,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "pilco/core/allocator.hpp"
 #include "pilco/core/parallel.hpp"
 #include "pilco/core/random.hpp"
 #include "pilco/cost/distance_cost.hpp"
@@ -167,8 +168,8 @@ TrainingData firstRows(const TrainingData& d, Index n) {
 void benchTraining() {
   std::printf("GP training (penalised evidence, Ipopt L-BFGS; one run each), cart-pole data, 300 inducing\n"
               "inputs; held-out: one-step RMSE / target spread on 400 other transitions, mean over outputs\n\n");
-  std::printf("%-40s %6s %10s %10s %14s %14s %10s\n", "model", "n", "time [s]", "FITC its", "FITC before",
-              "FITC after", "held-out");
+  std::printf("%-38s %5s %9s %6s %6s %12s %12s %9s  %s\n", "model", "n", "time [s]", "its", "evals",
+              "FITC before", "FITC after", "held-out", "FITC status");
   Rng rng(2026);
   const TrainingData all = cartPoleTrainingData(1440, rng);
   TrainingData test = all;
@@ -181,13 +182,13 @@ void benchTraining() {
     const GpTrainingResult r = trainDynamicsModel(firstRows(all, n), settings, previous);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (r.sparse) {
-      std::printf("%-40s %6ld %10.2f %10ld %14.6g %14.6g %10.4f\n", name, static_cast<long>(n), seconds,
-                  static_cast<long>(r.sparseIterations), r.sparseObjectiveBefore, r.sparseObjectiveAfter,
-                  heldOutError(r.model, test));
-      std::printf("    %s\n", r.sparseStatus.c_str());
+      std::printf("%-38s %5ld %9.2f %6ld %6ld %12.6g %12.6g %9.4f  %s\n", name, static_cast<long>(n), seconds,
+                  static_cast<long>(r.sparseIterations), static_cast<long>(r.sparseEvaluations),
+                  r.sparseObjectiveBefore, r.sparseObjectiveAfter, heldOutError(r.model, test),
+                  r.sparseStatus.c_str());
     } else {
-      std::printf("%-40s %6ld %10.2f %10s %14s %14s %10.4f\n", name, static_cast<long>(n), seconds, "-", "-", "-",
-                  heldOutError(r.model, test));
+      std::printf("%-38s %5ld %9.2f %6s %6s %12s %12s %9.4f\n", name, static_cast<long>(n), seconds, "-", "-", "-",
+                  "-", heldOutError(r.model, test));
     }
     return r.model;
   };
@@ -304,6 +305,7 @@ void benchScenarios(const std::string& configDir, Index n, const std::string& cs
 }  // namespace
 
 int main(int argc, char** argv) {
+  pilco::keepFreedMemoryForReuse();
   bool quick = false;
   int threads = 0;
   long onlyN = 0, onlyBasis = 0;

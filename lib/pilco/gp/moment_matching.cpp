@@ -114,7 +114,10 @@ struct OutputTerms {
   Mat T;             // n x D, rows ((s + Lambda)^{-1} zeta_p)'
   Vec lb;            // n, beta_p q_p
   Mat A;             // D x D, (s + Lambda)^{-1}
+  Eigen::ArrayXd lambda;     // D, squared length-scales
   Eigen::ArrayXd invLambda;  // D
+  double logSf = 0;
+  const Mat* centres = nullptr;  // n x D
 };
 
 // Derivatives of a non-central second moment E[f_a f_b] for one pair of outputs.
@@ -124,43 +127,81 @@ struct PairTerms {
   Mat ds;  // D x D (symmetric)
 };
 
-// Sums over the kernel terms Q(i, j) = exp(u_i + w_j + A_i . B_j) of one pair of outputs,
-// weighted by Omega = W .* Q: the total, the row sums r, the column sums c and Omega B.
+// Sums over the kernel terms Q(i, j) of one pair of outputs, weighted by Omega = W .* Q: the
+// total, the row sums r, the column sums c and Omega Z (Z: the second output's inputs, scaled).
 // Q is formed in blocks of columns and consumed while the block is in cache, so the n x n terms
 // are never stored whole; on the diagonal pair (Q and W symmetric) only the blocks on and above
 // the diagonal are formed.
 struct PairSums {
   double value = 0.0;
   Vec r, c;    // row and column sums of Omega
-  Mat OmegaB;  // Omega B, n_a x D
+  Mat OmegaZ;  // Omega Z, n_a x D
 };
 
 constexpr Index kColumnBlock = 64;
 
-// Q(0..rows-1, j0..j0+cols-1) into E (rows x cols).
-inline void kernelBlock(const Mat& A, const Mat& B, const Vec& u, const Vec& w, Index rows,
-                        Index j0, Index cols, Mat& E) {
-  E.resize(rows, cols);
-  E.noalias() = A.topRows(rows) * B.middleRows(j0, cols).transpose();
-  expWithOffsetsInPlace(E, u.head(rows), w.segment(j0, cols));
-}
+// The exponent of Q(i, j) = E[k_a(x, x_i) k_b(x, x_j)] for x ~ N(m, s), in one of two forms.
+//  Separable: u_i + w_j + A_i . B_j, one matrix product per block. Its three terms are each of
+//    the size of |zeta / ell|^2 and cancel to the exponent, so this is exact only while they
+//    are moderate.
+//  Direct (the product of the two Gaussians, then its expectation):
+//      c0 - |(x_a,i - x_b,j) o g|^2 / 2 - |L^{-1} (alpha o zeta_a,i + (1 - alpha) o zeta_b,j)|^2 / 2,
+//    g = (Lambda_a + Lambda_b)^{-1/2}, alpha = Lambda_b / (Lambda_a + Lambda_b) in [0, 1],
+//    L L' = s + (Lambda_a^{-1} + Lambda_b^{-1})^{-1}, x the centres and zeta = x - m. Both parts
+//    are sums of squares of differences formed before scaling and squaring: no cancellation at
+//    any length-scale (centres closer than a length-scale keep their digits), O(n^2 D) per pair.
+struct PairExponent {
+  bool separable = true;
+  Mat A, B;  // separable: n_a x D, n_b x D
+  Vec u, w;
+  const Mat* xa = nullptr;  // direct: the centres, n_a x D and n_b x D
+  const Mat* xb = nullptr;
+  Eigen::ArrayXd g;
+  Mat pa, pb;  // direct: rows (L^{-1} (alpha o zeta_a,i))' and (L^{-1} ((1 - alpha) o zeta_b,j))'
+  double c0 = 0;
+
+  // Q(0..rows-1, j0..j0+cols-1) into E (rows x cols).
+  void block(Index rows, Index j0, Index cols, Mat& E) const {
+    E.resize(rows, cols);
+    if (separable) {
+      E.noalias() = A.topRows(rows) * B.middleRows(j0, cols).transpose();
+      expWithOffsetsInPlace(E, u.head(rows), w.segment(j0, cols));
+      return;
+    }
+    E.setZero();
+    const Index D = g.size();
+    for (Index j = 0; j < cols; ++j) {
+      auto e = E.col(j).array();
+      for (Index k = 0; k < D; ++k) {
+        e += ((xa->col(k).head(rows).array() - (*xb)(j0 + j, k)) * g(k)).square();
+        e += (pa.col(k).head(rows).array() + pb(j0 + j, k)).square();
+      }
+      e = c0 - 0.5 * e;
+    }
+    expInPlace(E.data(), E.size());
+  }
+};
+
+// Terms of the separable form below this size lose less than about 1e-11 of the exponent, so
+// of each kernel term's relative accuracy.
+constexpr double kSeparableLimit = 1e5;
 
 // Off-diagonal pair: W = beta_a beta_b'.
-void offDiagonalSums(const Mat& A, const Mat& B, const Vec& u, const Vec& w, const Vec& betaA,
-                     const Vec& betaB, bool derivs, PairSums& out, Mat& E) {
-  const Index na = A.rows(), nb = B.rows(), D = A.cols();
-  Mat prod, rhs;  // Q [beta_b, diag(beta_b) B]
+void offDiagonalSums(const PairExponent& q, const Mat& Z, const Vec& betaA, const Vec& betaB,
+                     bool derivs, PairSums& out, Mat& E) {
+  const Index na = betaA.size(), nb = betaB.size(), D = Z.cols();
+  Mat prod, rhs;  // Q [beta_b, diag(beta_b) Z]
   if (derivs) {
     prod.setZero(na, D + 1);
     rhs.resize(nb, D + 1);
     rhs.col(0) = betaB;
-    rhs.rightCols(D) = betaB.asDiagonal() * B;
+    rhs.rightCols(D) = betaB.asDiagonal() * Z;
     out.c.resize(nb);
   }
   double value = 0.0;
   for (Index j0 = 0; j0 < nb; j0 += kColumnBlock) {
     const Index cols = std::min(kColumnBlock, nb - j0);
-    kernelBlock(A, B, u, w, na, j0, cols, E);
+    q.block(na, j0, cols, E);
     const Vec cBlock = betaB.segment(j0, cols).cwiseProduct(E.transpose() * betaA);
     value += cBlock.sum();
     if (!derivs) continue;
@@ -170,25 +211,25 @@ void offDiagonalSums(const Mat& A, const Mat& B, const Vec& u, const Vec& w, con
   out.value = value;
   if (!derivs) return;
   out.r = betaA.cwiseProduct(prod.col(0));
-  out.OmegaB = betaA.asDiagonal() * prod.rightCols(D);
+  out.OmegaZ = betaA.asDiagonal() * prod.rightCols(D);
 }
 
-// Diagonal pair: W = beta beta' - K^{-1} (symmetric), A and B from the same output.
-void diagonalSums(const Mat& A, const Mat& B, const Vec& u, const Vec& w, const Mat& W,
-                  bool derivs, PairSums& out, Mat& E) {
-  const Index n = A.rows(), D = A.cols();
-  Mat prod, rhs;  // Omega [1, B]
+// Diagonal pair: W = beta beta' - K^{-1} (symmetric), both sides from the same output.
+void diagonalSums(const PairExponent& q, const Mat& Z, const Mat& W, bool derivs, PairSums& out,
+                  Mat& E) {
+  const Index n = Z.rows(), D = Z.cols();
+  Mat prod, rhs;  // Omega [1, Z]
   if (derivs) {
     prod.setZero(n, D + 1);
     rhs.resize(n, D + 1);
     rhs.col(0).setOnes();
-    rhs.rightCols(D) = B;
+    rhs.rightCols(D) = Z;
   }
   double value = 0.0;
   for (Index j0 = 0; j0 < n; j0 += kColumnBlock) {
     const Index cols = std::min(kColumnBlock, n - j0);
     const Index rows = j0 + cols;  // rows 0..j0-1 above the diagonal block, then the block
-    kernelBlock(A, B, u, w, rows, j0, cols, E);
+    q.block(rows, j0, cols, E);
     E.array() *= W.block(0, j0, rows, cols).array();
     const double above = E.topRows(j0).sum();
     value += E.sum() + above;  // the part above the diagonal block stands for its mirror too
@@ -200,15 +241,17 @@ void diagonalSums(const Mat& A, const Mat& B, const Vec& u, const Vec& w, const 
   if (!derivs) return;
   out.r = prod.col(0);
   out.c = out.r;
-  out.OmegaB = prod.rightCols(D);
+  out.OmegaZ = prod.rightCols(D);
 }
 
 // E[f_a f_b] = sum_pr W_pr Q_pr with W = beta_a beta_b' for a != b, and W = beta beta' - K^{-1}
-// (full, precomputed) on the diagonal pair. With y_pr = R^{-T} z_pr (z as in the header):
+// (full, precomputed) on the diagonal pair. With R = s (Lambda_a^{-1} + Lambda_b^{-1}) + I and
+// y_pr = R^{-T} (Lambda_a^{-1} zeta_p + Lambda_b^{-1} zeta_r) = Y_a zeta_p + Y_b zeta_r:
 //   dE/dm = sum_pr Omega_pr y_pr,
-//   dE/ds = sum_pr Omega_pr (y_pr y_pr' - Lambda' R^{-1}) / 2,   Omega = W .* Q,
-// and, since z_pr = zs_a(p) + zs_b(r), both reduce to the row sums r and column sums c of Omega
-// and the product Omega zs_b: O(n^2 D) in all.
+//   dE/ds = sum_pr Omega_pr (y_pr y_pr' - (Lambda_a^{-1} + Lambda_b^{-1}) R^{-1}) / 2,   Omega = W .* Q,
+// which reduce to the row sums r and column sums c of Omega and the product Omega zeta_b:
+// O(n^2 D) in all. Y_a = R^{-T} Lambda_a^{-1} stays of the size of s^{-1} however small the
+// length-scales, where zeta Lambda^{-1} alone would overflow.
 PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& betaA,
                      const Vec& betaB, const Mat* weights, const Mat& s, bool derivs, Mat& E) {
   const Eigen::ArrayXd lambdaSum = ta.invLambda + tb.invLambda;
@@ -216,33 +259,79 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
   R.diagonal().array() += 1.0;
   const Eigen::PartialPivLU<Mat> luR(R);
   const Mat Rinv = luR.inverse();
-  Mat Xi = Rinv * s;  // R^{-1} s, symmetric
-  Xi = 0.5 * (Xi + Xi.transpose());
-  const double t = 1.0 / std::sqrt(luR.determinant());
+  // log |R|^{-1/2}: as the original computes it on the separable path (the covariances of
+  // nearly known outputs are differences of terms 1e8 times their size, so even this rounding
+  // shows in the last digits the reference vectors check); from the factors on the direct path,
+  // where |R| itself overflows (|R| > 0: R is similar to I + Lambda^{1/2} s Lambda^{1/2}).
+  const auto logTFactors = [&] { return -0.5 * luR.matrixLU().diagonal().array().abs().log().sum(); };
+  const double det = luR.determinant();
+  const double logT = std::isfinite(det) && det > 0 ? std::log(1.0 / std::sqrt(det)) : logTFactors();
+  PairExponent q;
+  {
+    Mat Xi = Rinv * s;  // R^{-1} s, symmetric
+    Xi = 0.5 * (Xi + Xi.transpose());
+    q.A = ta.zetaScaled * Xi;
+    const Vec quadA = 0.5 * (q.A.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
+    const Vec quadB = 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix();
+    q.u = ta.logK + quadA;
+    q.w = (tb.logK + quadB).array() + logT;
+    q.B = tb.zetaScaled;
+    // The size of the terms before they cancel.
+    const double scale = ta.logK.cwiseAbs().maxCoeff() + quadA.cwiseAbs().maxCoeff() +
+                         tb.logK.cwiseAbs().maxCoeff() + quadB.cwiseAbs().maxCoeff() +
+                         q.A.rowwise().norm().maxCoeff() * q.B.rowwise().norm().maxCoeff();
+    q.separable = scale < kSeparableLimit;  // false for NaN and Inf too
+  }
+  if (!q.separable) {
+    const Eigen::ArrayXd lsum = ta.lambda + tb.lambda;
+    q.g = lsum.rsqrt();
+    const Eigen::ArrayXd alpha = tb.lambda / lsum;
+    Mat sc = s;
+    sc.diagonal() += (ta.lambda * alpha).matrix();  // Lambda_a Lambda_b / (Lambda_a + Lambda_b)
+    const Eigen::LLT<Mat> llt(sc);
+    if (llt.info() != Eigen::Success) throw NumericalError("GP prediction: s + Lambda_c is not positive definite");
+    q.xa = ta.centres;
+    q.xb = tb.centres;
+    q.pa = llt.matrixL().solve(alpha.matrix().asDiagonal() * ta.zeta.transpose()).transpose();
+    q.pb = llt.matrixL().solve((1.0 - alpha).matrix().asDiagonal() * tb.zeta.transpose()).transpose();
+    q.c0 = 2.0 * ta.logSf + 2.0 * tb.logSf + logTFactors();
+    q.A.resize(0, 0);
+    q.B.resize(0, 0);
+  }
 
-  // exponent(p, r) = logK_a(p) + logK_b(r) + z' Xi z / 2 + log t
-  const Mat aXi = ta.zetaScaled * Xi;
-  const Vec u = ta.logK + 0.5 * (aXi.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
-  const Vec w = (tb.logK + 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix()).array() + std::log(t);
-
+  // The derivative sums need Omega times the second output's scaled inputs: zeta Lambda^{-1}
+  // (separable form, as R^{-T} multiplies it below) or zeta (direct form, where
+  // zeta Lambda^{-1} may overflow and Y = R^{-T} Lambda^{-1} is formed first).
+  const Mat& Z = q.separable ? tb.zetaScaled : tb.zeta;
   PairSums sums;
   if (weights == nullptr) {
-    offDiagonalSums(aXi, tb.zetaScaled, u, w, betaA, betaB, derivs, sums, E);
+    offDiagonalSums(q, Z, betaA, betaB, derivs, sums, E);
   } else {
-    diagonalSums(aXi, tb.zetaScaled, u, w, *weights, derivs, sums, E);
+    diagonalSums(q, Z, *weights, derivs, sums, E);
   }
   PairTerms out;
   out.value = sums.value;
   if (!derivs) return out;
   const Vec& r = sums.r;
   const Vec& c = sums.c;
-  // y rows: zs R^{-1}; every sum below is a D x D product of n x D factors.
-  const Mat AtRA = ta.zetaScaled.transpose() * r.asDiagonal() * ta.zetaScaled;
-  const Mat BtCB = tb.zetaScaled.transpose() * c.asDiagonal() * tb.zetaScaled;
-  const Mat AtOB = ta.zetaScaled.transpose() * sums.OmegaB;
-  out.dm = Rinv.transpose() * (ta.zetaScaled.transpose() * r + tb.zetaScaled.transpose() * c);
-  const Mat cross = Rinv.transpose() * AtOB * Rinv;
-  out.ds = 0.5 * (Rinv.transpose() * (AtRA + BtCB) * Rinv + cross + cross.transpose());
+  // Every sum below is a D x D product of n x D factors.
+  if (q.separable) {
+    const Mat& za = ta.zetaScaled;
+    const Mat& zb = tb.zetaScaled;
+    const Mat AtRA = za.transpose() * r.asDiagonal() * za;
+    const Mat BtCB = zb.transpose() * c.asDiagonal() * zb;
+    const Mat cross = Rinv.transpose() * (za.transpose() * sums.OmegaZ) * Rinv;
+    out.dm = Rinv.transpose() * (za.transpose() * r + zb.transpose() * c);
+    out.ds = 0.5 * (Rinv.transpose() * (AtRA + BtCB) * Rinv + cross + cross.transpose());
+  } else {
+    const Mat Ya = Rinv.transpose() * ta.invLambda.matrix().asDiagonal();
+    const Mat Yb = Rinv.transpose() * tb.invLambda.matrix().asDiagonal();
+    const Mat ArA = ta.zeta.transpose() * r.asDiagonal() * ta.zeta;
+    const Mat BcB = tb.zeta.transpose() * c.asDiagonal() * tb.zeta;
+    const Mat cross = Ya * (ta.zeta.transpose() * sums.OmegaZ) * Yb.transpose();
+    out.dm = Ya * (ta.zeta.transpose() * r) + Yb * (tb.zeta.transpose() * c);
+    out.ds = 0.5 * (Ya * ArA * Ya.transpose() + Yb * BcB * Yb.transpose() + cross + cross.transpose());
+  }
   out.ds -= 0.5 * out.value * symmetricPart(lambdaSum.matrix().asDiagonal() * Rinv);
   return out;
 }
@@ -276,6 +365,10 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
     OutputTerms& tt = terms[static_cast<std::size_t>(a)];
     const Eigen::ArrayXd invEll = (-o.logEll.array()).exp();
     tt.invLambda = invEll.square();
+    // Floored so that g and alpha of the direct pair exponent stay defined (log ell < -354).
+    tt.lambda = (2.0 * o.logEll.array()).exp().max(1e-300);
+    tt.logSf = o.logSf;
+    tt.centres = &o.centres;
     tt.zeta = o.centres.rowwise() - m.transpose();
     const Mat in = tt.zeta.array().rowwise() * invEll.transpose();
     Mat B = invEll.matrix().asDiagonal() * s * invEll.matrix().asDiagonal();

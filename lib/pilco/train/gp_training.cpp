@@ -252,6 +252,7 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
       result.sparseObjectiveBefore = r.initialValue;
       result.sparseObjectiveAfter = r.value;
       result.sparseIterations = r.iterations;
+      result.sparseEvaluations = r.evaluations;
       result.sparseStatus = stalled ? "Stalled" : r.status;
     } catch (const NumericalError&) {
       // The start set cannot be used (e.g. coinciding inducing inputs): keep it untrained

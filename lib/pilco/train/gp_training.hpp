@@ -62,6 +62,7 @@ struct GpTrainingResult {
   bool sparse = false;
   double sparseObjectiveBefore = 0, sparseObjectiveAfter = 0;  ///< FITC, summed over outputs
   Index sparseIterations = 0;
+  Index sparseEvaluations = 0;  ///< FITC evidence evaluations, the start point included
   std::string sparseStatus;
   bool interrupted = false;  ///< settings.stop ended an optimisation: not a trained model
   double seconds = 0;
