@@ -375,6 +375,8 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   // MUMPS's fixed cost per solve dominated Ipopt's own time (with 100 pairs, 1.4 evaluations'
   // worth per iteration at cart-pole sizes with 40 training points; 0.5 this way).
   setOption(options, "limited_memory_aug_solver", std::string("extended"));
+  setOption(options, "limited_memory_initialization",
+            std::string(settings.initialScaling == QuasiNewtonScaling::GradientCurvature ? "scalar2" : "scalar1"));
   setOption(options, "max_iter", settings.maxIterations);
   setOption(options, "tol", settings.tolerance);
   setOption(options, "acceptable_tol",

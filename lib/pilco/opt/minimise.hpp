@@ -7,6 +7,8 @@
 // Ipopt options used (anything Ipopt rejects is an InvalidArgument, never ignored):
 //   hessian_approximation      limited-memory (only f and its gradient are needed)
 //   limited_memory_max_history settings.memory
+//   limited_memory_initialization  settings.initialScaling: scalar1 or scalar2
+//   limited_memory_aug_solver  extended (the quasi-Newton pairs as rows of one linear system)
 //   max_iter, tol              settings.maxIterations, settings.tolerance; acceptable_tol is set to
 //                              the same tolerance, so "Solved_To_Acceptable_Level" means the same
 //                              bar was met by Ipopt's acceptable-point heuristic
@@ -77,11 +79,20 @@ class StallRule {
   std::vector<double> best_;
 };
 
+/// The scalar sigma of the quasi-Newton matrix's start sigma I, from the last step s and
+/// gradient change y (Ipopt's limited_memory_initialization).
+enum class QuasiNewtonScaling {
+  StepCurvature,      ///< sigma = s'y / s's (Ipopt's scalar1, its default)
+  GradientCurvature,  ///< sigma = y'y / s'y (scalar2, the usual L-BFGS choice: unit steps are
+                      ///< accepted far more often, fewer evaluations per iteration)
+};
+
 struct MinimiseSettings {
   Index maxIterations = 100;  ///< Ipopt max_iter (>= 0; 0 evaluates the start only)
   double tolerance = 1e-6;    ///< Ipopt tol (> 0): on the scaled KKT error, i.e. essentially the
                               ///< largest gradient component (projected at active bounds)
   Index memory = 10;          ///< limited_memory_max_history (>= 1)
+  QuasiNewtonScaling initialScaling = QuasiNewtonScaling::StepCurvature;
   /// Ipopt's "acceptable" stop: after `acceptableIterations` consecutive iterations with the
   /// KKT error below acceptableTolerance (0: the tolerance itself) and the relative change of
   /// the objective below objectiveChangeTolerance. Objectives whose rounding noise keeps the

@@ -231,6 +231,10 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     };
     MinimiseSettings ms;
     ms.maxIterations = iterations;
+    // Hundreds of inducing inputs have curvatures far apart; with the other scaling Ipopt
+    // backtracked 3-4 times per iteration (cart-pole sizes: 4.5 evaluations per iteration,
+    // against 1.05 this way, and to a better evidence).
+    ms.initialScaling = QuasiNewtonScaling::GradientCurvature;
     ms.tolerance = settings.tolerance;
     // Hundreds of inducing inputs improve the evidence by ever smaller steps: stop once five
     // iterations in a row change it by less than 1e-8 of its size.

@@ -30,8 +30,8 @@ struct GpTrainingSettings {
   Index sparseIterations = 500;  ///< optimiser iterations, inducing inputs
   /// The inducing inputs' optimisation stops once the FITC objective improved by less than
   /// sparseStallTolerance of itself over sparseStallIterations iterations (0: never).
-  Index sparseStallIterations = 10;
-  double sparseStallTolerance = 1e-5;
+  Index sparseStallIterations = 20;
+  double sparseStallTolerance = 1e-4;
   Index inducingPoints = 300;    ///< FITC when there are more training points than this
   bool sharedInducing = true;    ///< one set of inducing inputs for all outputs
   double signalToNoise = 1000;   ///< hypCurb's snr
