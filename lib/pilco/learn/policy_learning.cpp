@@ -41,6 +41,7 @@ PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
   s.maxEvaluations = o.maxIterations * o.evaluationsPerIteration;
   s.tolerance = o.tolerance;
   s.memory = o.memory;
+  s.initialScaling = o.gradientScaling ? QuasiNewtonScaling::GradientCurvature : QuasiNewtonScaling::StepCurvature;
   s.stallIterations = o.stallIterations;
   s.stallTolerance = o.stallTolerance;
   s.maxSeconds = o.maxSeconds;
@@ -84,6 +85,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   ms.maxEvaluations = settings.maxEvaluations;
   ms.tolerance = settings.tolerance;
   ms.memory = settings.memory;
+  ms.initialScaling = settings.initialScaling;
   Vec x0 = start.params();
   if (std::isfinite(settings.parameterMin) || std::isfinite(settings.parameterMax)) {
     ms.lower = Vec::Constant(x0.size(), settings.parameterMin);

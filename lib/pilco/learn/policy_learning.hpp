@@ -17,6 +17,7 @@
 
 #include "pilco/cost/cost.hpp"
 #include "pilco/gp/moment_matching.hpp"
+#include "pilco/opt/minimise.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/propagation/value.hpp"
 #include "pilco/scenario/scenario.hpp"
@@ -57,6 +58,7 @@ struct PolicyLearningSettings {
   Index maxEvaluations = 4500;  ///< 0: no limit
   double tolerance = 1e-6;
   Index memory = 100;  // quasi-Newton pairs kept (fewer stall policy search in poor local optima)
+  QuasiNewtonScaling initialScaling = QuasiNewtonScaling::StepCurvature;
   /// Stopping rule: the optimisation ends (status "Stalled") once the best J improved by less
   /// than stallTolerance |best J| over the last stallIterations iterations (0: never).
   Index stallIterations = 0;

@@ -115,6 +115,13 @@ spec::NodePtr buildScenarioSpec() {
                              optional("memory",
                                       spec::integer("number of quasi-Newton updates kept",
                                                     Range{1.0, std::nullopt}, 100)),
+                             optional("quasi_newton_scaling",
+                                      spec::string("scale sigma of the quasi-Newton start matrix "
+                                                   "sigma I from the last step s and gradient "
+                                                   "change y: step (s'y / s's, Ipopt's scalar1) "
+                                                   "or gradient (y'y / s'y, scalar2: fewer "
+                                                   "evaluations per iteration)",
+                                                   {"step", "gradient"}, "step")),
                              optional("evaluations_per_iteration",
                                       spec::integer("evaluations of the expected cost allowed per "
                                                     "iteration on average: the optimisation stops "
@@ -488,6 +495,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   sc.learning.optimiser.maxIterations = learning["optimiser"]["max_iterations"].as<Index>();
   sc.learning.optimiser.tolerance = learning["optimiser"]["tolerance"].as<double>();
   sc.learning.optimiser.memory = learning["optimiser"]["memory"].as<Index>();
+  sc.learning.optimiser.gradientScaling =
+      learning["optimiser"]["quasi_newton_scaling"].Scalar() == "gradient";
   sc.learning.optimiser.evaluationsPerIteration =
       learning["optimiser"]["evaluations_per_iteration"].as<Index>();
   sc.learning.optimiser.stallIterations = learning["optimiser"]["stall_iterations"].as<Index>();

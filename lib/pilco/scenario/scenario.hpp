@@ -39,6 +39,7 @@ struct OptimiserSettings {
   Index maxIterations = 150;
   double tolerance = 1e-6;
   Index memory = 100;
+  bool gradientScaling = false;        ///< quasi_newton_scaling: gradient (true) or step
   Index evaluationsPerIteration = 30;  ///< the evaluation limit is maxIterations x this
   Index stallIterations = 20;          ///< stop when the best J moved by less than
   double stallTolerance = 1e-4;        ///< stallTolerance (relative) over stallIterations

@@ -111,11 +111,13 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
   const YAML::Node optimiser = eff["learning"]["optimiser"];
   REQUIRE(optimiser.IsMap());
   CHECK(keysOf(optimiser) ==
-        std::vector<std::string>{"max_iterations", "tolerance", "memory", "evaluations_per_iteration",
+        std::vector<std::string>{"max_iterations", "tolerance", "memory", "quasi_newton_scaling",
+                                 "evaluations_per_iteration",
                                  "stall_iterations", "stall_tolerance", "max_seconds"});
   CHECK(scalarAt(optimiser["max_iterations"]) == "150");
   CHECK(optimiser["tolerance"].as<double>() == 1e-6);
   CHECK(scalarAt(optimiser["memory"]) == "100");
+  CHECK(scalarAt(optimiser["quasi_newton_scaling"]) == "step");
   CHECK(scalarAt(optimiser["evaluations_per_iteration"]) == "30");
   CHECK(scalarAt(optimiser["stall_iterations"]) == "20");
   CHECK(optimiser["stall_tolerance"].as<double>() == 1e-4);
