@@ -41,6 +41,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uint64_t kInitialPolicyStream = 1;
 constexpr std::uint64_t kTrialStreams = 1'000;
 constexpr std::uint64_t kModelStreams = 1'000'000'000;
+// Fresh start policies of iteration i: streams kFreshStartStreams + 1000 i + k.
+constexpr std::uint64_t kFreshStartStreams = 2'000'000'000;
 
 std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t stream) {
   Rng rng = streamRng(seed, stream);
@@ -138,7 +140,15 @@ std::vector<TrialRecord> parseTrials(const std::string& text, const std::string&
 }
 
 /// The figures of one policy optimisation, kept beside the policy (learning_<i>.yaml).
+struct OtherStart {
+  std::string start;
+  double initialCost = 0, predictedCost = 0;
+  Index evaluations = 0;
+};
+
 struct LearningFigures {
+  std::string start = "previous";  ///< where the kept search started
+  std::vector<OtherStart> otherStarts;  ///< the searches from the other starts (fresh_starts)
   Index dataPoints = 0;
   double trainSeconds = 0;
   double initialCost = 0, predictedCost = 0;
@@ -164,6 +174,20 @@ std::string formatFigures(const LearningFigures& f) {
   number("failed_evaluations", static_cast<double>(f.failedEvaluations));
   out += "status: " + f.status + "\n";
   number("seconds", f.seconds);
+  out += "start: " + f.start + "\n";
+  if (!f.otherStarts.empty()) {
+    out += "other_starts:\n";
+    for (const OtherStart& o : f.otherStarts) {
+      out += "  - start: " + o.start + "\n";
+      out += "    initial_cost: ";
+      appendYamlNumber(out, o.initialCost);
+      out += "\n    predicted_cost: ";
+      appendYamlNumber(out, o.predictedCost);
+      out += "\n    evaluations: ";
+      appendYamlNumber(out, static_cast<double>(o.evaluations));
+      out += "\n";
+    }
+  }
   return out;
 }
 
@@ -432,10 +456,39 @@ class Run {
       if (++failures <= 3)
         obs_.warning(iterationText(i) + ": evaluation failed, step cut back: " + message);
     };
+    const Index fresh = sc_.learning.optimiser.freshStarts;
     obs_.info(iterationText(i) + ": optimising " + std::to_string(start.numParams()) +
-              " policy parameters");
-    PolicyLearningResult r = learnPolicy(problem, start, settings);
-    if (r.interrupted) return false;
+              " policy parameters" +
+              (fresh > 0 ? " from the previous policy and " + std::to_string(fresh) +
+                               " fresh random " + (fresh == 1 ? "policy" : "policies")
+                         : std::string()));
+    std::vector<std::unique_ptr<Policy>> freshPolicies;
+    std::vector<const Policy*> starts{&start};
+    for (Index k = 0; k < fresh; ++k) {
+      Rng rng = streamRng(opt_.seed, kFreshStartStreams + 1000 * static_cast<std::uint64_t>(i) +
+                                         static_cast<std::uint64_t>(k));
+      freshPolicies.push_back(buildInitialPolicy(sc_, rng));
+      starts.push_back(freshPolicies.back().get());
+    }
+    MultiStartResult searches = learnPolicyFromStarts(problem, starts, settings);
+    if (searches.interrupted) return false;
+    if (fresh > 0) {
+      for (std::size_t k = 0; k < searches.searches.size(); ++k) {
+        const PolicyLearningResult& s = searches.searches[k];
+        obs_.info(iterationText(i) + ": search from " +
+                  (k == 0 ? std::string("the previous policy") : "fresh policy " + std::to_string(k)) +
+                  ": J " + spec::formatNumber(s.initialValue) + " -> " + spec::formatNumber(s.value) + " (" +
+                  s.status + ")" + (static_cast<Index>(k) == searches.best ? ", the best" : ""));
+      }
+    }
+    PolicyLearningResult r = std::move(searches.searches[static_cast<std::size_t>(searches.best)]);
+    for (std::size_t k = 0; k < searches.searches.size(); ++k) {
+      if (static_cast<Index>(k) == searches.best) continue;
+      f.otherStarts.push_back({k == 0 ? std::string("previous") : "fresh " + std::to_string(k),
+                               searches.searches[k].initialValue, searches.searches[k].value,
+                               searches.searches[k].evaluations});
+    }
+    f.start = searches.best == 0 ? std::string("previous") : "fresh " + std::to_string(searches.best);
     if (r.status == "Start_Point_Failed" && i > 1) {
       // The new model's predictions under the previous policy overflow: search again from the
       // run's initial policy rather than keep a policy the model cannot assess.

@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "pilco/core/error.hpp"
+#include "pilco/core/parallel.hpp"
 #include "pilco/learn/start_state.hpp"
 #include "pilco/opt/minimise.hpp"
 
@@ -133,6 +135,45 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   result.seconds = elapsed();
   result.evaluationSeconds = evaluationSeconds;
   return result;
+}
+
+MultiStartResult learnPolicyFromStarts(const PolicyEvaluationProblem& problem,
+                                       const std::vector<const Policy*>& starts,
+                                       const PolicyLearningSettings& settings) {
+  if (starts.empty()) throw InvalidArgument("policy search: no start policy");
+  for (const Policy* p : starts)
+    if (p == nullptr) throw InvalidArgument("policy search: a start policy is missing");
+  MultiStartResult out;
+  out.searches.resize(starts.size());
+  std::mutex failureMutex;
+  const auto search = [&](Index k) {
+    PolicyLearningSettings own = settings;
+    if (k > 0) own.progress = nullptr;
+    if (settings.onFailure) {
+      own.onFailure = [&](const std::string& message) {
+        const std::lock_guard<std::mutex> guard(failureMutex);
+        settings.onFailure(message);
+      };
+    }
+    out.searches[static_cast<std::size_t>(k)] =
+        learnPolicy(problem, *starts[static_cast<std::size_t>(k)], own);
+  };
+  const auto count = static_cast<Index>(starts.size());
+  if (count == 1) {
+    search(0);  // one search keeps the threads for its own evaluations
+  } else {
+    parallelFor(count, search);
+  }
+  double bestValue = std::numeric_limits<double>::infinity();
+  for (Index k = 0; k < count; ++k) {
+    const PolicyLearningResult& r = out.searches[static_cast<std::size_t>(k)];
+    out.interrupted = out.interrupted || r.interrupted;
+    if (r.status != "Start_Point_Failed" && std::isfinite(r.value) && r.value < bestValue) {
+      bestValue = r.value;
+      out.best = k;
+    }
+  }
+  return out;
 }
 
 }  // namespace pilco

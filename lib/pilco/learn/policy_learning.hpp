@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pilco/cost/cost.hpp"
 #include "pilco/gp/moment_matching.hpp"
@@ -92,5 +93,21 @@ struct PolicyLearningResult {
 
 PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const Policy& start,
                                  const PolicyLearningSettings& settings);
+
+/// Policy searches from several starts on the same problem, run in parallel over the cores
+/// (then each search evaluates on one thread), to escape poor local optima.
+struct MultiStartResult {
+  std::vector<PolicyLearningResult> searches;  ///< one per start, in the order of the starts
+  /// The search with the lowest finite J; the first among equals, and the first start when no
+  /// start could be evaluated. Its choice does not depend on the number of threads.
+  Index best = 0;
+  bool interrupted = false;  ///< some search was stopped through settings.stop
+};
+
+/// One learnPolicy per start with the same settings. settings.progress reports only the search
+/// from starts[0]; settings.onFailure is called from any of them, one call at a time.
+MultiStartResult learnPolicyFromStarts(const PolicyEvaluationProblem& problem,
+                                       const std::vector<const Policy*>& starts,
+                                       const PolicyLearningSettings& settings);
 
 }  // namespace pilco

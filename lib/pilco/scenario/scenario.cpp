@@ -141,7 +141,14 @@ spec::NodePtr buildScenarioSpec() {
                              optional("max_seconds",
                                       spec::number("wall-time cap of one policy optimisation in "
                                                    "seconds (0: none)",
-                                                   Range{0.0, std::nullopt}, 0.0))})),
+                                                   Range{0.0, std::nullopt}, 0.0)),
+                             optional("fresh_starts",
+                                      spec::integer("policy searches per iteration from fresh "
+                                                    "random policies (drawn as the initial "
+                                                    "policy is, from the run's seed), beside the "
+                                                    "one from the previous policy; they run in "
+                                                    "parallel and the lowest J on the model wins",
+                                                    Range{0.0, std::nullopt}, 0))})),
                optional("parameter_bounds",
                         spec::object("box bounds on every policy parameter during policy "
                                      "optimisation (default: none)",
@@ -502,6 +509,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   sc.learning.optimiser.stallIterations = learning["optimiser"]["stall_iterations"].as<Index>();
   sc.learning.optimiser.stallTolerance = learning["optimiser"]["stall_tolerance"].as<double>();
   sc.learning.optimiser.maxSeconds = learning["optimiser"]["max_seconds"].as<double>();
+  sc.learning.optimiser.freshStarts = learning["optimiser"]["fresh_starts"].as<Index>();
   if (learning["parameter_bounds"]) {
     sc.learning.optimiser.parameterMin = learning["parameter_bounds"]["min"].as<double>();
     sc.learning.optimiser.parameterMax = learning["parameter_bounds"]["max"].as<double>();

@@ -44,6 +44,7 @@ struct OptimiserSettings {
   Index stallIterations = 20;          ///< stop when the best J moved by less than
   double stallTolerance = 1e-4;        ///< stallTolerance (relative) over stallIterations
   double maxSeconds = 0;               ///< wall-time cap per optimisation (0: none)
+  Index freshStarts = 0;               ///< extra searches per iteration from random policies
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();
 };

@@ -28,11 +28,12 @@ namespace {
 const std::string kRoot = std::string(PILCO_REFERENCE_DIR) + "/../../..";
 
 /// The pendulum scenario, made small: 15 steps, 8 basis functions, 10 optimiser iterations.
-Scenario smallPendulum() {
+Scenario smallPendulum(Index freshStarts = 0) {
   YAML::Node n = YAML::Load(readFile(kRoot + "/configs/pendulum.yaml"));
   n["learning"]["horizon"] = 15;
   n["learning"]["iterations"] = 2;
   n["learning"]["optimiser"]["max_iterations"] = 10;
+  if (freshStarts > 0) n["learning"]["optimiser"]["fresh_starts"] = freshStarts;
   n["policy"]["basis_functions"] = 8;
   YAML::Emitter e;
   e << n;
@@ -117,6 +118,36 @@ TEST_CASE("run: the folder holds every stage, and the per-trial table describes 
     CHECK(data(dir / f) == data(again / f));
   // A folder that holds a run is not overwritten.
   CHECK_THROWS_AS(startRun(sc, "small_pendulum.yaml", options), InvalidArgument);
+  fs::remove_all(dir);
+  fs::remove_all(again);
+}
+
+TEST_CASE("run: fresh starts search beside the previous policy; the lowest J is kept, reproducibly",
+          "[learn][run][multistart]") {
+  const Scenario sc = smallPendulum(2);
+  RunOptions options;
+  options.seed = 3;
+  options.iterations = 2;
+  const fs::path dir = freshDir("fresh");
+  options.directory = dir;
+  const RunSummary s = startRun(sc, "small_pendulum.yaml", options);
+  REQUIRE(s.status == RunStatus::Completed);
+  for (const char* name : {"learning_001.yaml", "learning_002.yaml"}) {
+    CAPTURE(name);
+    const YAML::Node f = YAML::LoadFile((dir / name).string());
+    const std::string start = f["start"].as<std::string>();
+    CHECK((start == "previous" || start == "fresh 1" || start == "fresh 2"));
+    REQUIRE(f["other_starts"].size() == 2);
+    for (const auto& o : f["other_starts"]) {
+      CHECK(o["start"].as<std::string>() != start);
+      CHECK(f["predicted_cost"].as<double>() <= o["predicted_cost"].as<double>());
+    }
+  }
+  const fs::path again = freshDir("fresh_again");
+  options.directory = again;
+  (void)startRun(sc, "small_pendulum.yaml", options);
+  for (const char* f : {"trial_002.csv", "policy_001.yaml", "policy_002.yaml", "prediction_002.csv"})
+    CHECK(data(dir / f) == data(again / f));
   fs::remove_all(dir);
   fs::remove_all(again);
 }

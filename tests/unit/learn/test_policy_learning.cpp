@@ -287,3 +287,43 @@ TEST_CASE("policy optimisation: the stopping rule ends a search that no longer i
   CHECK(timed.evaluationSeconds <= timed.seconds);
   CHECK(timed.evaluationSeconds > 0);
 }
+
+TEST_CASE("policy optimisation from several starts keeps the lowest J, whatever ran in parallel",
+          "[learn][multistart]") {
+  const Pipeline p = pipeline();
+  const auto initial = referencePolicy(p, "initial_policy");
+  const auto optimised = referencePolicy(p, "optimised_policy");
+  auto scaled = initial->clone();
+  scaled->setParams(0.5 * initial->params());
+  // The same start twice: equal results, and the first of them wins a tie.
+  const std::vector<const Policy*> starts{initial.get(), optimised.get(), scaled.get(), optimised.get()};
+  PolicyLearningSettings settings;
+  settings.maxIterations = 4;
+  Index reports = 0;
+  settings.progress = [&](const PolicyLearningProgress&) { ++reports; };
+  const MultiStartResult multi = learnPolicyFromStarts(p.problem, starts, settings);
+  REQUIRE(multi.searches.size() == starts.size());
+  CHECK_FALSE(multi.interrupted);
+
+  // Each search equals the same search run alone (which has all threads for its evaluations).
+  PolicyLearningSettings alone = settings;
+  alone.progress = nullptr;
+  Index expectedBest = 0;
+  std::vector<double> values;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const PolicyLearningResult r = learnPolicy(p.problem, *starts[k], alone);
+    CAPTURE(k);
+    CHECK(multi.searches[k].value == r.value);
+    CHECK(multi.searches[k].evaluations == r.evaluations);
+    CHECK(multi.searches[k].policy->params() == r.policy->params());
+    values.push_back(r.value);
+    if (r.value < values[static_cast<std::size_t>(expectedBest)]) expectedBest = static_cast<Index>(k);
+  }
+  CHECK(multi.best == expectedBest);
+  CHECK(multi.best != 3);  // the repeated start never beats its first copy
+  CHECK(values[1] == values[3]);
+  for (const double v : values) CHECK(multi.searches[static_cast<std::size_t>(multi.best)].value <= v);
+  // Progress reports come from the first search only.
+  CHECK(reports == multi.searches[0].iterations + 1);
+  CHECK_THROWS_AS(learnPolicyFromStarts(p.problem, {}, settings), InvalidArgument);
+}
