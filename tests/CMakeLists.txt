@@ -94,3 +94,14 @@ block()
   set_tests_properties("schema: every config and example validates"
                        "schema: the broken files it can see are rejected" PROPERTIES LABELS schema)
 endblock()
+
+# The learning-run harness (tests/learning): its statistics on hand-made run folders, and the
+# harness end to end on one short iteration of two seeds. Label: harness. The long learning
+# runs themselves are not part of ctest (see the README, "Testing").
+add_test(NAME "harness: run statistics are right on hand-made run folders"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/learning/test_run_statistics.sh)
+add_test(NAME "harness: learning_runs.sh runs seeds in parallel jobs and summarises them"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/learning/test_learning_runs.sh $<TARGET_FILE:pilco>)
+set_tests_properties("harness: run statistics are right on hand-made run folders"
+                     "harness: learning_runs.sh runs seeds in parallel jobs and summarises them"
+                     PROPERTIES LABELS harness)

@@ -1,19 +1,29 @@
 #!/usr/bin/env bash
 # Long learning runs (not part of ctest): `pilco run --stop-when-solved` of one scenario for
-# several seeds, then one line per seed: the trial that first solved the task (trial 0 is the
-# first random rollout), the interaction time up to and including it (all trials so far, at the
-# full horizon), and the run's wall-clock time.
+# several seeds, JOBS of them at a time with the cores split between them, then one line per
+# seed (the first solved trial, the interaction time up to it, the wall time) and the success
+# statistics (run_statistics.py: success rate with its 95% interval, median and quartiles).
 #
-# Usage: tests/learning/learning_runs.sh PILCO SCENARIO ITERATIONS SEED... [-- OUTDIR]
-#   e.g. tests/learning/learning_runs.sh build/release/apps/pilco configs/cartpole.yaml 15 1 2 3 4 5
-# Run folders go to OUTDIR (default: runs/learning-<scenario name>). RUN_FLAGS (default
+# Usage: tests/learning/learning_runs.sh [-j JOBS] PILCO SCENARIO ITERATIONS SEED... [-- OUTDIR]
+#   e.g. tests/learning/learning_runs.sh -j 2 build/release/apps/pilco configs/cartpole.yaml 15 1 2 3 4 5
+# Run folders go to OUTDIR (default: runs/learning-<scenario name>), seed S in OUTDIR/seedS
+# with its stdout, log and wall time in OUTDIR/seedS.out, .log, .wall. Each run gets
+# PILCO_THREADS = cores / JOBS (at least 1) unless PILCO_THREADS is set. RUN_FLAGS (default
 # --stop-when-solved) are passed to `pilco run`; RUN_FLAGS= runs every iteration.
 set -euo pipefail
 
-if [[ $# -lt 4 ]]; then
-  sed -n '2,8p' "$0" >&2
+usage() {
+  sed -n '2,12p' "$0" >&2
   exit 2
+}
+
+jobs=1
+if [[ ${1-} == "-j" ]]; then
+  [[ $# -ge 2 && $2 =~ ^[1-9][0-9]*$ ]] || usage
+  jobs=$2
+  shift 2
 fi
+[[ $# -ge 4 ]] || usage
 pilco=$1
 scenario=$2
 iterations=$3
@@ -22,37 +32,55 @@ seeds=()
 outdir=""
 while [[ $# -gt 0 ]]; do
   if [[ $1 == "--" ]]; then
-    outdir=$2
+    outdir=${2-}
     break
   fi
   seeds+=("$1")
   shift
 done
+[[ ${#seeds[@]} -gt 0 ]] || usage
 name=$(basename "$scenario" .yaml)
 outdir=${outdir:-runs/learning-$name}
 mkdir -p "$outdir"
+here=$(cd "$(dirname "$0")" && pwd)
 
-# The horizon and sampling time, for the interaction time of a trial.
-effective=$("$pilco" check "$scenario" 2>/dev/null)
-horizon=$(awk '/^learning:/{l=1} l && /^  horizon:/{print $2; exit}' <<<"$effective")
-dt=$(awk '/^plant:/{p=1} p && /^  sampling_time:/{print $2; exit}' <<<"$effective")
+threads=${PILCO_THREADS:-$(( $(nproc) / jobs > 0 ? $(nproc) / jobs : 1 ))}
 
-printf '%-6s %-14s %-16s %-12s\n' seed first_solved interaction_s wall_s
-for seed in "${seeds[@]}"; do
-  dir=$outdir/seed$seed
+run_seed() {
+  local seed=$1 dir=$outdir/seed$1 start end status=0
   rm -rf "$dir"
   start=$(date +%s.%N)
   # shellcheck disable=SC2086
-  "$pilco" run "$scenario" --seed "$seed" --iterations "$iterations" ${RUN_FLAGS---stop-when-solved} \
-    --out "$dir" >"$dir.out" 2>"$dir.log"
+  PILCO_THREADS=$threads "$pilco" run "$scenario" --seed "$seed" --iterations "$iterations" \
+    ${RUN_FLAGS---stop-when-solved} --out "$dir" >"$dir.out" 2>"$dir.log" || status=$?
   end=$(date +%s.%N)
-  # trials.csv: trial,iteration,...,solved (8th column); the first solved policy trial.
-  solved=$(awk -F, '!/^#/ && NR > 2 && $2 > 0 && $8 == 1 {print $1; exit}' "$dir/trials.csv")
-  if [[ -n $solved ]]; then
-    interaction=$(awk -v k="$solved" -v h="$horizon" -v dt="$dt" 'BEGIN {printf "%.1f", (k + 1) * h * dt}')
-  else
-    solved="not solved"
-    interaction="-"
+  awk -v a="$start" -v b="$end" 'BEGIN {printf "%.1f\n", b - a}' >"$dir.wall"
+  if [[ $status -ne 0 ]]; then
+    echo "seed $seed: pilco run exited with $status (see $dir.log)" >&2
   fi
-  printf '%-6s %-14s %-16s %-12s\n' "$seed" "$solved" "$interaction" "$(awk -v a="$start" -v b="$end" 'BEGIN {printf "%.0f", b - a}')"
+  return "$status"
+}
+
+failed=0
+running=0
+for seed in "${seeds[@]}"; do
+  if [[ $running -ge $jobs ]]; then
+    wait -n || failed=1
+    running=$((running - 1))
+  fi
+  run_seed "$seed" &
+  running=$((running + 1))
 done
+while [[ $running -gt 0 ]]; do
+  wait -n || failed=1
+  running=$((running - 1))
+done
+
+dirs=()
+for seed in "${seeds[@]}"; do
+  [[ -f $outdir/seed$seed/trials.csv ]] && dirs+=("$outdir/seed$seed")
+done
+if [[ ${#dirs[@]} -gt 0 ]]; then
+  python3 "$here/run_statistics.py" "${dirs[@]}"
+fi
+exit "$failed"
