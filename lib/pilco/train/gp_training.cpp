@@ -57,6 +57,9 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
     return o.value;
   };
   MinimiseSettings ms;
+  // As for the inducing inputs below: with the s'y/s's scaling, Ipopt's line search on the
+  // evidence of 800 pendulum transitions went on for more than 10 minutes; this way, 12 s.
+  ms.initialScaling = QuasiNewtonScaling::GradientCurvature;
   ms.maxIterations = settings.fullIterations;
   ms.tolerance = settings.tolerance;
   // The evidence is a sum of n terms: its rounding noise keeps the gradient from reaching a
