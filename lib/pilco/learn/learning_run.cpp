@@ -37,6 +37,13 @@ double secondsSince(Clock::time_point t) {
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// A figure for a log message: six significant digits.
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
 // Random streams of a run, each derived from the run's seed.
 constexpr std::uint64_t kInitialPolicyStream = 1;
 constexpr std::uint64_t kTrialStreams = 1'000;
@@ -477,7 +484,7 @@ class Run {
         const PolicyLearningResult& s = searches.searches[k];
         obs_.info(iterationText(i) + ": search from " +
                   (k == 0 ? std::string("the previous policy") : "fresh policy " + std::to_string(k)) +
-                  ": J " + spec::formatNumber(s.initialValue) + " -> " + spec::formatNumber(s.value) + " (" +
+                  ": J " + shortNumber(s.initialValue) + " -> " + shortNumber(s.value) + " (" +
                   s.status + ")" + (static_cast<Index>(k) == searches.best ? ", the best" : ""));
       }
     }
