@@ -41,6 +41,7 @@ PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
   PolicyLearningSettings s;
   s.maxIterations = o.maxIterations;
   s.maxEvaluations = o.maxIterations * o.evaluationsPerIteration;
+  s.maxEvaluationsPerIteration = o.evaluationsPerIteration;
   s.tolerance = o.tolerance;
   s.memory = o.memory;
   s.initialScaling = o.gradientScaling ? QuasiNewtonScaling::GradientCurvature : QuasiNewtonScaling::StepCurvature;
@@ -85,6 +86,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   MinimiseSettings ms;
   ms.maxIterations = settings.maxIterations;
   ms.maxEvaluations = settings.maxEvaluations;
+  ms.maxEvaluationsPerIteration = settings.maxEvaluationsPerIteration;
   ms.tolerance = settings.tolerance;
   ms.memory = settings.memory;
   ms.initialScaling = settings.initialScaling;

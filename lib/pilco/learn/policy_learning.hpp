@@ -57,6 +57,9 @@ struct PolicyLearningProgress {
 struct PolicyLearningSettings {
   Index maxIterations = 150;
   Index maxEvaluations = 4500;  ///< 0: no limit
+  /// Evaluations allowed in one iteration's line search (0: no limit); beyond, the search
+  /// stops with status "Line_Search_Stalled" (the original's MFEPLS).
+  Index maxEvaluationsPerIteration = 30;
   double tolerance = 1e-6;
   Index memory = 100;  // quasi-Newton pairs kept (fewer stall policy search in poor local optima)
   QuasiNewtonScaling initialScaling = QuasiNewtonScaling::StepCurvature;

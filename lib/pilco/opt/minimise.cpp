@@ -184,7 +184,9 @@ class ObjectiveNlp final : public Ipopt::TNLP {
                              Ipopt::Index /*lsTrials*/, const Ipopt::IpoptData* /*data*/,
                              Ipopt::IpoptCalculatedQuantities* /*quantities*/) override {
     iterations_ = iteration;
-    if (error_ || exhausted_) return false;  // false stops Ipopt (User_Requested_Stop)
+    evaluationsAtIteration_ = evaluations_;
+    iterating_ = true;
+    if (error_ || exhausted_ || lineSearchStalled_) return false;  // false stops Ipopt (User_Requested_Stop)
     if (settings_.progress) {
       const MinimiseProgress progress{iteration, evaluations_, objective, best_.value};
       bool goOn = true;
@@ -216,6 +218,7 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   Index failedEvaluations() const { return failed_; }
   Index iterations() const { return iterations_; }
   bool exhausted() const { return exhausted_; }
+  bool lineSearchStalled() const { return lineSearchStalled_; }
   bool stoppedByCaller() const { return stoppedByCaller_; }
   const std::exception_ptr& error() const { return error_; }
 
@@ -226,9 +229,15 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   bool at(Ipopt::Index n, const Ipopt::Number* x) {
     const Eigen::Map<const Vec> point(x, n);
     if (point == last_.x) return last_.ok;
-    if (error_ || exhausted_) return false;
+    if (error_ || exhausted_ || lineSearchStalled_) return false;
     if (settings_.maxEvaluations > 0 && evaluations_ >= settings_.maxEvaluations) {
       exhausted_ = true;  // the iteration callback then stops Ipopt
+      return false;
+    }
+    // (Not before the first iteration: the derivative checker's points come first.)
+    if (settings_.maxEvaluationsPerIteration > 0 && iterating_ &&
+        evaluations_ - evaluationsAtIteration_ >= settings_.maxEvaluationsPerIteration) {
+      lineSearchStalled_ = true;  // likewise: every further trial point fails at once
       return false;
     }
     try {
@@ -258,6 +267,9 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   Index failed_ = 0;
   Index iterations_ = 0;
   bool exhausted_ = false;
+  bool lineSearchStalled_ = false;
+  Index evaluationsAtIteration_ = 1;  // evaluations_ when the current iteration began
+  bool iterating_ = false;            // the first iteration callback has come
   bool stoppedByCaller_ = false;
   std::exception_ptr error_;
 };
@@ -285,6 +297,9 @@ void validate(const Vec& x0, const MinimiseSettings& s) {
   if (s.maxEvaluations < 0)
     throw InvalidArgument("minimise: maxEvaluations must be >= 0 (got " +
                           std::to_string(s.maxEvaluations) + ")");
+  if (s.maxEvaluationsPerIteration < 0)
+    throw InvalidArgument("minimise: maxEvaluationsPerIteration must be >= 0 (got " +
+                          std::to_string(s.maxEvaluationsPerIteration) + ")");
   if (s.logLevel < 0 || s.logLevel > 12)
     throw InvalidArgument("minimise: logLevel must be in 0..12 (got " +
                           std::to_string(s.logLevel) + ")");
@@ -408,7 +423,8 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   result.failedEvaluations = nlp->failedEvaluations();
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
   result.iterations = Ipopt::IsValid(statistics) ? statistics->IterationCount() : nlp->iterations();
-  result.status = nlp->exhausted()         ? "Maximum_Evaluations_Exceeded"
+  result.status = nlp->exhausted()           ? "Maximum_Evaluations_Exceeded"
+                  : nlp->lineSearchStalled() ? "Line_Search_Stalled"
                   : nlp->stoppedByCaller() ? "Stopped_By_Caller"
                                            : statusName(status);
   result.converged =

@@ -120,6 +120,11 @@ struct MinimiseSettings {
   /// Limit on the calls of f, the start point included (0: none). Once reached, no further
   /// point is evaluated and the optimisation stops with status "Maximum_Evaluations_Exceeded".
   Index maxEvaluations = 0;
+  /// Limit on the calls of f within one iteration, i.e. the trial points of one line search
+  /// (0: none). A line search that needs more has reached the objective's rounding noise (the
+  /// step has been halved that many times): no further point is evaluated and the optimisation
+  /// stops with status "Line_Search_Stalled".
+  Index maxEvaluationsPerIteration = 0;
   /// Called after every Ipopt iteration (from the thread that called minimise, while it holds
   /// the Ipopt mutex: keep it short). Returning false stops the optimisation with status
   /// "Stopped_By_Caller"; the best point so far is the result, as always.
@@ -141,7 +146,7 @@ struct MinimiseResult {
   Index failedEvaluations = 0;  ///< of which failed (NumericalError or non-finite result)
   /// Ipopt's return status as text, e.g. "Solve_Succeeded", "Solved_To_Acceptable_Level",
   /// "Maximum_Iterations_Exceeded", "Maximum_CpuTime_Exceeded", "Restoration_Failed", and our
-  /// own "Maximum_Evaluations_Exceeded" and "Stopped_By_Caller".
+  /// own "Maximum_Evaluations_Exceeded", "Line_Search_Stalled" and "Stopped_By_Caller".
   std::string status;
   bool converged = false;  ///< status is Solve_Succeeded or Solved_To_Acceptable_Level
 };

@@ -124,9 +124,10 @@ spec::NodePtr buildScenarioSpec() {
                                                    {"step", "gradient"}, "step")),
                              optional("evaluations_per_iteration",
                                       spec::integer("evaluations of the expected cost allowed per "
-                                                    "iteration on average: the optimisation stops "
-                                                    "after max_iterations x this many (the "
-                                                    "original's MFEPLS)",
+                                                    "iteration (the original's MFEPLS): a line "
+                                                    "search that needs more ends the optimisation "
+                                                    "(status Line_Search_Stalled), and it stops "
+                                                    "after max_iterations x this many in all",
                                                     Range{1.0, std::nullopt}, 30)),
                              optional("stall_iterations",
                                       spec::integer("stop when the best J improved by less than "

@@ -198,6 +198,38 @@ TEST_CASE("maxEvaluations bounds the calls of the objective", "[opt]") {
   CHECK(r.value < r.initialValue);  // 29 points on Rosenbrock do make progress
 }
 
+TEST_CASE("maxEvaluationsPerIteration ends a line search that cannot find a lower point", "[opt]") {
+  // From the 9th call on every point fails, so each iteration's line search only cuts back.
+  for (const Index cap : {Index{0}, Index{5}}) {
+    CAPTURE(cap);
+    Index calls = 0;
+    double bestSeen = kInf;
+    const ObjectiveFunction failing = [&](const Vec& x, Vec* g) {
+      ++calls;
+      if (calls > 8) return std::numeric_limits<double>::quiet_NaN();
+      const double v = rosenbrock(x, g);
+      bestSeen = std::min(bestSeen, v);
+      return v;
+    };
+    MinimiseSettings settings;
+    settings.maxIterations = 50;
+    settings.maxEvaluationsPerIteration = cap;
+    const MinimiseResult r = minimise(failing, rosenbrockStart(4), settings);
+    CHECK(r.value == bestSeen);
+    if (cap == 0) {
+      CHECK(r.status != "Line_Search_Stalled");
+      CHECK(calls > 8 + 5);  // without the cap Ipopt keeps cutting the step back
+    } else {
+      CHECK(r.status == "Line_Search_Stalled");
+      CHECK_FALSE(r.converged);
+      CHECK(calls <= 8 + cap);
+    }
+  }
+  MinimiseSettings bad;
+  bad.maxEvaluationsPerIteration = -1;
+  CHECK_THROWS_AS(minimise(rosenbrock, rosenbrockStart(2), bad), InvalidArgument);
+}
+
 TEST_CASE("the progress callback sees every iteration and can stop the optimisation", "[opt]") {
   std::vector<MinimiseProgress> seen;
   MinimiseSettings settings;
