@@ -38,7 +38,7 @@ cost:
 
 dynmodel:
   type: gp
-  inducing_points: 2000
+  inducing_points: 300                # FITC from 300 transitions on (trial 8), as the original
 
 learning:
   horizon: 40                         # T = 4 s
