@@ -67,14 +67,26 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
   ms.acceptableTolerance = 1e-3;
   ms.acceptableIterations = 5;
   ms.objectiveChangeTolerance = 1e-10;
-  ms.progress = continueUnlessStopped(settings.stop);
+  // The evidence of hundreds of points can creep down by 1e-7 of itself per iteration for
+  // hundreds of iterations (a pendulum output at n = 640: 300 iterations, 234 s, for 3e-5):
+  // stop once it stalls, and end line searches lost in its rounding noise.
+  ms.maxEvaluationsPerIteration = settings.fullLineSearchEvaluations;
+  bool stalled = false;
+  StallRule stall(settings.fullStallIterations, settings.fullStallTolerance);
+  ms.progress = [&](const MinimiseProgress& p) {
+    if (settings.stop != nullptr && settings.stop->load()) return false;
+    stalled = stall.stalled(p.bestValue);
+    return !stalled;
+  };
   for (int attempt = 0;; ++attempt) {
     try {
+      stall = StallRule(settings.fullStallIterations, settings.fullStallTolerance);
+      stalled = false;
       const MinimiseResult r = minimise(objective, start, ms);
       out.objectiveBefore = r.initialValue;
       out.objectiveAfter = r.value;
       out.iterations = r.iterations;
-      out.status = r.status;
+      out.status = stalled ? "Stalled" : r.status;
       start = r.x;
       break;
     } catch (const NumericalError&) {

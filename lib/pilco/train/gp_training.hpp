@@ -27,6 +27,12 @@ namespace pilco {
 
 struct GpTrainingSettings {
   Index fullIterations = 300;    ///< optimiser iterations per output, full GP
+  /// A full GP output's optimisation stops once its objective improved by less than
+  /// fullStallTolerance of itself over fullStallIterations iterations (0: never), or when one
+  /// line search needs more than fullLineSearchEvaluations evaluations (0: no limit).
+  Index fullStallIterations = 10;
+  double fullStallTolerance = 1e-6;
+  Index fullLineSearchEvaluations = 20;
   Index sparseIterations = 500;  ///< optimiser iterations, inducing inputs
   /// The inducing inputs' optimisation stops once the FITC objective improved by less than
   /// sparseStallTolerance of itself over sparseStallIterations iterations (0: never).
