@@ -146,6 +146,9 @@ std::vector<TrialRecord> parseTrials(const std::string& text, const std::string&
   return records;
 }
 
+/// How learning_<i>.yaml names start k of a policy search: the previous policy or a fresh one.
+std::string startName(std::size_t k) { return k == 0 ? "previous" : "fresh " + std::to_string(k); }
+
 /// The figures of one policy optimisation, kept beside the policy (learning_<i>.yaml).
 struct OtherStart {
   std::string start;
@@ -430,8 +433,8 @@ class Run {
     const fs::path modelPath = file(stageFileName("model", i, "yaml"));
     const ModelFileData modelData = readModelFile(modelPath);
     const GpModel model = gpModelFromFile(sc_, modelData, modelPath.string());
-    const std::string startName = stageFileName("policy", i - 1, "yaml");
-    const auto start = policyFromFile(sc_, readPolicyFile(file(startName)), file(startName).string());
+    const std::string startFile = stageFileName("policy", i - 1, "yaml");
+    const auto start = policyFromFile(sc_, readPolicyFile(file(startFile)), file(startFile).string());
     LearningFigures f;
     f.dataPoints = model.inputs.rows();
     f.trainSeconds = modelData.training_seconds;
@@ -482,20 +485,18 @@ class Run {
     if (fresh > 0) {
       for (std::size_t k = 0; k < searches.searches.size(); ++k) {
         const PolicyLearningResult& s = searches.searches[k];
-        obs_.info(iterationText(i) + ": search from " +
-                  (k == 0 ? std::string("the previous policy") : "fresh policy " + std::to_string(k)) +
-                  ": J " + shortNumber(s.initialValue) + " -> " + shortNumber(s.value) + " (" +
+        obs_.info(iterationText(i) + ": search from the " + startName(k) + " policy: J " +
+                  shortNumber(s.initialValue) + " -> " + shortNumber(s.value) + " (" +
                   s.status + ")" + (static_cast<Index>(k) == searches.best ? ", the best" : ""));
       }
     }
     PolicyLearningResult r = std::move(searches.searches[static_cast<std::size_t>(searches.best)]);
     for (std::size_t k = 0; k < searches.searches.size(); ++k) {
       if (static_cast<Index>(k) == searches.best) continue;
-      f.otherStarts.push_back({k == 0 ? std::string("previous") : "fresh " + std::to_string(k),
-                               searches.searches[k].initialValue, searches.searches[k].value,
+      f.otherStarts.push_back({startName(k), searches.searches[k].initialValue, searches.searches[k].value,
                                searches.searches[k].evaluations});
     }
-    f.start = searches.best == 0 ? std::string("previous") : "fresh " + std::to_string(searches.best);
+    f.start = startName(static_cast<std::size_t>(searches.best));
     if (r.status == "Start_Point_Failed" && i > 1) {
       // The new model's predictions under the previous policy overflow: search again from the
       // run's initial policy rather than keep a policy the model cannot assess.
