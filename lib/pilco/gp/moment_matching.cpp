@@ -365,8 +365,11 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
     OutputTerms& tt = terms[static_cast<std::size_t>(a)];
     const Eigen::ArrayXd invEll = (-o.logEll.array()).exp();
     tt.invLambda = invEll.square();
-    // Floored so that g and alpha of the direct pair exponent stay defined (log ell < -354).
-    tt.lambda = (2.0 * o.logEll.array()).exp().max(1e-300);
+    // Kept within [1e-300, 1e300] so that g and alpha of the direct pair exponent stay defined
+    // (log ell < -345 or > 345, where Lambda_a + Lambda_b would be 0 or inf). Beyond 1e300 a
+    // basis function is constant in that input to double precision (it changes by
+    // exp(-zeta^2 / 2e300)), so the upper bound changes nothing else.
+    tt.lambda = (2.0 * o.logEll.array()).exp().max(1e-300).min(1e300);
     tt.logSf = o.logSf;
     tt.centres = &o.centres;
     tt.zeta = o.centres.rowwise() - m.transpose();

@@ -48,6 +48,7 @@ PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
   s.stallIterations = o.stallIterations;
   s.stallTolerance = o.stallTolerance;
   s.maxSeconds = o.maxSeconds;
+  s.maxStep = o.maxStep;
   s.parameterMin = o.parameterMin;
   s.parameterMax = o.parameterMax;
   return s;
@@ -90,6 +91,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   ms.tolerance = settings.tolerance;
   ms.memory = settings.memory;
   ms.initialScaling = settings.initialScaling;
+  ms.maxStep = settings.maxStep;
   Vec x0 = start.params();
   if (std::isfinite(settings.parameterMin) || std::isfinite(settings.parameterMax)) {
     ms.lower = Vec::Constant(x0.size(), settings.parameterMin);

@@ -67,6 +67,9 @@ struct PolicyLearningSettings {
   /// than stallTolerance |best J| over the last stallIterations iterations (0: never).
   Index stallIterations = 0;
   double stallTolerance = 1e-4;
+  /// Largest change of any parameter in one iteration (0: none); longer quasi-Newton steps
+  /// are cut back (MinimiseSettings::maxStep).
+  double maxStep = 0;
   /// Wall-time cap in seconds (status "Time_Limit"; 0: none).
   double maxSeconds = 0;
   /// Box bounds on every parameter (infinite: none). A start outside is moved into the box.

@@ -186,6 +186,8 @@ class ObjectiveNlp final : public Ipopt::TNLP {
     iterations_ = iteration;
     evaluationsAtIteration_ = evaluations_;
     iterating_ = true;
+    // The accepted trial point is the last one evaluated (the start at iteration 0).
+    if (last_.ok) iterate_ = last_.x;
     if (error_ || exhausted_ || lineSearchStalled_) return false;  // false stops Ipopt (User_Requested_Stop)
     if (settings_.progress) {
       const MinimiseProgress progress{iteration, evaluations_, objective, best_.value};
@@ -216,6 +218,7 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   const Evaluation& best() const { return best_; }
   Index evaluations() const { return evaluations_; }
   Index failedEvaluations() const { return failed_; }
+  Index limitedSteps() const { return limitedSteps_; }
   Index iterations() const { return iterations_; }
   bool exhausted() const { return exhausted_; }
   bool lineSearchStalled() const { return lineSearchStalled_; }
@@ -240,6 +243,11 @@ class ObjectiveNlp final : public Ipopt::TNLP {
       lineSearchStalled_ = true;  // likewise: every further trial point fails at once
       return false;
     }
+    if (settings_.maxStep > 0 && iterating_ &&
+        (point - iterate_).lpNorm<Eigen::Infinity>() > settings_.maxStep) {
+      ++limitedSteps_;
+      return false;  // not evaluated: Ipopt cuts the step back, as after a failed evaluation
+    }
     try {
       last_ = evaluate(f_, point, &lock_);
     } catch (...) {
@@ -263,6 +271,8 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   std::unique_lock<std::mutex>& lock_;
   Evaluation last_;  // the cache: value and gradient at the last point asked for
   Evaluation best_;  // lowest finite value so far
+  Vec iterate_;      // Ipopt's current iterate, from which maxStep is measured
+  Index limitedSteps_ = 0;
   Index evaluations_ = 1;  // the start point, evaluated before Ipopt runs
   Index failed_ = 0;
   Index iterations_ = 0;
@@ -289,6 +299,9 @@ void validate(const Vec& x0, const MinimiseSettings& s) {
   if (!(s.tolerance > 0) || !std::isfinite(s.tolerance))
     throw InvalidArgument("minimise: tolerance must be positive and finite (got " +
                           std::to_string(s.tolerance) + ")");
+  if (!(s.maxStep >= 0) || !std::isfinite(s.maxStep))
+    throw InvalidArgument("minimise: maxStep must be >= 0 and finite (got " +
+                          std::to_string(s.maxStep) + ")");
   if (s.memory < 1 || s.memory > kMaxInt)
     throw InvalidArgument("minimise: memory must be >= 1 (got " + std::to_string(s.memory) + ")");
   if (!(s.maxCpuSeconds >= 0) || !std::isfinite(s.maxCpuSeconds))
@@ -421,6 +434,7 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   result.initialValue = initialValue;
   result.evaluations = nlp->evaluations();
   result.failedEvaluations = nlp->failedEvaluations();
+  result.limitedSteps = nlp->limitedSteps();
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
   result.iterations = Ipopt::IsValid(statistics) ? statistics->IterationCount() : nlp->iterations();
   result.status = nlp->exhausted()           ? "Maximum_Evaluations_Exceeded"

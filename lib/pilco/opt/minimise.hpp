@@ -93,6 +93,12 @@ struct MinimiseSettings {
                               ///< largest gradient component (projected at active bounds)
   Index memory = 10;          ///< limited_memory_max_history (>= 1)
   QuasiNewtonScaling initialScaling = QuasiNewtonScaling::StepCurvature;
+  /// Largest component of any step from the current iterate (0: no limit). Ipopt's line search
+  /// only backtracks from the quasi-Newton step, which along a direction of little curvature
+  /// can be thousands of units long (an RBF policy's log length-scales jumping from 1 to 3000,
+  /// i.e. to a constant policy, in one step). A trial point farther than this is refused
+  /// without being evaluated, so Ipopt halves the step until it lies within the limit.
+  double maxStep = 0;
   /// Ipopt's "acceptable" stop: after `acceptableIterations` consecutive iterations with the
   /// KKT error below acceptableTolerance (0: the tolerance itself) and the relative change of
   /// the objective below objectiveChangeTolerance. Objectives whose rounding noise keeps the
@@ -144,6 +150,7 @@ struct MinimiseResult {
   Index iterations = 0;     ///< Ipopt iterations
   Index evaluations = 0;    ///< calls of f (distinct points), the start point included
   Index failedEvaluations = 0;  ///< of which failed (NumericalError or non-finite result)
+  Index limitedSteps = 0;  ///< trial points refused unevaluated for lying beyond maxStep
   /// Ipopt's return status as text, e.g. "Solve_Succeeded", "Solved_To_Acceptable_Level",
   /// "Maximum_Iterations_Exceeded", "Maximum_CpuTime_Exceeded", "Restoration_Failed", and our
   /// own "Maximum_Evaluations_Exceeded", "Line_Search_Stalled" and "Stopped_By_Caller".

@@ -143,6 +143,14 @@ spec::NodePtr buildScenarioSpec() {
                                       spec::number("wall-time cap of one policy optimisation in "
                                                    "seconds (0: none)",
                                                    Range{0.0, std::nullopt}, 0.0)),
+                             optional("max_step",
+                                      spec::number("largest change of any policy parameter in "
+                                                   "one iteration (0: none): Ipopt's "
+                                                   "quasi-Newton step is cut back to it, so "
+                                                   "that a direction of little curvature (an "
+                                                   "RBF policy's length-scales) cannot carry "
+                                                   "the policy off in one step",
+                                                   Range{0.0, std::nullopt}, 1.0)),
                              optional("fresh_starts",
                                       spec::integer("policy searches per iteration from fresh "
                                                     "random policies (drawn as the initial "
@@ -511,6 +519,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   sc.learning.optimiser.stallTolerance = learning["optimiser"]["stall_tolerance"].as<double>();
   sc.learning.optimiser.maxSeconds = learning["optimiser"]["max_seconds"].as<double>();
   sc.learning.optimiser.freshStarts = learning["optimiser"]["fresh_starts"].as<Index>();
+  sc.learning.optimiser.maxStep = learning["optimiser"]["max_step"].as<double>();
   if (learning["parameter_bounds"]) {
     sc.learning.optimiser.parameterMin = learning["parameter_bounds"]["min"].as<double>();
     sc.learning.optimiser.parameterMax = learning["parameter_bounds"]["max"].as<double>();

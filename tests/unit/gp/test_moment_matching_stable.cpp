@@ -168,3 +168,41 @@ TEST_CASE("GP moments of narrow basis functions: derivatives match central diffe
     }
   }
 }
+
+namespace {
+
+// Output 0 narrow along input 0, output 1 very wide along input 0 (log length-scale logWide:
+// constant in that input to double precision beyond about 40), output 2 smooth. The pair
+// (0, 1) takes the direct form of the exponent, which needs Lambda_0 + Lambda_1.
+GpModel wideModel(double logWide) {
+  GpModel model = narrowModel(-90.0);
+  model.hyp(0, 1) = logWide;
+  return model;
+}
+
+}  // namespace
+
+TEST_CASE("GP moments of very wide basis functions equal those of a constant one",
+          "[gp][stable]") {
+  // Policy searches reach log length-scales of 400 and more (exp(2 * 422) overflows); such a
+  // basis function does not vary along that input, exactly as one of log length-scale 40.
+  for (const GpKind kind : {GpKind::Full, GpKind::MeanOnly}) {
+    const GpPredictor reference(wideModel(40.0), kind);
+    const GaussianMap r = reference.predict(kMean, kCov, Derivatives::Input);
+    for (const double logWide : {345.0, 422.0, 800.0}) {
+      CAPTURE(kind == GpKind::Full, logWide);
+      const GpPredictor gp(wideModel(logWide), kind);
+      const GaussianMap g = gp.predict(kMean, kCov, Derivatives::Input);
+      CHECK(maxAbs(g.M - r.M) <= 1e-12 * maxAbs(r.M));
+      CHECK(maxAbs(g.S - r.S) <= 1e-12 * (maxAbs(r.S) + maxAbs(r.M) * maxAbs(r.M)));
+      CHECK(maxAbs(g.C - r.C) <= 1e-12 * maxAbs(r.C));
+      const std::pair<const Mat*, const Mat*> derivatives[] = {
+          {&g.dMdm, &r.dMdm}, {&g.dMds, &r.dMds}, {&g.dSdm, &r.dSdm},
+          {&g.dSds, &r.dSds}, {&g.dCdm, &r.dCdm}, {&g.dCds, &r.dCds}};
+      for (const auto& [x, y] : derivatives) {
+        REQUIRE(x->allFinite());
+        CHECK(maxAbs(*x - *y) <= 1e-9 * std::max(1.0, maxAbs(*y)));
+      }
+    }
+  }
+}

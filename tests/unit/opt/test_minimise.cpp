@@ -230,6 +230,46 @@ TEST_CASE("maxEvaluationsPerIteration ends a line search that cannot find a lowe
   CHECK_THROWS_AS(minimise(rosenbrock, rosenbrockStart(2), bad), InvalidArgument);
 }
 
+TEST_CASE("maxStep keeps every evaluated point within the limit of an earlier one", "[opt]") {
+  // A quadratic whose minimiser lies 10 units away along x0: without a limit the first
+  // quasi-Newton step goes most of the way at once.
+  const Vec w = (Vec(2) << 1.0, 4.0).finished();
+  const Vec c = (Vec(2) << 10.0, 0.5).finished();
+  const auto farthestJump = [](const std::vector<Vec>& points) {
+    // The distance of each point from the nearest earlier one; the largest of these.
+    double jump = 0;
+    for (std::size_t k = 1; k < points.size(); ++k) {
+      double nearest = kInf;
+      for (std::size_t j = 0; j < k; ++j)
+        nearest = std::min(nearest, (points[k] - points[j]).lpNorm<Eigen::Infinity>());
+      jump = std::max(jump, nearest);
+    }
+    return jump;
+  };
+  for (const double limit : {0.0, 1.0, 2.5}) {
+    CAPTURE(limit);
+    Recorder rec(separable(w, c));
+    MinimiseSettings settings;
+    settings.maxIterations = 100;
+    settings.maxStep = limit;
+    const MinimiseResult r = minimise(rec.objective(), Vec::Zero(2), settings);
+    CHECK(r.converged);
+    CHECK((r.x - c).norm() < 1e-5);
+    CHECK(r.evaluations == rec.calls);  // refused points are not evaluated
+    if (limit == 0) {
+      CHECK(farthestJump(rec.points) > 5.0);
+      CHECK(r.limitedSteps == 0);
+    } else {
+      CHECK(farthestJump(rec.points) <= limit * (1 + 1e-12));
+      CHECK(r.limitedSteps > 0);
+      CHECK(r.iterations >= static_cast<Index>(std::floor(10.0 / limit)));
+    }
+  }
+  MinimiseSettings bad;
+  bad.maxStep = -1;
+  CHECK_THROWS_AS(minimise(rosenbrock, rosenbrockStart(2), bad), InvalidArgument);
+}
+
 TEST_CASE("the progress callback sees every iteration and can stop the optimisation", "[opt]") {
   std::vector<MinimiseProgress> seen;
   MinimiseSettings settings;
