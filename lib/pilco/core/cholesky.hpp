@@ -14,4 +14,8 @@ struct RobustCholesky {
 /// NumericalError when even that fails or A is not finite.
 RobustCholesky robustCholesky(const Mat& a, double maxJitter = 1e-2);
 
+/// A^{-1} from the Cholesky factorisation A = L L': L^{-1} by blocks, then L^{-T} L^{-1} by
+/// blocks, about n^3 / 3 flops each where solving A X = I takes 2 n^3. Symmetric exactly.
+Mat inverseFromCholesky(const Eigen::LLT<Mat>& llt);
+
 }  // namespace pilco

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "pilco/core/check.hpp"
+#include "pilco/core/cholesky.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/core/parallel.hpp"
 #include "pilco/gp/gp_model.hpp"
@@ -81,7 +82,7 @@ Objective gpNegLogLikelihood(const Mat& inputs, const Vec& targets, const Vec& l
   out.value = 0.5 * targets.dot(alpha) + 0.5 * logDet + 0.5 * static_cast<double>(n) * kLog2Pi;
 
   // W = K^{-1} - alpha alpha'; d nlml = tr(W dK) / 2 (see the header).
-  Mat w = llt.solve(Mat::Identity(n, n));
+  Mat w = inverseFromCholesky(llt);
   w.noalias() -= alpha * alpha.transpose();
   const Mat q = w.cwiseProduct(kse);
   const Mat z = x.array().rowwise() * (-logHyp.head(D).array()).exp().transpose();

@@ -150,7 +150,7 @@ spec::NodePtr buildScenarioSpec() {
                                                    "that a direction of little curvature (an "
                                                    "RBF policy's length-scales) cannot carry "
                                                    "the policy off in one step",
-                                                   Range{0.0, std::nullopt}, 1.0)),
+                                                   Range{0.0, std::nullopt}, 10.0)),
                              optional("fresh_starts",
                                       spec::integer("policy searches per iteration from fresh "
                                                     "random policies (drawn as the initial "

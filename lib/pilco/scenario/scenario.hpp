@@ -45,7 +45,7 @@ struct OptimiserSettings {
   double stallTolerance = 1e-4;        ///< stallTolerance (relative) over stallIterations
   double maxSeconds = 0;               ///< wall-time cap per optimisation (0: none)
   Index freshStarts = 0;               ///< extra searches per iteration from random policies
-  double maxStep = 1.0;                ///< largest parameter change per iteration (0: none)
+  double maxStep = 10.0;               ///< largest parameter change per iteration (0: none)
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();
 };
