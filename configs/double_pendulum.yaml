@@ -48,3 +48,7 @@ learning:
     over_last: 1.0                    # the last second of the 3 s horizon
   optimiser:
     max_iterations: 150
+    # At most 1 per iteration and parameter: with longer quasi-Newton steps the first policy
+    # search carried the RBF length-scales off to a constant policy (seed 1: log length-scales
+    # from 0 to 3661 in one step, no trial solved in 11); with 1, seed 1 is solved at trial 13.
+    max_step: 1
