@@ -204,6 +204,8 @@ TEST_CASE("policy optimisation settings come from the scenario's learning block"
   CHECK(s.parameterMin == -20);
   CHECK(s.parameterMax == 20);
   CHECK(s.maxEvaluations == 600);
+  CHECK(s.maxStep == 10.0);
+  CHECK(policyLearningSettings(loadScenario(kRoot + "/configs/double_pendulum.yaml")).maxStep == 1.0);
 }
 
 TEST_CASE("policy evaluation: the UCB exploration term adds kappa times the cost's std per step", "[learn]") {
