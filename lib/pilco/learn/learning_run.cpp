@@ -50,6 +50,8 @@ constexpr std::uint64_t kTrialStreams = 1'000;
 constexpr std::uint64_t kModelStreams = 1'000'000'000;
 // Fresh start policies of iteration i: streams kFreshStartStreams + 1000 i + k.
 constexpr std::uint64_t kFreshStartStreams = 2'000'000'000;
+// A policy search whose J moved by less than this fraction of itself made no progress.
+constexpr double kStuckTolerance = 1e-9;
 
 std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t stream) {
   Rng rng = streamRng(seed, stream);
@@ -507,6 +509,32 @@ class Run {
           policyFromFile(sc_, readPolicyFile(file(initialName)), file(initialName).string());
       r = learnPolicy(problem, *initial, settings);
       if (r.interrupted) return false;
+    }
+    // A search that ends where it began (the saturating cost flat around a policy that leaves
+    // the system far from the target with little predicted spread, or a stationary start) is
+    // stuck, not converged: one more search from a fresh random policy.
+    const bool stuck = r.status != "Start_Point_Failed" && std::isfinite(r.initialValue) &&
+                       r.initialValue - r.value <= kStuckTolerance * std::abs(r.initialValue);
+    if (stuck && sc_.learning.optimiser.restartWhenStuck) {
+      const auto k = static_cast<std::size_t>(fresh) + 1;
+      obs_.info(iterationText(i) + ": the search from the " + f.start + " policy made no progress (J " +
+                shortNumber(r.initialValue) + " -> " + shortNumber(r.value) +
+                "); searching again from a fresh random policy");
+      Rng rng = streamRng(opt_.seed, kFreshStartStreams + 1000 * static_cast<std::uint64_t>(i) +
+                                         static_cast<std::uint64_t>(fresh));
+      const std::unique_ptr<Policy> restart = buildInitialPolicy(sc_, rng);
+      PolicyLearningResult again = learnPolicy(problem, *restart, settings);
+      if (again.interrupted) return false;
+      obs_.info(iterationText(i) + ": search from the " + startName(k) + " policy: J " +
+                shortNumber(again.initialValue) + " -> " + shortNumber(again.value) + " (" +
+                again.status + ")");
+      if (again.status != "Start_Point_Failed" && again.value < r.value) {
+        f.otherStarts.push_back({f.start, r.initialValue, r.value, r.evaluations});
+        f.start = startName(k);
+        r = std::move(again);
+      } else {
+        f.otherStarts.push_back({startName(k), again.initialValue, again.value, again.evaluations});
+      }
     }
     if (r.status == "Start_Point_Failed")
       obs_.warning(iterationText(i) + ": the start policy cannot be evaluated on the new model; it is kept");

@@ -151,6 +151,13 @@ spec::NodePtr buildScenarioSpec() {
                                                    "RBF policy's length-scales) cannot carry "
                                                    "the policy off in one step",
                                                    Range{0.0, std::nullopt}, 10.0)),
+                             optional("restart_when_stuck",
+                                      spec::boolean("when the search from the previous policy "
+                                                    "ends where it began (J changed by less "
+                                                    "than 1e-9 of itself: a flat cost, a "
+                                                    "stationary start), search again from a "
+                                                    "fresh random policy and keep the lower J",
+                                                    true)),
                              optional("fresh_starts",
                                       spec::integer("policy searches per iteration from fresh "
                                                     "random policies (drawn as the initial "
@@ -520,6 +527,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   sc.learning.optimiser.maxSeconds = learning["optimiser"]["max_seconds"].as<double>();
   sc.learning.optimiser.freshStarts = learning["optimiser"]["fresh_starts"].as<Index>();
   sc.learning.optimiser.maxStep = learning["optimiser"]["max_step"].as<double>();
+  sc.learning.optimiser.restartWhenStuck = learning["optimiser"]["restart_when_stuck"].as<bool>();
   if (learning["parameter_bounds"]) {
     sc.learning.optimiser.parameterMin = learning["parameter_bounds"]["min"].as<double>();
     sc.learning.optimiser.parameterMax = learning["parameter_bounds"]["max"].as<double>();

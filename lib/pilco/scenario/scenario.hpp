@@ -46,6 +46,7 @@ struct OptimiserSettings {
   double maxSeconds = 0;               ///< wall-time cap per optimisation (0: none)
   Index freshStarts = 0;               ///< extra searches per iteration from random policies
   double maxStep = 10.0;               ///< largest parameter change per iteration (0: none)
+  bool restartWhenStuck = true;        ///< a search that made no progress is tried again fresh
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();
 };

@@ -152,6 +152,52 @@ TEST_CASE("run: fresh starts search beside the previous policy; the lowest J is 
   fs::remove_all(again);
 }
 
+TEST_CASE("run: a policy search that makes no progress is tried again from a fresh policy",
+          "[learn][run][multistart]") {
+  // With a tolerance the start meets, every search ends where it began: stuck.
+  for (const bool restart : {true, false}) {
+    CAPTURE(restart);
+    YAML::Node n = YAML::Load(readFile(kRoot + "/configs/pendulum.yaml"));
+    n["learning"]["horizon"] = 15;
+    n["learning"]["optimiser"]["tolerance"] = 1e9;  // the start already meets it
+    n["learning"]["optimiser"]["restart_when_stuck"] = restart;
+    n["policy"]["basis_functions"] = 8;
+    YAML::Emitter e;
+    e << n;
+    const Scenario sc = parseScenario(e.c_str(), "stuck_pendulum.yaml");
+    struct Infos final : RunObserver {
+      std::vector<std::string> messages;
+      void info(const std::string& m) override { messages.push_back(m); }
+    } observer;
+    RunOptions options;
+    options.seed = 4;
+    options.iterations = 1;
+    options.observer = &observer;
+    const fs::path dir = freshDir(restart ? "stuck_restart" : "stuck_kept");
+    options.directory = dir;
+    REQUIRE(startRun(sc, "stuck_pendulum.yaml", options).status == RunStatus::Completed);
+    const YAML::Node f = YAML::LoadFile((dir / "learning_001.yaml").string());
+    const bool told = std::any_of(observer.messages.begin(), observer.messages.end(), [](const std::string& m) {
+      return m.find("made no progress") != std::string::npos;
+    });
+    CHECK(told == restart);
+    if (restart) {
+      REQUIRE(f["other_starts"].size() == 1);
+      const YAML::Node other = f["other_starts"][0];
+      const std::string start = f["start"].as<std::string>();
+      CHECK((start == "previous" || start == "fresh 1"));
+      CHECK(other["start"].as<std::string>() == (start == "previous" ? "fresh 1" : "previous"));
+      // The lower J is kept, and the policy file holds it.
+      CHECK(f["predicted_cost"].as<double>() < other["predicted_cost"].as<double>());
+    } else {
+      CHECK_FALSE(f["other_starts"]);
+      CHECK(f["start"].as<std::string>() == "previous");
+      CHECK(f["predicted_cost"].as<double>() == f["initial_cost"].as<double>());
+    }
+    fs::remove_all(dir);
+  }
+}
+
 TEST_CASE("run: interrupted and resumed, it reaches the same result as an uninterrupted run", "[learn][run]") {
   const Scenario sc = smallPendulum();
   RunOptions options;
