@@ -165,6 +165,7 @@ struct LearningFigures {
   double trainSeconds = 0;
   double initialCost = 0, predictedCost = 0;
   Index iterations = 0, evaluations = 0, failedEvaluations = 0;
+  Index limitedSteps = 0;  ///< trial points refused for lying beyond max_step
   std::string status;
   double seconds = 0;
 };
@@ -184,6 +185,7 @@ std::string formatFigures(const LearningFigures& f) {
   number("iterations", static_cast<double>(f.iterations));
   number("evaluations", static_cast<double>(f.evaluations));
   number("failed_evaluations", static_cast<double>(f.failedEvaluations));
+  number("limited_steps", static_cast<double>(f.limitedSteps));
   out += "status: " + f.status + "\n";
   number("seconds", f.seconds);
   out += "start: " + f.start + "\n";
@@ -214,6 +216,7 @@ LearningFigures readFigures(const fs::path& path) {
     f.iterations = n["iterations"].as<Index>();
     f.evaluations = n["evaluations"].as<Index>();
     f.failedEvaluations = n["failed_evaluations"].as<Index>();
+    if (n["limited_steps"]) f.limitedSteps = n["limited_steps"].as<Index>();  // older run folders
     f.status = n["status"].as<std::string>();
     f.seconds = n["seconds"].as<double>();
     return f;
@@ -557,6 +560,7 @@ class Run {
     f.iterations = r.iterations;
     f.evaluations = r.evaluations;
     f.failedEvaluations = r.failedEvaluations;
+    f.limitedSteps = r.limitedSteps;
     f.status = r.status;
     f.seconds = r.seconds;
     writeFileAtomically(file(stageFileName("learning", i, "yaml")), formatFigures(f));

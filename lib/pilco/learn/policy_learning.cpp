@@ -125,6 +125,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     result.iterations = r.iterations;
     result.evaluations = r.evaluations;
     result.failedEvaluations = r.failedEvaluations;
+    result.limitedSteps = r.limitedSteps;
     result.status = r.status == "Stopped_By_Caller" && !ownStop.empty() ? ownStop : r.status;
     result.interrupted = result.status == "Stopped_By_Caller";
   } catch (const NumericalError&) {

@@ -91,6 +91,7 @@ struct PolicyLearningResult {
   double initialValue = 0;         ///< J at the start (NaN when it could not be evaluated)
   double value = 0;                ///< J of `policy`
   Index iterations = 0, evaluations = 0, failedEvaluations = 0;
+  Index limitedSteps = 0;          ///< trial points refused for lying beyond maxStep
   std::string status;              ///< Ipopt's status, "Stopped_By_Caller", "Stalled", ...
   bool interrupted = false;        ///< stopped through settings.stop
   double seconds = 0;

@@ -248,6 +248,24 @@ TEST_CASE("policy evaluation: the UCB exploration term adds kappa times the cost
   }
 }
 
+TEST_CASE("policy optimisation: the step limit bounds every parameter's change per iteration", "[learn]") {
+  const Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  PolicyLearningSettings settings;
+  settings.maxIterations = 8;
+  settings.maxStep = 0.05;
+  const PolicyLearningResult r = learnPolicy(p.problem, *start, settings);
+  CHECK(r.limitedSteps > 0);
+  CHECK(r.value < r.initialValue);
+  // Within maxStep of the start per iteration at most.
+  const double moved = (r.policy->params() - start->params()).lpNorm<Eigen::Infinity>();
+  CHECK(moved <= settings.maxStep * static_cast<double>(r.iterations) * (1 + 1e-12));
+  settings.maxStep = 0;
+  const PolicyLearningResult free = learnPolicy(p.problem, *start, settings);
+  CHECK(free.limitedSteps == 0);
+  CHECK((free.policy->params() - start->params()).lpNorm<Eigen::Infinity>() > moved);
+}
+
 TEST_CASE("policy optimisation: the stopping rule ends a search that no longer improves", "[learn][stop]") {
   const Pipeline p = pipeline();
   const auto start = referencePolicy(p, "initial_policy");
