@@ -27,9 +27,10 @@ void OptimisationProgressLog::failure(const std::string& message) {
 }
 
 void logLearningResult(spdlog::logger& log, const PolicyLearningResult& r) {
-  log.info("J {:.8g} -> {:.8g} in {} iterations, {} evaluations{} ({}), {:.2f} s", r.initialValue, r.value,
+  log.info("J {:.8g} -> {:.8g} in {} iterations, {} evaluations{}{} ({}), {:.2f} s", r.initialValue, r.value,
            r.iterations, r.evaluations,
            r.failedEvaluations > 0 ? " of which " + std::to_string(r.failedEvaluations) + " failed" : std::string(),
+           r.limitedSteps > 0 ? ", " + std::to_string(r.limitedSteps) + " steps cut back to max_step" : std::string(),
            r.status, r.seconds);
   if (r.status == "Start_Point_Failed")
     log.error("the start policy cannot be evaluated on this model; it is kept unchanged");
