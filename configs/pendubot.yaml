@@ -49,3 +49,4 @@ learning:
     over_last: 1.0                    # the last second of the 3 s horizon
   optimiser:
     max_iterations: 150
+    evaluations_per_iteration: 20     # the original's MFEPLS for this scenario
