@@ -59,4 +59,5 @@ learning:
     over_last: 1.0                    # the last second of the 10 s horizon
   optimiser:
     max_iterations: 150
+    max_evaluations: 150              # the original's opt.length = -150: 150 evaluations
     evaluations_per_iteration: 20     # the original's MFEPLS for this scenario

@@ -40,7 +40,7 @@ PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
   const OptimiserSettings& o = scenario.learning.optimiser;
   PolicyLearningSettings s;
   s.maxIterations = o.maxIterations;
-  s.maxEvaluations = o.maxIterations * o.evaluationsPerIteration;
+  s.maxEvaluations = o.maxEvaluations > 0 ? o.maxEvaluations : o.maxIterations * o.evaluationsPerIteration;
   s.maxEvaluationsPerIteration = o.evaluationsPerIteration;
   s.tolerance = o.tolerance;
   s.memory = o.memory;

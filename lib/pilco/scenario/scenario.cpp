@@ -110,6 +110,12 @@ spec::NodePtr buildScenarioSpec() {
                             {optional("max_iterations",
                                       spec::integer("maximum iterations per policy optimisation",
                                                     Range{1.0, std::nullopt}, 150)),
+                             optional("max_evaluations",
+                                      spec::integer("evaluations of the expected cost allowed per "
+                                                    "policy optimisation (the original's negative "
+                                                    "opt.length); 0: max_iterations x "
+                                                    "evaluations_per_iteration",
+                                                    Range{0.0, std::nullopt}, 0)),
                              optional("tolerance",
                                       spec::number("convergence tolerance", kPositive, 1e-6)),
                              optional("memory",
@@ -516,6 +522,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   sc.learning.randomRollouts = learning["random_rollouts"].as<Index>();
   sc.learning.iterations = learning["iterations"].as<Index>();
   sc.learning.optimiser.maxIterations = learning["optimiser"]["max_iterations"].as<Index>();
+  sc.learning.optimiser.maxEvaluations = learning["optimiser"]["max_evaluations"].as<Index>();
   sc.learning.optimiser.tolerance = learning["optimiser"]["tolerance"].as<double>();
   sc.learning.optimiser.memory = learning["optimiser"]["memory"].as<Index>();
   sc.learning.optimiser.gradientScaling =

@@ -37,6 +37,7 @@ namespace pilco {
 
 struct OptimiserSettings {
   Index maxIterations = 150;
+  Index maxEvaluations = 0;            ///< 0: maxIterations x evaluationsPerIteration
   double tolerance = 1e-6;
   Index memory = 100;
   bool gradientScaling = false;        ///< quasi_newton_scaling: gradient (true) or step

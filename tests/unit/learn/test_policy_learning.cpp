@@ -206,6 +206,9 @@ TEST_CASE("policy optimisation settings come from the scenario's learning block"
   CHECK(s.maxEvaluations == 600);
   CHECK(s.maxStep == 10.0);
   CHECK(policyLearningSettings(loadScenario(kRoot + "/configs/double_pendulum.yaml")).maxStep == 1.0);
+  sc.learning.optimiser.maxEvaluations = 150;  // the unicycle's: evaluations, not iterations
+  CHECK(policyLearningSettings(sc).maxEvaluations == 150);
+  CHECK(policyLearningSettings(loadScenario(kRoot + "/configs/unicycle.yaml")).maxEvaluations == 150);
 }
 
 TEST_CASE("policy evaluation: the UCB exploration term adds kappa times the cost's std per step", "[learn]") {

@@ -111,10 +111,11 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
   const YAML::Node optimiser = eff["learning"]["optimiser"];
   REQUIRE(optimiser.IsMap());
   CHECK(keysOf(optimiser) ==
-        std::vector<std::string>{"max_iterations", "tolerance", "memory", "quasi_newton_scaling",
+        std::vector<std::string>{"max_iterations", "max_evaluations", "tolerance", "memory", "quasi_newton_scaling",
                                  "evaluations_per_iteration",
                                  "stall_iterations", "stall_tolerance", "max_seconds", "max_step", "restart_when_stuck", "fresh_starts"});
   CHECK(scalarAt(optimiser["max_iterations"]) == "150");
+  CHECK(scalarAt(optimiser["max_evaluations"]) == "0");
   CHECK(optimiser["tolerance"].as<double>() == 1e-6);
   CHECK(scalarAt(optimiser["memory"]) == "100");
   CHECK(scalarAt(optimiser["quasi_newton_scaling"]) == "step");
