@@ -19,9 +19,13 @@
 namespace pilco {
 namespace {
 
-constexpr std::array<std::string_view, 8> kKeys = {
+constexpr std::array<std::string_view, 9> kKeys = {
     "inputs",           "outputs",         "hyper_parameters", "training_inputs",
-    "training_targets", "inducing_inputs", "training_seconds", "diagnostics"};
+    "training_targets", "inducing_inputs", "training_seconds", "inducing_training",
+    "diagnostics"};
+
+constexpr std::array<std::string_view, 5> kInducingTrainingKeys = {
+    "objective_before", "objective_after", "iterations", "evaluations", "status"};
 
 constexpr std::array<std::string_view, 9> kDiagnosticsKeys = {
     "output",          "noise_std",  "signal_std", "signal_to_noise", "objective_before",
@@ -211,6 +215,24 @@ void checkDiagnostics(const ModelFileData& d, const Where& at) {
   }
 }
 
+void checkInducingTraining(const ModelFileData& d, const Where& at) {
+  if (!d.inducing_training) return;
+  const InducingTraining& t = *d.inducing_training;
+  const auto where = [&](std::string_view key) { return at("inducing_training", -1, key) + std::string(key) + ": "; };
+  if (d.inducing_inputs.empty())
+    throw InvalidArgument(at("inducing_training", -1, "") + "given for a full GP (no inducing inputs)");
+  if (!std::isfinite(t.objective_before)) throw InvalidArgument(where("objective_before") + notFinite(t.objective_before));
+  if (!std::isfinite(t.objective_after)) throw InvalidArgument(where("objective_after") + notFinite(t.objective_after));
+  if (t.iterations < 0) throw InvalidArgument(where("iterations") + std::to_string(t.iterations) + " is negative");
+  if (t.evaluations < 0) throw InvalidArgument(where("evaluations") + std::to_string(t.evaluations) + " is negative");
+  if (t.status.empty()) throw InvalidArgument(where("status") + "empty, expected the optimiser's status");
+  const Index bad = badStatusCharacter(t.status);
+  if (bad >= 0) {
+    throw InvalidArgument(where("status") + "character " + std::to_string(bad + 1) +
+                          " is not printable ASCII (allowed: characters ' ' to '~')");
+  }
+}
+
 void checkData(const ModelFileData& d, const Where& at) {
   checkNames(d.inputs, "inputs", "input", at);
   checkNames(d.outputs, "outputs", "output", at);
@@ -230,6 +252,7 @@ void checkData(const ModelFileData& d, const Where& at) {
   checkFinite(d.training_inputs, "training_inputs", -1, at);
   checkFinite(d.training_targets, "training_targets", -1, at);
   checkInducing(d, at);
+  checkInducingTraining(d, at);
 
   if (!std::isfinite(d.training_seconds)) {
     throw InvalidArgument(at("training_seconds", -1, "") + notFinite(d.training_seconds));
@@ -341,6 +364,18 @@ std::string format(const ModelFileData& d, std::string_view what) {
   out += "training_seconds: ";
   appendYamlNumber(out, d.training_seconds);
   out += '\n';
+  if (d.inducing_training) {
+    const InducingTraining& t = *d.inducing_training;
+    out += "inducing_training: {objective_before: ";
+    appendYamlNumber(out, t.objective_before);
+    out += ", objective_after: ";
+    appendYamlNumber(out, t.objective_after);
+    out += ", iterations: " + std::to_string(t.iterations);
+    out += ", evaluations: " + std::to_string(t.evaluations);
+    out += ", status: ";
+    appendStatus(out, t.status);
+    out += "}\n";
+  }
   if (d.diagnostics.empty()) {
     out += "diagnostics: []\n";
   } else {
@@ -398,6 +433,7 @@ class Reader {
   Mat matrix(std::string_view field, const YAML::Node& node, Index columns, std::string_view reason, int set) const;
   std::vector<std::string> names(std::string_view field, const YAML::Node& node) const;
   ModelOutputDiagnostics diagnosticsEntry(const YAML::Node& node, std::size_t i) const;
+  InducingTraining inducingTraining(const YAML::Node& node) const;
 
   std::string source_;
   std::map<std::string, YAML::Node> fields_;  // the top-level keys' values
@@ -529,6 +565,37 @@ ModelOutputDiagnostics Reader::diagnosticsEntry(const YAML::Node& node, std::siz
   return g;
 }
 
+InducingTraining Reader::inducingTraining(const YAML::Node& node) const {
+  if (!node.IsMap()) {
+    throw InvalidArgument(at("inducing_training", node) + "expected a mapping with the keys " +
+                          keyList(kInducingTrainingKeys));
+  }
+  std::map<std::string, YAML::Node, std::less<>> values;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!it->first.IsScalar()) throw InvalidArgument(at("inducing_training", it->first) + "expected a key name");
+    const std::string key = it->first.Scalar();
+    if (!contains(kInducingTrainingKeys, key)) {
+      throw InvalidArgument(at("inducing_training", it->first) + "unknown key " + inQuotes(key) +
+                            " (known keys: " + keyList(kInducingTrainingKeys) + ")");
+    }
+    if (!values.emplace(key, it->second).second) {
+      throw InvalidArgument(at("inducing_training", it->first) + "duplicate key " + inQuotes(key));
+    }
+  }
+  for (std::string_view key : kInducingTrainingKeys) {
+    if (values.find(key) == values.end()) throw InvalidArgument(at("inducing_training", node) + "missing key " + inQuotes(key));
+  }
+  InducingTraining t;
+  t.objective_before = number("inducing_training", values.find("objective_before")->second, [] { return std::string("objective_before"); });
+  t.objective_after = number("inducing_training", values.find("objective_after")->second, [] { return std::string("objective_after"); });
+  t.iterations = wholeNumber("inducing_training", values.find("iterations")->second, "iterations");
+  t.evaluations = wholeNumber("inducing_training", values.find("evaluations")->second, "evaluations");
+  const YAML::Node& status = values.find("status")->second;
+  if (!status.IsScalar()) throw InvalidArgument(at("inducing_training", status) + "status: expected a text");
+  t.status = status.Scalar();
+  return t;
+}
+
 ModelFileData Reader::read(std::string_view text) {
   std::vector<YAML::Node> documents;
   try {
@@ -584,6 +651,7 @@ ModelFileData Reader::read(std::string_view text) {
   if (const YAML::Node* seconds = find("training_seconds")) {
     d.training_seconds = number("training_seconds", *seconds, [] { return std::string(); });
   }
+  if (const YAML::Node* record = find("inducing_training")) d.inducing_training = inducingTraining(*record);
   if (const YAML::Node* list = find("diagnostics")) {
     if (!list->IsSequence()) {
       throw InvalidArgument(at("diagnostics", *list) + "expected a list of entries, one per output");

@@ -28,6 +28,8 @@
 //                            #     - # output v
 //                            #       - ...
 //   training_seconds: 1.25   # optional (0 when absent)
+//   inducing_training:       # optional, FITC only: the optimisation of the inducing inputs
+//     {objective_before: -3180.3, objective_after: -3239.8, iterations: 307, evaluations: 325, status: Stalled}
 //   diagnostics:             # optional: [] or one entry (one line) per output, in the order of 'outputs'
 //     - {output: x, noise_std: 0.01, signal_std: 1.5, signal_to_noise: 150, objective_before: 12.5,
 //        objective_after: -310.25, iterations: 42, status: Solve_Succeeded, seconds: 0.3}
@@ -57,8 +59,10 @@
 // a number of inducing sets other than 0, 1 or E, an empty inducing set or sets of different
 // sizes, a number of diagnostics entries other than 0 or E, a diagnostics entry whose output
 // is not the name at the same place in 'outputs'. Also rejected: negative stds, ratios,
-// iteration counts or times, and a status that is empty or not printable ASCII.
+// iteration counts or times, and a status that is empty or not printable ASCII; an
+// inducing_training record without inducing inputs, or with unknown, duplicate or missing keys.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -80,6 +84,15 @@ struct ModelOutputDiagnostics {
   double seconds = 0.0;           // wall-clock time of this output's optimisation
 };
 
+/// How the optimisation of the FITC inducing inputs went (the FITC negative log evidence).
+struct InducingTraining {
+  double objective_before = 0.0;
+  double objective_after = 0.0;
+  long iterations = 0;
+  long evaluations = 0;
+  std::string status;  // e.g. "Stalled", "Maximum_Iterations_Exceeded"
+};
+
 struct ModelFileData {
   std::vector<std::string> inputs;   // D names (the dynamics inputs, then the controls)
   std::vector<std::string> outputs;  // E names
@@ -89,6 +102,7 @@ struct ModelFileData {
   std::vector<Mat> inducing_inputs;  // empty: full GP; 1 set (m x D) shared by all outputs; or E sets
   std::vector<ModelOutputDiagnostics> diagnostics;  // empty or one per output
   double training_seconds = 0.0;                    // total training time (0: unknown)
+  std::optional<InducingTraining> inducing_training;  // FITC models trained here
 };
 
 /// The YAML text of `data`. Throws InvalidArgument if the data breaks any of the rules above.

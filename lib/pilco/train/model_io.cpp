@@ -28,6 +28,13 @@ ModelFileData modelFileData(const Scenario& sc, const GpTrainingResult& r) {
   f.training_targets = r.model.targets;
   f.inducing_inputs = r.model.induce;
   f.training_seconds = r.seconds;
+  // Only when the inducing inputs were optimised: a start set that could not be factorised
+  // has no objective to record.
+  if (r.sparse && r.sparseStatus != "Start_Point_Not_Factorisable") {
+    f.inducing_training = InducingTraining{r.sparseObjectiveBefore, r.sparseObjectiveAfter,
+                                           static_cast<long>(r.sparseIterations),
+                                           static_cast<long>(r.sparseEvaluations), r.sparseStatus};
+  }
   for (std::size_t a = 0; a < r.outputs.size(); ++a) {
     const OutputTraining& o = r.outputs[a];
     ModelOutputDiagnostics d;

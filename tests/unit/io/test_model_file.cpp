@@ -121,6 +121,16 @@ void requireSameModel(const ModelFileData& actual, const ModelFileData& expected
     requireBitEqual(actual.inducing_inputs[s], expected.inducing_inputs[s], "inducing set " + std::to_string(s + 1));
   }
   CHECK(bits(actual.training_seconds) == bits(expected.training_seconds));
+  REQUIRE(actual.inducing_training.has_value() == expected.inducing_training.has_value());
+  if (expected.inducing_training) {
+    const InducingTraining& a = *actual.inducing_training;
+    const InducingTraining& e = *expected.inducing_training;
+    CHECK(bits(a.objective_before) == bits(e.objective_before));
+    CHECK(bits(a.objective_after) == bits(e.objective_after));
+    CHECK(a.iterations == e.iterations);
+    CHECK(a.evaluations == e.evaluations);
+    CHECK(a.status == e.status);
+  }
   REQUIRE(actual.diagnostics.size() == expected.diagnostics.size());
   for (std::size_t i = 0; i < expected.diagnostics.size(); ++i) {
     const ModelOutputDiagnostics& a = actual.diagnostics[i];
@@ -163,6 +173,11 @@ ModelFileData randomModel(Rng& rng, Index D, Index E, Index n, std::size_t sets,
   d.training_targets(0, 0) = std::numeric_limits<double>::denorm_min();
   d.hyper_parameters(0, 0) = 1e300;
   d.training_seconds = nonNegative(rng);
+  if (sets > 0) {
+    d.inducing_training = InducingTraining{randomDouble(rng), randomDouble(rng),
+                                           static_cast<long>(rng.engine()() >> 1),
+                                           static_cast<long>(rng.engine()() >> 1), randomStatus(rng)};
+  }
   for (Index i = 0; i < E; ++i) {
     ModelOutputDiagnostics g;
     g.output = d.outputs[static_cast<std::size_t>(i)];
@@ -326,6 +341,37 @@ TEST_CASE("training_seconds and diagnostics are optional", "[io][model_file]") {
   requireSameModel(parse(formatModelYaml(d)), d);
 }
 
+TEST_CASE("the inducing inputs' training record is read and checked", "[io][model_file]") {
+  const std::string record =
+      "inducing_training: {objective_before: -3180.25, objective_after: -3239.75, iterations: 307, "
+      "evaluations: 325, status: Stalled}";
+  const ModelFileData d = parse(withExtra(sharedLines(), record));
+  REQUIRE(d.inducing_training);
+  CHECK(d.inducing_training->objective_before == -3180.25);
+  CHECK(d.inducing_training->objective_after == -3239.75);
+  CHECK(d.inducing_training->iterations == 307);
+  CHECK(d.inducing_training->evaluations == 325);
+  CHECK(d.inducing_training->status == "Stalled");
+  CHECK_FALSE(parse(sharedLines()).inducing_training);  // optional
+  requireSameModel(parse(formatModelYaml(d)), d);
+
+  CHECK_THROWS_WITH(parse(withExtra(fullLines(), record)),
+                    Catch::Contains("field 'inducing_training': given for a full GP"));
+  std::string unknown = record;
+  unknown.replace(unknown.find("evaluations"), 11, "evals");
+  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), unknown)), Catch::Contains("unknown key 'evals'"));
+  std::string missing = record;
+  missing.erase(missing.find(", iterations: 307"), 17);
+  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), missing)), Catch::Contains("missing key 'iterations'"));
+  std::string negative = record;
+  negative.replace(negative.find("325"), 3, "-1");
+  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), negative)),
+                    Catch::Contains("field 'inducing_training': evaluations: -1 is negative"));
+  std::string notFinite = record;
+  notFinite.replace(notFinite.find("-3239.75"), 8, ".nan");
+  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), notFinite)), Catch::Contains("numbers must be finite"));
+}
+
 TEST_CASE("any YAML spelling of the model is read, keys in any order", "[io][model_file]") {
   const ModelFileData d = parse(
       "diagnostics:\n"
@@ -435,7 +481,7 @@ TEST_CASE("the model reader rejects unknown, duplicate and missing keys", "[io][
   REQUIRE_THROWS_MATCHES(parse(withExtra(fullLines(), "colour: blue")), InvalidArgument,
                          Message("model.yaml:23:1: unknown key 'colour' (known keys: inputs, outputs, "
                                  "hyper_parameters, training_inputs, training_targets, inducing_inputs, "
-                                 "training_seconds, diagnostics)"));
+                                 "training_seconds, inducing_training, diagnostics)"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(fullLines(), "training_seconds: 2")), InvalidArgument,
                          Message("model.yaml:23:1: duplicate key 'training_seconds'"));
   REQUIRE_THROWS_MATCHES(parse(without(fullLines(), 2, 2)), InvalidArgument,
@@ -618,7 +664,7 @@ TEST_CASE("the model reader rejects invalid YAML and documents that are not one 
     REQUIRE_THROWS_MATCHES(parse(empty), InvalidArgument,
                            Message("model.yaml: empty document, expected a mapping with the keys inputs, outputs, "
                                    "hyper_parameters, training_inputs, training_targets, inducing_inputs, "
-                                   "training_seconds, diagnostics"));
+                                   "training_seconds, inducing_training, diagnostics"));
   }
   REQUIRE_THROWS_MATCHES(parse("- inputs\n- outputs\n"), InvalidArgument,
                          MessageContains("model.yaml:1:1: expected a mapping with the keys inputs, outputs"));
