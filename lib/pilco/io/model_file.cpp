@@ -182,6 +182,16 @@ Index badStatusCharacter(const std::string& status) {
   return -1;
 }
 
+/// An optimiser status: non-empty printable ASCII. `where` leads the message.
+void checkStatus(const std::string& status, const std::string& where) {
+  if (status.empty()) throw InvalidArgument(where + "empty, expected the optimiser's status");
+  const Index bad = badStatusCharacter(status);
+  if (bad >= 0) {
+    throw InvalidArgument(where + "character " + std::to_string(bad + 1) +
+                          " is not printable ASCII (allowed: characters ' ' to '~')");
+  }
+}
+
 void checkDiagnostics(const ModelFileData& d, const Where& at) {
   if (d.diagnostics.empty()) return;
   if (d.diagnostics.size() != d.outputs.size()) {
@@ -206,12 +216,7 @@ void checkDiagnostics(const ModelFileData& d, const Where& at) {
       }
     }
     if (g.iterations < 0) throw InvalidArgument(where("iterations") + std::to_string(g.iterations) + " is negative");
-    if (g.status.empty()) throw InvalidArgument(where("status") + "empty, expected the optimiser's status");
-    const Index bad = badStatusCharacter(g.status);
-    if (bad >= 0) {
-      throw InvalidArgument(where("status") + "character " + std::to_string(bad + 1) +
-                            " is not printable ASCII (allowed: characters ' ' to '~')");
-    }
+    checkStatus(g.status, where("status"));
   }
 }
 
@@ -225,12 +230,7 @@ void checkInducingTraining(const ModelFileData& d, const Where& at) {
   if (!std::isfinite(t.objective_after)) throw InvalidArgument(where("objective_after") + notFinite(t.objective_after));
   if (t.iterations < 0) throw InvalidArgument(where("iterations") + std::to_string(t.iterations) + " is negative");
   if (t.evaluations < 0) throw InvalidArgument(where("evaluations") + std::to_string(t.evaluations) + " is negative");
-  if (t.status.empty()) throw InvalidArgument(where("status") + "empty, expected the optimiser's status");
-  const Index bad = badStatusCharacter(t.status);
-  if (bad >= 0) {
-    throw InvalidArgument(where("status") + "character " + std::to_string(bad + 1) +
-                          " is not printable ASCII (allowed: characters ' ' to '~')");
-  }
+  checkStatus(t.status, where("status"));
 }
 
 void checkData(const ModelFileData& d, const Where& at) {
