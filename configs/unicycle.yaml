@@ -53,6 +53,7 @@ dynmodel:
 learning:
   horizon: 67                         # T = 10 s
   random_rollouts: 10
+  random_action_scale: 0.2            # the original's random actions within u_max / 5
   iterations: 40
   success:                            # solved: upright near the origin at the end, and it
     cost_below: 0.2                   #   never fell over (a fall ends the rollout: a failure)

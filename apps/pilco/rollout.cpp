@@ -83,7 +83,8 @@ Command setupRollout(CLI::App& parent) {
   sub->footer(
       "Simulate the scenario's plant for the horizon from a start state drawn from the start\n"
       "distribution (or --start), choosing actions uniformly at random within the control\n"
-      "limits, from an action file (--actions) or from a policy file (--policy), and write\n"
+      "limits (times learning.random_action_scale), from an action file (--actions) or from\n"
+      "a policy file (--policy), and write\n"
       "the observed states, actions, latent (noise-free) states and costs as CSV.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
   sub->add_option("--seed", options->seed, "Seed of the start state, noise and random actions (default: the scenario's seed)");

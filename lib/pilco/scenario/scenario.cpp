@@ -103,6 +103,11 @@ spec::NodePtr buildScenarioSpec() {
                optional("random_rollouts",
                         spec::integer("rollouts with random actions before learning (J)",
                                       Range{1.0, std::nullopt}, 1)),
+               optional("random_action_scale",
+                        spec::number("random actions are drawn uniformly within this fraction "
+                                     "of policy.max_control (the unicycle's original: 0.2, so "
+                                     "that its random rollouts do not fall at once)",
+                                     Range{0.0, 1.0, true, false}, 1.0)),
                required("iterations", spec::integer("learning iterations (N)", Range{1.0, std::nullopt})),
                optional("optimiser",
                         spec::defaultedObject(
@@ -520,6 +525,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   const YAML::Node learning = eff["learning"];
   sc.learning.horizon = learning["horizon"].as<Index>();
   sc.learning.randomRollouts = learning["random_rollouts"].as<Index>();
+  sc.learning.randomActionScale = learning["random_action_scale"].as<double>();
   sc.learning.iterations = learning["iterations"].as<Index>();
   sc.learning.optimiser.maxIterations = learning["optimiser"]["max_iterations"].as<Index>();
   sc.learning.optimiser.maxEvaluations = learning["optimiser"]["max_evaluations"].as<Index>();

@@ -62,6 +62,7 @@ struct SuccessCriterion {
 struct LearningSettings {
   Index horizon = 1;         ///< H, prediction and rollout steps
   Index randomRollouts = 1;  ///< J, rollouts with random actions before learning
+  double randomActionScale = 1.0;  ///< random actions within this fraction of maxControl
   Index iterations = 1;      ///< N, learning iterations
   OptimiserSettings optimiser;
   SuccessCriterion success;

@@ -58,7 +58,7 @@ ScenarioRollout runScenarioRollout(const Scenario& sc, const RolloutRequest& req
     };
     result.actionSource = "policy " + request.policySource;
   } else {
-    const Vec maxU = sc.maxControl;
+    const Vec maxU = sc.learning.randomActionScale * sc.maxControl;
     controller = [maxU, actionRng](const Vec&, Index) -> Vec {
       Vec u(maxU.size());
       for (Index i = 0; i < u.size(); ++i) u(i) = actionRng->uniform(-maxU(i), maxU(i));

@@ -108,6 +108,7 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
   CHECK(scalarAt(eff["dynmodel"]["length_scale_ratio"]) == "100");
 
   CHECK(scalarAt(eff["learning"]["random_rollouts"]) == "1");
+  CHECK(eff["learning"]["random_action_scale"].as<double>() == 1.0);
   const YAML::Node optimiser = eff["learning"]["optimiser"];
   REQUIRE(optimiser.IsMap());
   CHECK(keysOf(optimiser) ==

@@ -169,6 +169,19 @@ TEST_CASE("random actions lie within the control limits", "[scenario][rollout]")
   CHECK(u.col(0).maxCoeff() > 0.0);
 }
 
+TEST_CASE("random actions are drawn within learning.random_action_scale of the limits", "[scenario][rollout]") {
+  Scenario sc = parseLines(doublePendulumLines());  // max_control [1, 3]
+  const ScenarioRollout full = runScenarioRollout(sc, randomRequest(8, 20, false));
+  sc.learning.randomActionScale = 0.2;
+  const ScenarioRollout scaled = runScenarioRollout(sc, randomRequest(8, 20, false));
+  // The same uniform draws, scaled: every action a fifth of the full-range one.
+  REQUIRE(scaled.rollout.actions.rows() == 20);
+  CHECK((scaled.rollout.actions - 0.2 * full.rollout.actions).cwiseAbs().maxCoeff() <= 1e-15);
+  CHECK(scaled.rollout.actions.col(0).cwiseAbs().maxCoeff() <= 0.2);
+  CHECK(scaled.rollout.actions.col(1).cwiseAbs().maxCoeff() <= 0.6);
+  CHECK(full.rollout.actions.col(1).cwiseAbs().maxCoeff() > 0.6);
+}
+
 TEST_CASE("replayed actions reproduce a rollout", "[scenario][rollout]") {
   const Scenario sc = parseLines(cartPoleLines());
   const ScenarioRollout first = runScenarioRollout(sc, randomRequest(12, 10, true));
