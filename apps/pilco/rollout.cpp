@@ -84,8 +84,8 @@ Command setupRollout(CLI::App& parent) {
       "Simulate the scenario's plant for the horizon from a start state drawn from the start\n"
       "distribution (or --start), choosing actions uniformly at random within the control\n"
       "limits (times learning.random_action_scale), from an action file (--actions) or from\n"
-      "a policy file (--policy), and write\n"
-      "the observed states, actions, latent (noise-free) states and costs as CSV.");
+      "a policy file (--policy), and write the observed states, actions, latent (noise-free)\n"
+      "states and costs as CSV.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
   sub->add_option("--seed", options->seed, "Seed of the start state, noise and random actions (default: the scenario's seed)");
   sub->add_option("-o,--out", options->out, "Trajectory file to write (atomically); - for stdout")
