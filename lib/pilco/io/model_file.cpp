@@ -435,6 +435,30 @@ class Reader {
   ModelOutputDiagnostics diagnosticsEntry(const YAML::Node& node, std::size_t i) const;
   InducingTraining inducingTraining(const YAML::Node& node) const;
 
+  /// The values of a mapping that must have exactly `keys` (no unknown, duplicate or missing
+  /// key); `lead` starts each message after the position ("entry 2: " or "").
+  template <std::size_t N>
+  std::map<std::string, YAML::Node, std::less<>> keyedValues(
+      std::string_view field, const YAML::Node& node, const std::array<std::string_view, N>& keys,
+      const std::string& lead) const {
+    if (!node.IsMap()) throw InvalidArgument(at(field, node) + lead + "expected a mapping with the keys " + keyList(keys));
+    std::map<std::string, YAML::Node, std::less<>> values;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!it->first.IsScalar()) throw InvalidArgument(at(field, it->first) + lead + "expected a key name");
+      const std::string key = it->first.Scalar();
+      if (!contains(keys, key)) {
+        throw InvalidArgument(at(field, it->first) + lead + "unknown key " + inQuotes(key) +
+                              " (known keys: " + keyList(keys) + ")");
+      }
+      if (!values.emplace(key, it->second).second)
+        throw InvalidArgument(at(field, it->first) + lead + "duplicate key " + inQuotes(key));
+    }
+    for (std::string_view key : keys) {
+      if (values.find(key) == values.end()) throw InvalidArgument(at(field, node) + lead + "missing key " + inQuotes(key));
+    }
+    return values;
+  }
+
   std::string source_;
   std::map<std::string, YAML::Node> fields_;  // the top-level keys' values
 };
@@ -529,27 +553,7 @@ std::vector<std::string> Reader::names(std::string_view field, const YAML::Node&
 
 ModelOutputDiagnostics Reader::diagnosticsEntry(const YAML::Node& node, std::size_t i) const {
   const std::string entry = entryText(i);
-  if (!node.IsMap()) {
-    throw InvalidArgument(at("diagnostics", node) + entry + ": expected a mapping with the keys " +
-                          keyList(kDiagnosticsKeys));
-  }
-  std::map<std::string, YAML::Node, std::less<>> values;
-  for (auto it = node.begin(); it != node.end(); ++it) {
-    if (!it->first.IsScalar()) throw InvalidArgument(at("diagnostics", it->first) + entry + ": expected a key name");
-    const std::string key = it->first.Scalar();
-    if (!contains(kDiagnosticsKeys, key)) {
-      throw InvalidArgument(at("diagnostics", it->first) + entry + ": unknown key " + inQuotes(key) +
-                            " (known keys: " + keyList(kDiagnosticsKeys) + ")");
-    }
-    if (!values.emplace(key, it->second).second) {
-      throw InvalidArgument(at("diagnostics", it->first) + entry + ": duplicate key " + inQuotes(key));
-    }
-  }
-  for (std::string_view key : kDiagnosticsKeys) {
-    if (values.find(key) == values.end()) {
-      throw InvalidArgument(at("diagnostics", node) + entry + ": missing key " + inQuotes(key));
-    }
-  }
+  const auto values = keyedValues("diagnostics", node, kDiagnosticsKeys, entry + ": ");
 
   ModelOutputDiagnostics g;
   const YAML::Node& output = values.find("output")->second;
@@ -566,25 +570,7 @@ ModelOutputDiagnostics Reader::diagnosticsEntry(const YAML::Node& node, std::siz
 }
 
 InducingTraining Reader::inducingTraining(const YAML::Node& node) const {
-  if (!node.IsMap()) {
-    throw InvalidArgument(at("inducing_training", node) + "expected a mapping with the keys " +
-                          keyList(kInducingTrainingKeys));
-  }
-  std::map<std::string, YAML::Node, std::less<>> values;
-  for (auto it = node.begin(); it != node.end(); ++it) {
-    if (!it->first.IsScalar()) throw InvalidArgument(at("inducing_training", it->first) + "expected a key name");
-    const std::string key = it->first.Scalar();
-    if (!contains(kInducingTrainingKeys, key)) {
-      throw InvalidArgument(at("inducing_training", it->first) + "unknown key " + inQuotes(key) +
-                            " (known keys: " + keyList(kInducingTrainingKeys) + ")");
-    }
-    if (!values.emplace(key, it->second).second) {
-      throw InvalidArgument(at("inducing_training", it->first) + "duplicate key " + inQuotes(key));
-    }
-  }
-  for (std::string_view key : kInducingTrainingKeys) {
-    if (values.find(key) == values.end()) throw InvalidArgument(at("inducing_training", node) + "missing key " + inQuotes(key));
-  }
+  const auto values = keyedValues("inducing_training", node, kInducingTrainingKeys, "");
   InducingTraining t;
   t.objective_before = number("inducing_training", values.find("objective_before")->second, [] { return std::string("objective_before"); });
   t.objective_after = number("inducing_training", values.find("objective_after")->second, [] { return std::string("objective_after"); });
