@@ -66,6 +66,7 @@ pilco_cli_test("train and predict: model files, diagnostics, held-out errors, ba
 pilco_cli_test("learn and evaluate from hand-written model and policy files; bad files" learn-evaluate)
 pilco_cli_test("a run gives the same bytes whatever the BLAS and OpenMP thread variables say" environment-independent)
 pilco_cli_test("run: the run folder, one line per trial, --resume, Ctrl-C" run-resume)
+pilco_cli_test("train and learn reproduce a run's model and policy (fresh starts included)" stages-reproduce-run)
 
 # ------------------------------------------------------------------------------------------------
 # Scenario files against the JSON Schema, with a real validator (python3-jsonschema). Label: schema.

@@ -13,6 +13,7 @@
 #include "pilco/io/policy_file.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/learn/policy_learning.hpp"
+#include "pilco/learn/stages.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/train/model_io.hpp"
@@ -31,6 +32,7 @@ struct LearnOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   std::optional<Index> maxIterations;
+  Index iteration = 1;
 };
 
 int runLearn(const LearnOptions& options) {
@@ -52,21 +54,36 @@ int runLearn(const LearnOptions& options) {
   PolicyLearningSettings settings = policyLearningSettings(scenario);
   if (options.maxIterations) settings.maxIterations = *options.maxIterations;
   OptimisationProgressLog progress(log);
-  settings.progress = [&](const PolicyLearningProgress& p) { progress.report(p); };
   settings.onFailure = [&](const std::string& m) { progress.failure(m); };
   const StopOnInterrupt stop;
   settings.stop = stop.flag();
   log->info("{} parameters, {} model points, horizon {}, {} start mean{}; at most {} iterations, {} evaluations",
             start->numParams(), model.inputs.rows(), problem.horizon, problem.startMeans.cols(),
             problem.startMeans.cols() == 1 ? "" : "s", settings.maxIterations, settings.maxEvaluations);
-  const PolicyLearningResult r = learnPolicy(problem, *start, settings);
+
+  // The search of iteration `iteration` of a run with this seed: the same fresh starts, and the
+  // run's initial policy as the fallback for a start the model cannot evaluate.
+  PolicySearchRequest request;
+  request.previous = start.get();
+  request.seed = scenario.seed;
+  request.firstFreshStream = freshStartStream(options.iteration);
+  std::unique_ptr<Policy> initial;
+  if (!options.policy.empty() && options.iteration > 1) {
+    initial = initialPolicy(scenario, scenario.seed);
+    request.fallback = initial.get();
+  }
+  const StageReport report{[&](const std::string& m) { log->info("{}", m); },
+                           [&](const std::string& m) { log->warn("{}", m); },
+                           [&](const PolicyLearningProgress& p) { progress.report(p); }};
+  PolicySearchOutcome search = policySearchStage(scenario, problem, request, std::move(settings), report, "");
+  const PolicyLearningResult& r = search.result;
   logLearningResult(*log, r);
-  if (r.interrupted) {
+  if (search.interrupted) {
     log->warn("interrupted: the best policy so far is written to {}", options.out);
   }
   writePolicyFile(options.out, policyFileData(scenario, *r.policy));
   log->info("policy written to {}", options.out);
-  return r.status == "Start_Point_Failed" ? kNumerical : kSuccess;
+  return startFailed(r) ? kNumerical : kSuccess;
 }
 
 }  // namespace
@@ -95,6 +112,11 @@ Command setupLearn(CLI::App& parent) {
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--out", options->out, "Policy file to write (YAML)")->required();
   sub->add_option("--seed", options->seed, "Seed of the initial policy (default: the scenario's)");
+  sub->add_option("--iteration", options->iteration,
+                  "The iteration of a run (with --seed) whose search to repeat: its fresh random starts "
+                  "(learning.optimiser.fresh_starts, restart_when_stuck) come from this iteration's "
+                  "random streams (default 1)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--max-iterations", options->maxIterations,
                   "Optimiser iterations (default: learning.optimiser.max_iterations)")
       ->check(CLI::PositiveNumber);

@@ -11,10 +11,12 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
+#include "pilco/learn/stages.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/train/gp_training.hpp"
 #include "pilco/train/model_io.hpp"
 #include "pilco/train/training_data.hpp"
+#include "progress.hpp"
 
 namespace pilco::app {
 
@@ -42,31 +44,27 @@ int runTrain(const TrainOptions& options) {
 
   GpTrainingSettings settings = trainingSettings(scenario);
   if (options.seed) settings.seed = *options.seed;
-  log->info("{} transitions from {} file{}; {} inputs, {} outputs; {}", data.inputs.rows(),
+  const StopOnInterrupt stop;
+  settings.stop = stop.flag();
+  log->info("{} transitions from {} file{}; {} inputs, {} outputs", data.inputs.rows(),
             options.data.size(), options.data.size() == 1 ? "" : "s", data.inputs.cols(),
-            data.targets.cols(),
-            data.inputs.rows() > settings.inducingPoints
-                ? "FITC sparse GP with " + std::to_string(settings.inducingPoints) + " inducing inputs"
-                : std::string("full GP"));
-  const GpTrainingResult result = trainDynamicsModel(data, settings, previous ? &*previous : nullptr);
-
+            data.targets.cols());
+  const StageReport report{[&](const std::string& m) { log->info("{}", m); },
+                           [&](const std::string& m) { log->warn("{}", m); },
+                           {}};
+  const GpTrainingResult result =
+      trainModelStage(data, settings, previous ? &*previous : nullptr, report, "");
+  if (result.interrupted) {
+    log->warn("interrupted: no model is written");
+    return kInterrupted;
+  }
   for (const auto& o : result.outputs) {
     log->info("{}: noise std {:.4g}, signal std {:.4g}, signal-to-noise {:.4g}; objective {:.8g} -> {:.8g}; "
               "{} iterations ({}), {:.2f} s{}",
               o.name, o.noiseStd, o.signalStd, o.signalToNoise, o.objectiveBefore, o.objectiveAfter,
               o.iterations, o.status, o.seconds,
               o.restarts > 0 ? ", " + std::to_string(o.restarts) + " restarts with more noise" : "");
-    if (o.signalToNoise > 500) {
-      log->warn("{}: signal-to-noise ratio {:.4g} is above 500; predictions may be ill-conditioned",
-                o.name, o.signalToNoise);
-    }
   }
-  if (result.sparse) {
-    log->info("inducing inputs: FITC objective {:.8g} -> {:.8g}, {} iterations ({})",
-              result.sparseObjectiveBefore, result.sparseObjectiveAfter, result.sparseIterations,
-              result.sparseStatus);
-  }
-  log->info("training took {:.2f} s", result.seconds);
   writeModelFile(options.out, modelFileData(scenario, result));
   log->info("model written to {}", options.out);
   return kSuccess;

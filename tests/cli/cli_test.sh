@@ -385,6 +385,37 @@ YAML
     expect_code 0
     [[ $(grep -vc '^#' "$work/int/trials.csv") -eq 4 ]] || fail "the resumed run did not finish its trials"
     ;;
+  stages-reproduce-run)
+    # `pilco train` and `pilco learn` are the run's own stages: given a run's trials, model and
+    # policy, they write the run's next model and policy, byte for byte (timings and comments
+    # aside), including the fresh random starts of the policy search of that iteration.
+    sed -e 's/^  horizon: 40 .*/  horizon: 15/' -e 's/^  iterations: 20/  iterations: 2/' \
+      -e 's/^    max_iterations: 75/    max_iterations: 10\n    fresh_starts: 1/' configs/pendulum.yaml >"$work/small.yaml"
+    grep -q "fresh_starts: 1" "$work/small.yaml" || fail "the test scenario has no fresh start"
+    export PILCO_THREADS=2
+    run run "$work/small.yaml" --seed 3 --out "$work/run"
+    expect_code 0
+    # The J values of iteration 2's search from its fresh start, as the run logged them.
+    fresh_in_run=$(grep -o "iteration 2: search from the fresh 1 policy: J .*" "$err" | sed 's/^iteration 2: //')
+    [[ -n $fresh_in_run ]] || fail "the run did not search from a fresh policy in iteration 2"
+    run train "$work/small.yaml" --data "$work/run/trial_000.csv" "$work/run/trial_001.csv" \
+      --init "$work/run/model_001.yaml" --out "$work/model_002.yaml"
+    expect_code 0
+    cmp -s <(timeless "$work/run/model_002.yaml") <(timeless "$work/model_002.yaml") \
+      || fail "pilco train did not reproduce the run's model_002.yaml"
+    run learn "$work/small.yaml" --seed 3 --iteration 2 --model "$work/run/model_002.yaml" \
+      --policy "$work/run/policy_001.yaml" --out "$work/policy_002.yaml"
+    expect_code 0
+    grep -qF "$fresh_in_run" "$err" || fail "pilco learn's fresh start is not the run's: $fresh_in_run"
+    cmp -s <(timeless "$work/run/policy_002.yaml") <(timeless "$work/policy_002.yaml") \
+      || fail "pilco learn did not reproduce the run's policy_002.yaml"
+    # Another iteration's fresh start is another random policy.
+    run learn "$work/small.yaml" --seed 3 --iteration 7 --model "$work/run/model_002.yaml" \
+      --policy "$work/run/policy_001.yaml" --out "$work/policy_other.yaml"
+    expect_code 0
+    grep -q "search from the fresh 1 policy" "$err" || fail "pilco learn did not search from a fresh policy"
+    grep -qF "$fresh_in_run" "$err" && fail "--iteration 7 searched from iteration 2's fresh start"
+    ;;
   environment-independent)
     # The same scenario and seed give the same bytes whatever the BLAS and OpenMP thread
     # variables and PILCO_THREADS say: one cart-pole iteration (random trial, training, a full policy

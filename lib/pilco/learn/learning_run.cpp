@@ -18,6 +18,7 @@
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/io/yaml_text.hpp"
 #include "pilco/learn/prediction_table.hpp"
+#include "pilco/learn/stages.hpp"
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/trajectory.hpp"
@@ -38,20 +39,12 @@ double secondsSince(Clock::time_point t) {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// A figure for a log message: six significant digits.
-std::string shortNumber(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
 // Random streams of a run, each derived from the run's seed.
 constexpr std::uint64_t kInitialPolicyStream = 1;
 constexpr std::uint64_t kTrialStreams = 1'000;
 constexpr std::uint64_t kModelStreams = 1'000'000'000;
 // Fresh start policies of iteration i: streams kFreshStartStreams + 1000 i + k.
 constexpr std::uint64_t kFreshStartStreams = 2'000'000'000;
-// A policy search whose J moved by less than this fraction of itself made no progress.
-constexpr double kStuckTolerance = 1e-9;
 
 std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t stream) {
   Rng rng = streamRng(seed, stream);
@@ -148,19 +141,10 @@ std::vector<TrialRecord> parseTrials(const std::string& text, const std::string&
   return records;
 }
 
-/// How learning_<i>.yaml names start k of a policy search: the previous policy or a fresh one.
-std::string startName(std::size_t k) { return k == 0 ? "previous" : "fresh " + std::to_string(k); }
-
 /// The figures of one policy optimisation, kept beside the policy (learning_<i>.yaml).
-struct OtherStart {
-  std::string start;
-  double initialCost = 0, predictedCost = 0;
-  Index evaluations = 0;
-};
-
 struct LearningFigures {
   std::string start = "previous";  ///< where the kept search started
-  std::vector<OtherStart> otherStarts;  ///< the searches from the other starts (fresh_starts)
+  std::vector<SearchStart> otherStarts;  ///< the searches that were not kept
   Index dataPoints = 0;
   double trainSeconds = 0;
   double initialCost = 0, predictedCost = 0;
@@ -191,7 +175,7 @@ std::string formatFigures(const LearningFigures& f) {
   out += "start: " + f.start + "\n";
   if (!f.otherStarts.empty()) {
     out += "other_starts:\n";
-    for (const OtherStart& o : f.otherStarts) {
+    for (const SearchStart& o : f.otherStarts) {
       out += "  - start: " + o.start + "\n";
       out += "    initial_cost: ";
       appendYamlNumber(out, o.initialCost);
@@ -249,6 +233,12 @@ class Run {
     if (opt_.probe) opt_.probe(stage, iteration, step);
   }
   static std::string iterationText(Index i) { return "iteration " + std::to_string(i); }
+  /// The stages report through the run's observer.
+  StageReport report() const {
+    return {[this](const std::string& m) { obs_.info(m); },
+            [this](const std::string& m) { obs_.warning(m); },
+            [this](const PolicyLearningProgress& p) { obs_.optimisation(p); }};
+  }
   bool stopRequested() const { return opt_.stop != nullptr && opt_.stop->load(); }
 
   RunStatus work() {
@@ -381,24 +371,11 @@ class Run {
     settings.stop = opt_.stop;
     std::optional<GpModel> previous;
     if (i > 1) previous = readModel(i - 1);
-    obs_.info(iterationText(i) + ": training the dynamics model on " +
-              std::to_string(data.inputs.rows()) + " transitions" +
-              (data.inputs.rows() > settings.inducingPoints
-                   ? " (FITC, " + std::to_string(settings.inducingPoints) + " inducing inputs)"
-                   : std::string()));
     try {
-      probe(RunStage::Train, i);
-      const GpTrainingResult result = trainDynamicsModel(data, settings, previous ? &*previous : nullptr);
+      const GpTrainingResult result =
+          trainModelStage(data, settings, previous ? &*previous : nullptr, report(), iterationText(i) + ": ",
+                          [&] { probe(RunStage::Train, i); });
       if (result.interrupted) return false;
-      if (result.sparse)
-        obs_.info(iterationText(i) + ": inducing inputs: FITC objective " +
-                  formatShortest(result.sparseObjectiveBefore) + " -> " + formatShortest(result.sparseObjectiveAfter) +
-                  ", " + std::to_string(result.sparseIterations) + " iterations (" + result.sparseStatus + ")");
-      obs_.info(iterationText(i) + ": model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");
-      for (const auto& o : result.outputs)
-        if (o.signalToNoise > 500)
-          obs_.warning(o.name + ": signal-to-noise ratio " + formatShortest(o.signalToNoise) +
-                       " is above 500; predictions may be ill-conditioned");
       writeModelFile(file(stageFileName("model", i, "yaml")), modelFileData(sc_, result));
     } catch (const NumericalError& e) {
       if (previous) {
@@ -465,85 +442,27 @@ class Run {
                 const Policy& start, LearningFigures& f) {
     PolicyLearningSettings settings = policyLearningSettings(sc_);
     settings.stop = opt_.stop;
-    settings.progress = [this](const PolicyLearningProgress& p) { obs_.optimisation(p); };
     Index failures = 0;
     settings.onFailure = [&](const std::string& message) {
       if (++failures <= 3)
         obs_.warning(iterationText(i) + ": evaluation failed, step cut back: " + message);
     };
-    const Index fresh = sc_.learning.optimiser.freshStarts;
-    obs_.info(iterationText(i) + ": optimising " + std::to_string(start.numParams()) +
-              " policy parameters" +
-              (fresh > 0 ? " from the previous policy and " + std::to_string(fresh) +
-                               " fresh random " + (fresh == 1 ? "policy" : "policies")
-                         : std::string()));
-    std::vector<std::unique_ptr<Policy>> freshPolicies;
-    std::vector<const Policy*> starts{&start};
-    for (Index k = 0; k < fresh; ++k) {
-      Rng rng = streamRng(opt_.seed, kFreshStartStreams + 1000 * static_cast<std::uint64_t>(i) +
-                                         static_cast<std::uint64_t>(k));
-      freshPolicies.push_back(buildInitialPolicy(sc_, rng));
-      starts.push_back(freshPolicies.back().get());
-    }
-    MultiStartResult searches = learnPolicyFromStarts(problem, starts, settings);
-    if (searches.interrupted) return false;
-    if (fresh > 0) {
-      for (std::size_t k = 0; k < searches.searches.size(); ++k) {
-        const PolicyLearningResult& s = searches.searches[k];
-        obs_.info(iterationText(i) + ": search from the " + startName(k) + " policy: J " +
-                  shortNumber(s.initialValue) + " -> " + shortNumber(s.value) + " (" +
-                  s.status + ")" + (static_cast<Index>(k) == searches.best ? ", the best" : ""));
-      }
-    }
-    PolicyLearningResult r = std::move(searches.searches[static_cast<std::size_t>(searches.best)]);
-    for (std::size_t k = 0; k < searches.searches.size(); ++k) {
-      if (static_cast<Index>(k) == searches.best) continue;
-      f.otherStarts.push_back({startName(k), searches.searches[k].initialValue, searches.searches[k].value,
-                               searches.searches[k].evaluations});
-    }
-    f.start = startName(static_cast<std::size_t>(searches.best));
-    if (r.status == "Start_Point_Failed" && i > 1) {
-      // The new model's predictions under the previous policy overflow: search again from the
-      // run's initial policy rather than keep a policy the model cannot assess.
-      obs_.warning(iterationText(i) + ": the previous policy cannot be evaluated on the new model; "
-                   "the search starts again from the initial policy");
+    PolicySearchRequest request;
+    request.previous = &start;
+    request.seed = opt_.seed;
+    request.firstFreshStream = freshStartStream(i);
+    std::unique_ptr<Policy> initial;
+    if (i > 1) {
       const std::string initialName = stageFileName("policy", 0, "yaml");
-      const auto initial =
-          policyFromFile(sc_, readPolicyFile(file(initialName)), file(initialName).string());
-      r = learnPolicy(problem, *initial, settings);
-      if (r.interrupted) return false;
+      initial = policyFromFile(sc_, readPolicyFile(file(initialName)), file(initialName).string());
+      request.fallback = initial.get();
     }
-    // A search that ends where it began (the saturating cost flat around a policy that leaves
-    // the system far from the target with little predicted spread, or a stationary start) is
-    // stuck, not converged: one more search from a fresh random policy.
-    const bool stuck = r.status != "Start_Point_Failed" && std::isfinite(r.initialValue) &&
-                       r.initialValue - r.value <= kStuckTolerance * std::abs(r.initialValue);
-    if (stuck && sc_.learning.optimiser.restartWhenStuck) {
-      const auto k = static_cast<std::size_t>(fresh) + 1;
-      obs_.info(iterationText(i) + ": the search from the " + f.start + " policy made no progress (J " +
-                shortNumber(r.initialValue) + " -> " + shortNumber(r.value) +
-                "); searching again from a fresh random policy");
-      Rng rng = streamRng(opt_.seed, kFreshStartStreams + 1000 * static_cast<std::uint64_t>(i) +
-                                         static_cast<std::uint64_t>(fresh));
-      const std::unique_ptr<Policy> restart = buildInitialPolicy(sc_, rng);
-      PolicyLearningResult again = learnPolicy(problem, *restart, settings);
-      if (again.interrupted) return false;
-      obs_.info(iterationText(i) + ": search from the " + startName(k) + " policy: J " +
-                shortNumber(again.initialValue) + " -> " + shortNumber(again.value) + " (" +
-                again.status + ")");
-      if (again.status != "Start_Point_Failed" && again.value < r.value) {
-        f.otherStarts.push_back({f.start, r.initialValue, r.value, r.evaluations});
-        f.start = startName(k);
-        r = std::move(again);
-      } else {
-        f.otherStarts.push_back({startName(k), again.initialValue, again.value, again.evaluations});
-      }
-    }
-    if (r.status == "Start_Point_Failed")
-      obs_.warning(iterationText(i) + ": the start policy cannot be evaluated on the new model; it is kept");
-    else if (r.failedEvaluations > 0)
-      obs_.warning(iterationText(i) + ": " + std::to_string(r.failedEvaluations) +
-                   " evaluations failed and were cut back");
+    PolicySearchOutcome search =
+        policySearchStage(sc_, problem, request, std::move(settings), report(), iterationText(i) + ": ");
+    if (search.interrupted) return false;
+    f.start = search.start;
+    f.otherStarts = std::move(search.otherStarts);
+    const PolicyLearningResult& r = search.result;
 
     try {
       probe(RunStage::Prediction, i);
@@ -615,6 +534,10 @@ RunFile readRunFile(const fs::path& path) {
 std::unique_ptr<Policy> initialPolicy(const Scenario& scenario, std::uint64_t seed) {
   Rng rng = streamRng(seed, kInitialPolicyStream);
   return buildInitialPolicy(scenario, rng);
+}
+
+std::uint64_t freshStartStream(Index iteration) {
+  return kFreshStartStreams + 1000 * static_cast<std::uint64_t>(iteration);
 }
 
 std::uint64_t trialSeed(std::uint64_t seed, Index trial) {

@@ -109,6 +109,9 @@ RunSummary resumeRun(RunOptions options);
 /// The initial policy of a run with seed `seed` (policy_000.yaml).
 std::unique_ptr<Policy> initialPolicy(const Scenario& scenario, std::uint64_t seed);
 
+/// The first random stream of iteration i's fresh start policies (PolicySearchRequest).
+std::uint64_t freshStartStream(Index iteration);
+
 /// The seed of trial k of a run with seed `seed`.
 std::uint64_t trialSeed(std::uint64_t seed, Index trial);
 

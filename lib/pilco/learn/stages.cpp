@@ -1,0 +1,150 @@
+#include "pilco/learn/stages.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "pilco/io/number_text.hpp"
+#include "pilco/scenario/trajectory.hpp"
+
+namespace pilco {
+namespace {
+
+// A policy search whose J moved by less than this fraction of itself made no progress.
+constexpr double kStuckTolerance = 1e-9;
+
+/// A figure for a log message: six significant digits.
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+/// How learning_<i>.yaml names start k of a policy search: the previous policy or a fresh one.
+std::string startName(std::size_t k) { return k == 0 ? "previous" : "fresh " + std::to_string(k); }
+
+SearchStart searchStart(const std::string& name, const PolicyLearningResult& r) {
+  return {name, r.initialValue, r.value, r.evaluations};
+}
+
+}  // namespace
+
+bool startFailed(const PolicyLearningResult& r) { return r.status == "Start_Point_Failed"; }
+
+GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSettings& settings,
+                                 const GpModel* previous, const StageReport& report,
+                                 const std::string& label,
+                                 const std::function<void()>& beforeTraining) {
+  const Index n = data.inputs.rows();
+  report.say(label + "training the dynamics model on " + std::to_string(n) + " transitions" +
+             (n > settings.inducingPoints
+                  ? " (FITC, " + std::to_string(settings.inducingPoints) + " inducing inputs)"
+                  : std::string()));
+  if (beforeTraining) beforeTraining();
+  const GpTrainingResult result = trainDynamicsModel(data, settings, previous);
+  if (result.interrupted) return result;
+  if (result.sparse)
+    report.say(label + "inducing inputs: FITC objective " + formatShortest(result.sparseObjectiveBefore) +
+               " -> " + formatShortest(result.sparseObjectiveAfter) + ", " +
+               std::to_string(result.sparseIterations) + " iterations (" + result.sparseStatus + ")");
+  report.say(label + "model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");
+  for (const auto& o : result.outputs)
+    if (o.signalToNoise > kSignalToNoiseWarning)
+      report.warn(o.name + ": signal-to-noise ratio " + formatShortest(o.signalToNoise) + " is above " +
+                  formatShortest(kSignalToNoiseWarning) + "; predictions may be ill-conditioned");
+  return result;
+}
+
+PolicySearchOutcome policySearchStage(const Scenario& scenario,
+                                      const PolicyEvaluationProblem& problem,
+                                      const PolicySearchRequest& request,
+                                      PolicyLearningSettings settings, const StageReport& report,
+                                      const std::string& label) {
+  if (request.previous == nullptr)
+    throw InvalidArgument("policySearchStage: no policy to start from");
+  const Policy& previous = *request.previous;
+  if (report.progress) settings.progress = report.progress;
+  const Index fresh = scenario.learning.optimiser.freshStarts;
+  const auto freshPolicy = [&](Index k) {
+    Rng rng = streamRng(request.seed, request.firstFreshStream + static_cast<std::uint64_t>(k));
+    return buildInitialPolicy(scenario, rng);
+  };
+  report.say(label + "optimising " + std::to_string(previous.numParams()) + " policy parameters" +
+             (fresh > 0 ? " from the previous policy and " + std::to_string(fresh) + " fresh random " +
+                              (fresh == 1 ? "policy" : "policies")
+                        : std::string()));
+
+  PolicySearchOutcome out;
+  std::vector<std::unique_ptr<Policy>> freshPolicies;
+  std::vector<const Policy*> starts{&previous};
+  for (Index k = 0; k < fresh; ++k) {
+    freshPolicies.push_back(freshPolicy(k));
+    starts.push_back(freshPolicies.back().get());
+  }
+  MultiStartResult searches = learnPolicyFromStarts(problem, starts, settings);
+  if (fresh > 0) {
+    for (std::size_t k = 0; k < searches.searches.size(); ++k) {
+      const PolicyLearningResult& s = searches.searches[k];
+      report.say(label + "search from the " + startName(k) + " policy: J " + shortNumber(s.initialValue) +
+                 " -> " + shortNumber(s.value) + " (" + s.status + ")" +
+                 (static_cast<Index>(k) == searches.best ? ", the best" : ""));
+    }
+  }
+  const auto best = static_cast<std::size_t>(searches.best);
+  for (std::size_t k = 0; k < searches.searches.size(); ++k)
+    if (k != best) out.otherStarts.push_back(searchStart(startName(k), searches.searches[k]));
+  out.start = startName(best);
+  PolicyLearningResult r = std::move(searches.searches[best]);
+  if (searches.interrupted) {
+    out.result = std::move(r);
+    out.interrupted = true;
+    return out;
+  }
+
+  if (startFailed(r) && request.fallback != nullptr) {
+    // The new model's predictions under the previous policy overflow: search again from the
+    // fallback rather than keep a policy the model cannot assess.
+    report.warn(label + "the previous policy cannot be evaluated on the new model; "
+                "the search starts again from the initial policy");
+    r = learnPolicy(problem, *request.fallback, settings);
+    if (r.interrupted) {
+      out.result = std::move(r);
+      out.interrupted = true;
+      return out;
+    }
+  }
+  // A search that ends where it began (the saturating cost flat around a policy that leaves
+  // the system far from the target with little predicted spread, or a stationary start) is
+  // stuck, not converged: one more search from a fresh random policy.
+  const bool stuck = !startFailed(r) && std::isfinite(r.initialValue) &&
+                     r.initialValue - r.value <= kStuckTolerance * std::abs(r.initialValue);
+  if (stuck && scenario.learning.optimiser.restartWhenStuck) {
+    const auto k = static_cast<std::size_t>(fresh) + 1;
+    report.say(label + "the search from the " + out.start + " policy made no progress (J " +
+               shortNumber(r.initialValue) + " -> " + shortNumber(r.value) +
+               "); searching again from a fresh random policy");
+    const std::unique_ptr<Policy> restart = freshPolicy(fresh);
+    PolicyLearningResult again = learnPolicy(problem, *restart, settings);
+    if (again.interrupted) {
+      out.result = !startFailed(again) && again.value < r.value ? std::move(again) : std::move(r);
+      out.interrupted = true;
+      return out;
+    }
+    report.say(label + "search from the " + startName(k) + " policy: J " + shortNumber(again.initialValue) +
+               " -> " + shortNumber(again.value) + " (" + again.status + ")");
+    if (!startFailed(again) && again.value < r.value) {
+      out.otherStarts.push_back(searchStart(out.start, r));
+      out.start = startName(k);
+      r = std::move(again);
+    } else {
+      out.otherStarts.push_back(searchStart(startName(k), again));
+    }
+  }
+  if (startFailed(r))
+    report.warn(label + "the start policy cannot be evaluated on the new model; it is kept");
+  else if (r.failedEvaluations > 0)
+    report.warn(label + std::to_string(r.failedEvaluations) + " evaluations failed and were cut back");
+  out.result = std::move(r);
+  return out;
+}
+
+}  // namespace pilco

@@ -1,0 +1,92 @@
+#pragma once
+// The stages of the learning loop as library functions: training the dynamics model and
+// searching for a policy. `pilco run` calls them once per iteration; `pilco train` and
+// `pilco learn` call the same functions, so a stage run on its own does exactly what it does
+// inside a run (with the same seed, iteration and thread count: the same bytes).
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pilco/learn/policy_learning.hpp"
+#include "pilco/scenario/scenario.hpp"
+#include "pilco/train/gp_training.hpp"
+#include "pilco/train/training_data.hpp"
+
+namespace pilco {
+
+/// Where a stage reports on its way; every member may be left empty. Messages start with the
+/// stage's label (e.g. "iteration 3: "), given to each stage.
+struct StageReport {
+  std::function<void(const std::string&)> info;
+  std::function<void(const std::string&)> warning;
+  std::function<void(const PolicyLearningProgress&)> progress;
+
+  void say(const std::string& message) const {
+    if (info) info(message);
+  }
+  void warn(const std::string& message) const {
+    if (warning) warning(message);
+  }
+};
+
+/// The signal-to-noise ratio of a trained output above which predictions may be
+/// ill-conditioned (a warning, not an error).
+inline constexpr double kSignalToNoiseWarning = 500;
+
+/// Trains the scenario's dynamics model on `data` (warm start from `previous` when given),
+/// reporting what it trains on, FITC's objective, the time taken and every output whose
+/// signal-to-noise ratio is above kSignalToNoiseWarning. Numerical failures propagate
+/// (NumericalError); an interrupted training returns with result.interrupted set.
+/// `beforeTraining` (optional) is called between the announcement and the training (a run's
+/// fault-injection probe).
+GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSettings& settings,
+                                 const GpModel* previous, const StageReport& report,
+                                 const std::string& label,
+                                 const std::function<void()>& beforeTraining = {});
+
+/// One start of a policy search and where it ended.
+struct SearchStart {
+  std::string start;  ///< "previous", "fresh 1", ...
+  double initialCost = 0, predictedCost = 0;
+  Index evaluations = 0;
+};
+
+/// What a policy search starts from.
+struct PolicySearchRequest {
+  const Policy* previous = nullptr;  ///< the policy to improve (required)
+  /// Searched from when `previous` cannot be evaluated on the model (optional; a run's initial
+  /// policy, for a new model whose predictions under the previous policy overflow).
+  const Policy* fallback = nullptr;
+  /// Fresh random start k (k = 0, 1, ...) is drawn from streamRng(seed, firstFreshStream + k):
+  /// learning.optimiser.fresh_starts of them searched beside `previous`, and one more when the
+  /// search made no progress (learning.optimiser.restart_when_stuck).
+  std::uint64_t seed = 1;
+  std::uint64_t firstFreshStream = 0;
+};
+
+struct PolicySearchOutcome {
+  PolicyLearningResult result;          ///< the kept search
+  std::string start = "previous";       ///< where it started
+  std::vector<SearchStart> otherStarts;  ///< the searches that were not kept
+  /// Stopped through settings.stop; `result` holds the best policy evaluated so far.
+  bool interrupted = false;
+};
+
+/// The policy search of the learning loop: from the previous policy and the scenario's fresh
+/// random starts (in parallel), keeping the lowest J; from the fallback when the previous
+/// policy cannot be evaluated; once more from a fresh policy when it made no progress. Reports
+/// each start's outcome, and warns when the kept start cannot be evaluated or when evaluations
+/// failed.
+PolicySearchOutcome policySearchStage(const Scenario& scenario,
+                                      const PolicyEvaluationProblem& problem,
+                                      const PolicySearchRequest& request,
+                                      PolicyLearningSettings settings, const StageReport& report,
+                                      const std::string& label);
+
+/// Whether a policy search ended without evaluating its start.
+bool startFailed(const PolicyLearningResult& r);
+
+}  // namespace pilco
