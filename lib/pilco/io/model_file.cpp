@@ -13,6 +13,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/number_text.hpp"
+#include "pilco/io/strict_yaml.hpp"
 #include "pilco/io/yaml_text.hpp"
 #include "pilco/io/trajectory_file.hpp"
 
@@ -46,46 +47,14 @@ const std::array<DiagnosticsNumber, 6> kDiagnosticsNumbers = {{
     {"seconds", &ModelOutputDiagnostics::seconds, true},
 }};
 
-template <std::size_t N>
-bool contains(const std::array<std::string_view, N>& keys, std::string_view key) {
-  for (std::string_view k : keys) {
-    if (k == key) return true;
-  }
-  return false;
-}
+using strict_yaml::count;
+using strict_yaml::entryText;
+using strict_yaml::inQuotes;
+using strict_yaml::lead;
+using strict_yaml::rowText;
 
-template <std::size_t N>
-std::string keyList(const std::array<std::string_view, N>& keys) {
-  std::string list;
-  for (std::string_view key : keys) {
-    if (!list.empty()) list += ", ";
-    list += key;
-  }
-  return list;
-}
-
-std::string inQuotes(std::string_view text) {
-  std::string result = "'";
-  result += text;
-  result += '\'';
-  return result;
-}
-
-std::string count(std::size_t n, std::string_view one, std::string_view many) {
-  return std::to_string(n) + " " + std::string(n == 1 ? one : many);
-}
-std::string count(Index n, std::string_view one, std::string_view many) {
-  return count(static_cast<std::size_t>(n), one, many);
-}
-
-std::string entryText(std::size_t i) { return "entry " + std::to_string(i + 1); }
-std::string rowText(Index i) { return "row " + std::to_string(i + 1); }
 std::string setText(std::size_t s) { return "set " + std::to_string(s + 1); }
 
-/// `prefix` followed by `separator`, or nothing for an empty prefix ("set 2" + ", " + "row 1").
-std::string lead(std::string_view prefix, std::string_view separator) {
-  return prefix.empty() ? std::string() : std::string(prefix) + std::string(separator);
-}
 
 /// The start of a message about `field`. `entry` >= 0 points at that row, set or entry of the
 /// field's list, -1 at the field as a whole; a non-empty `key` at that key of a diagnostics
@@ -391,242 +360,69 @@ std::string format(const ModelFileData& d, std::string_view what) {
 
 class Reader {
  public:
-  explicit Reader(std::string_view source) : source_(source) {}
+  explicit Reader(std::string_view source) : doc_(source, kKeys) {}
 
   ModelFileData read(std::string_view text);
 
  private:
-  [[nodiscard]] std::string at(const YAML::Mark& mark) const {
-    if (mark.is_null()) return source_ + ": ";
-    return source_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": ";
+  /// A list of rows of `columns` numbers each; `set` >= 0: the list is that inducing set.
+  Mat matrix(std::string_view field, const YAML::Node& node, Index columns, std::string_view reason, int set) const {
+    return doc_.matrix(field, node, columns, reason, set >= 0 ? setText(static_cast<std::size_t>(set)) : std::string());
   }
-  [[nodiscard]] std::string at(std::string_view field, const YAML::Node& node) const {
-    return at(node.Mark()) + "field " + inQuotes(field) + ": ";
-  }
-  /// Where for checkData: the position of the field's value, of one of its entries, or of a
-  /// key's value inside that entry. (Marks, not nodes, are carried along: assigning a
-  /// YAML::Node would rebind the node inside the document.)
-  [[nodiscard]] std::string atField(std::string_view field, int entry, std::string_view key) const;
-
-  [[nodiscard]] const YAML::Node* find(const std::string& key) const {
-    const auto found = fields_.find(key);
-    return found == fields_.end() ? nullptr : &found->second;
-  }
-  [[nodiscard]] const YAML::Node& require(const std::string& key, std::string_view why) const {
-    const YAML::Node* value = find(key);
-    if (value == nullptr) throw InvalidArgument(source_ + ": missing key " + inQuotes(key) + std::string(why));
-    return *value;
-  }
-
-  /// `label()` names the number inside the field ("row 2, entry 3"; empty for the field
-  /// itself); it is called only to build an error message, so reading costs no strings.
-  template <class Label>
-  double number(std::string_view field, const YAML::Node& node, const Label& label) const {
-    if (node.IsScalar() && node.Tag() != "!") {
-      const ParsedNumber parsed = parseNumber(node.Scalar());
-      if (parsed.status == NumberStatus::ok) return parsed.value;
-    }
-    throw InvalidArgument(numberError(field, node, label()));
-  }
-  std::string numberError(std::string_view field, const YAML::Node& node, const std::string& what) const;
-  long wholeNumber(std::string_view field, const YAML::Node& node, const std::string& what) const;
-  Mat matrix(std::string_view field, const YAML::Node& node, Index columns, std::string_view reason, int set) const;
-  std::vector<std::string> names(std::string_view field, const YAML::Node& node) const;
   ModelOutputDiagnostics diagnosticsEntry(const YAML::Node& node, std::size_t i) const;
   InducingTraining inducingTraining(const YAML::Node& node) const;
 
-  /// The values of a mapping that must have exactly `keys` (no unknown, duplicate or missing
-  /// key); `lead` starts each message after the position ("entry 2: " or "").
-  template <std::size_t N>
-  std::map<std::string, YAML::Node, std::less<>> keyedValues(
-      std::string_view field, const YAML::Node& node, const std::array<std::string_view, N>& keys,
-      const std::string& lead) const {
-    if (!node.IsMap()) throw InvalidArgument(at(field, node) + lead + "expected a mapping with the keys " + keyList(keys));
-    std::map<std::string, YAML::Node, std::less<>> values;
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      if (!it->first.IsScalar()) throw InvalidArgument(at(field, it->first) + lead + "expected a key name");
-      const std::string key = it->first.Scalar();
-      if (!contains(keys, key)) {
-        throw InvalidArgument(at(field, it->first) + lead + "unknown key " + inQuotes(key) +
-                              " (known keys: " + keyList(keys) + ")");
-      }
-      if (!values.emplace(key, it->second).second)
-        throw InvalidArgument(at(field, it->first) + lead + "duplicate key " + inQuotes(key));
-    }
-    for (std::string_view key : keys) {
-      if (values.find(key) == values.end()) throw InvalidArgument(at(field, node) + lead + "missing key " + inQuotes(key));
-    }
-    return values;
-  }
-
-  std::string source_;
-  std::map<std::string, YAML::Node> fields_;  // the top-level keys' values
+  strict_yaml::Reader doc_;
 };
-
-std::string Reader::atField(std::string_view field, int entry, std::string_view key) const {
-  const YAML::Node* value = find(std::string(field));
-  if (value == nullptr) return source_ + ": field " + inQuotes(field) + ": ";
-  YAML::Mark mark = value->Mark();
-  if (entry >= 0 && value->IsSequence() && static_cast<std::size_t>(entry) < value->size()) {
-    const YAML::Node item = (*value)[static_cast<std::size_t>(entry)];
-    mark = item.Mark();
-    if (!key.empty() && item.IsMap()) {
-      const YAML::Node keyValue = item[std::string(key)];
-      if (keyValue) mark = keyValue.Mark();
-    }
-  }
-  return at(mark) + "field " + inQuotes(field) + ": ";
-}
-
-std::string Reader::numberError(std::string_view field, const YAML::Node& node, const std::string& what) const {
-  const std::string where = at(field, node) + lead(what, ": ");
-  if (!node.IsScalar()) return where + "expected a number";
-  const std::string& text = node.Scalar();
-  if (node.Tag() == "!") return where + "expected a number, got the quoted string " + inQuotes(text);
-  const ParsedNumber parsed = parseNumber(text);
-  std::string lower;
-  for (char c : text) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  const bool yamlNonFinite = lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan";
-  if (parsed.status == NumberStatus::not_finite || yamlNonFinite) {
-    return where + inQuotes(text) + " is not allowed (numbers must be finite)";
-  }
-  if (parsed.status == NumberStatus::out_of_range) return where + inQuotes(text) + " is out of the range of double";
-  return where + inQuotes(text) + " is not a number";
-}
-
-long Reader::wholeNumber(std::string_view field, const YAML::Node& node, const std::string& what) const {
-  const std::string where = at(field, node) + what + ": ";
-  if (!node.IsScalar()) throw InvalidArgument(where + "expected a whole number");
-  const std::string& text = node.Scalar();
-  if (node.Tag() == "!") {
-    throw InvalidArgument(where + "expected a whole number, got the quoted string " + inQuotes(text));
-  }
-  long value = 0;
-  const char* end = text.data() + text.size();
-  const auto result = std::from_chars(text.data(), end, value);
-  if (result.ec == std::errc::result_out_of_range) throw InvalidArgument(where + inQuotes(text) + " is out of range");
-  if (result.ec != std::errc() || result.ptr != end) {
-    throw InvalidArgument(where + inQuotes(text) + " is not a whole number");
-  }
-  return value;
-}
-
-/// A list of rows of `columns` numbers each; `set` >= 0: the list is that inducing set.
-Mat Reader::matrix(std::string_view field, const YAML::Node& node, Index columns, std::string_view reason,
-                   int set) const {
-  const std::string prefix = set >= 0 ? setText(static_cast<std::size_t>(set)) : std::string();
-  if (!node.IsSequence()) {
-    throw InvalidArgument(at(field, node) + lead(prefix, ": ") + "expected a list of rows, each a list of numbers");
-  }
-  Mat a(static_cast<Index>(node.size()), columns);
-  Index i = 0;
-  for (const YAML::Node& row : node) {
-    if (!row.IsSequence()) {
-      throw InvalidArgument(at(field, row) + lead(prefix, ", ") + rowText(i) + ": expected a list of numbers");
-    }
-    if (static_cast<Index>(row.size()) != columns) {
-      throw InvalidArgument(at(field, row) + lead(prefix, ", ") + rowText(i) + " has " +
-                            count(row.size(), "number", "numbers") + ", expected " + std::to_string(columns) + " (" +
-                            std::string(reason) + ")");
-    }
-    Index j = 0;
-    for (const YAML::Node& value : row) {
-      a(i, j) = number(field, value, [&] {
-        return lead(prefix, ", ") + rowText(i) + ", " + entryText(static_cast<std::size_t>(j));
-      });
-      ++j;
-    }
-    ++i;
-  }
-  return a;
-}
-
-std::vector<std::string> Reader::names(std::string_view field, const YAML::Node& node) const {
-  if (!node.IsSequence()) throw InvalidArgument(at(field, node) + "expected a list of names");
-  std::vector<std::string> result;
-  for (const YAML::Node& name : node) {
-    if (!name.IsScalar()) throw InvalidArgument(at(field, name) + entryText(result.size()) + ": expected a name");
-    result.push_back(name.Scalar());
-  }
-  return result;
-}
 
 ModelOutputDiagnostics Reader::diagnosticsEntry(const YAML::Node& node, std::size_t i) const {
   const std::string entry = entryText(i);
-  const auto values = keyedValues("diagnostics", node, kDiagnosticsKeys, entry + ": ");
+  const auto values = doc_.keyedValues("diagnostics", node, kDiagnosticsKeys, entry + ": ");
 
   ModelOutputDiagnostics g;
   const YAML::Node& output = values.find("output")->second;
-  if (!output.IsScalar()) throw InvalidArgument(at("diagnostics", output) + entry + ", output: expected a name");
+  if (!output.IsScalar()) throw InvalidArgument(doc_.at("diagnostics", output) + entry + ", output: expected a name");
   g.output = output.Scalar();
   for (const DiagnosticsNumber& n : kDiagnosticsNumbers) {
-    g.*n.member = number("diagnostics", values.find(n.key)->second, [&] { return entry + ", " + std::string(n.key); });
+    g.*n.member = doc_.number("diagnostics", values.find(n.key)->second, [&] { return entry + ", " + std::string(n.key); });
   }
-  g.iterations = wholeNumber("diagnostics", values.find("iterations")->second, entry + ", iterations");
-  const YAML::Node& status = values.find("status")->second;
-  if (!status.IsScalar()) throw InvalidArgument(at("diagnostics", status) + entry + ", status: expected a text");
-  g.status = status.Scalar();
+  g.iterations = doc_.wholeNumber("diagnostics", values.find("iterations")->second, entry + ", iterations");
+  g.status = doc_.text("diagnostics", values.find("status")->second, entry + ", status");
   return g;
 }
 
 InducingTraining Reader::inducingTraining(const YAML::Node& node) const {
-  const auto values = keyedValues("inducing_training", node, kInducingTrainingKeys, "");
+  const auto values = doc_.keyedValues("inducing_training", node, kInducingTrainingKeys, "");
   InducingTraining t;
-  t.objective_before = number("inducing_training", values.find("objective_before")->second, [] { return std::string("objective_before"); });
-  t.objective_after = number("inducing_training", values.find("objective_after")->second, [] { return std::string("objective_after"); });
-  t.iterations = wholeNumber("inducing_training", values.find("iterations")->second, "iterations");
-  t.evaluations = wholeNumber("inducing_training", values.find("evaluations")->second, "evaluations");
-  const YAML::Node& status = values.find("status")->second;
-  if (!status.IsScalar()) throw InvalidArgument(at("inducing_training", status) + "status: expected a text");
-  t.status = status.Scalar();
+  t.objective_before = doc_.number("inducing_training", values.find("objective_before")->second, "objective_before");
+  t.objective_after = doc_.number("inducing_training", values.find("objective_after")->second, "objective_after");
+  t.iterations = doc_.wholeNumber("inducing_training", values.find("iterations")->second, "iterations");
+  t.evaluations = doc_.wholeNumber("inducing_training", values.find("evaluations")->second, "evaluations");
+  t.status = doc_.text("inducing_training", values.find("status")->second, "status");
   return t;
 }
 
 ModelFileData Reader::read(std::string_view text) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw InvalidArgument(at(e.mark) + "invalid YAML: " + e.msg);
-  }
-  if (documents.empty() || documents[0].IsNull()) {
-    throw InvalidArgument(source_ + ": empty document, expected a mapping with the keys " + keyList(kKeys));
-  }
-  if (documents.size() > 1) throw InvalidArgument(at(documents[1].Mark()) + "more than one YAML document");
-  const YAML::Node& root = documents[0];
-  if (!root.IsMap()) throw InvalidArgument(at(root.Mark()) + "expected a mapping with the keys " + keyList(kKeys));
-
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (!it->first.IsScalar()) throw InvalidArgument(at(it->first.Mark()) + "expected a key name");
-    const std::string key = it->first.Scalar();
-    if (!contains(kKeys, key)) {
-      throw InvalidArgument(at(it->first.Mark()) + "unknown key " + inQuotes(key) + " (known keys: " + keyList(kKeys) +
-                            ")");
-    }
-    if (!fields_.emplace(key, it->second).second) {
-      throw InvalidArgument(at(it->first.Mark()) + "duplicate key " + inQuotes(key));
-    }
-  }
-
+  doc_.load(text);
   const Where where = [this](std::string_view field, int entry, std::string_view key) {
-    return atField(field, entry, key);
+    return doc_.atField(field, entry, key);
   };
   ModelFileData d;
-  d.inputs = names("inputs", require("inputs", " (the model's input names)"));
-  d.outputs = names("outputs", require("outputs", " (the model's output names)"));
+  d.inputs = doc_.names("inputs", doc_.require("inputs", " (the model's input names)"));
+  d.outputs = doc_.names("outputs", doc_.require("outputs", " (the model's output names)"));
   // Before the matrices, whose row lengths are checked against the numbers of names.
   checkNames(d.inputs, "inputs", "input", where);
   checkNames(d.outputs, "outputs", "output", where);
   const auto D = static_cast<Index>(d.inputs.size());
   const auto E = static_cast<Index>(d.outputs.size());
 
-  d.hyper_parameters = matrix("hyper_parameters", require("hyper_parameters", ""), E, "one per output", -1);
-  d.training_inputs = matrix("training_inputs", require("training_inputs", ""), D, "one per input", -1);
-  d.training_targets = matrix("training_targets", require("training_targets", ""), E, "one per output", -1);
+  d.hyper_parameters = matrix("hyper_parameters", doc_.require("hyper_parameters", ""), E, "one per output", -1);
+  d.training_inputs = matrix("training_inputs", doc_.require("training_inputs", ""), D, "one per input", -1);
+  d.training_targets = matrix("training_targets", doc_.require("training_targets", ""), E, "one per output", -1);
 
-  const YAML::Node& inducing = require("inducing_inputs", " (use [] for a full GP)");
+  const YAML::Node& inducing = doc_.require("inducing_inputs", " (use [] for a full GP)");
   if (!inducing.IsSequence()) {
-    throw InvalidArgument(at("inducing_inputs", inducing) +
+    throw InvalidArgument(doc_.at("inducing_inputs", inducing) +
                           "expected a list of sets of inducing inputs ([] for a full GP)");
   }
   for (const YAML::Node& set : inducing) {
@@ -634,13 +430,13 @@ ModelFileData Reader::read(std::string_view text) {
     d.inducing_inputs.push_back(matrix("inducing_inputs", set, D, "one per input", s));
   }
 
-  if (const YAML::Node* seconds = find("training_seconds")) {
-    d.training_seconds = number("training_seconds", *seconds, [] { return std::string(); });
+  if (const YAML::Node* seconds = doc_.find("training_seconds")) {
+    d.training_seconds = doc_.number("training_seconds", *seconds, [] { return std::string(); });
   }
-  if (const YAML::Node* record = find("inducing_training")) d.inducing_training = inducingTraining(*record);
-  if (const YAML::Node* list = find("diagnostics")) {
+  if (const YAML::Node* record = doc_.find("inducing_training")) d.inducing_training = inducingTraining(*record);
+  if (const YAML::Node* list = doc_.find("diagnostics")) {
     if (!list->IsSequence()) {
-      throw InvalidArgument(at("diagnostics", *list) + "expected a list of entries, one per output");
+      throw InvalidArgument(doc_.at("diagnostics", *list) + "expected a list of entries, one per output");
     }
     for (const YAML::Node& entry : *list) d.diagnostics.push_back(diagnosticsEntry(entry, d.diagnostics.size()));
   }

@@ -11,6 +11,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/number_text.hpp"
+#include "pilco/io/strict_yaml.hpp"
 #include "pilco/io/yaml_text.hpp"
 #include "pilco/io/trajectory_file.hpp"
 
@@ -22,40 +23,18 @@ constexpr std::array<std::string_view, 8> kKeys = {"type",    "inputs",  "max_co
 constexpr std::array<std::string_view, 2> kLinearKeys = {"weights", "bias"};
 constexpr std::array<std::string_view, 3> kRbfKeys = {"centres", "targets", "log_hyper"};
 
-template <std::size_t N>
-bool contains(const std::array<std::string_view, N>& keys, std::string_view key) {
-  for (std::string_view k : keys) {
-    if (k == key) return true;
-  }
-  return false;
-}
-
-std::string inQuotes(std::string_view text) {
-  std::string result = "'";
-  result += text;
-  result += '\'';
-  return result;
-}
-
-std::string keyList() {
-  std::string list;
-  for (std::string_view key : kKeys) {
-    if (!list.empty()) list += ", ";
-    list += key;
-  }
-  return list;
-}
+using strict_yaml::contains;
+using strict_yaml::entryText;
+using strict_yaml::inQuotes;
+using strict_yaml::rowText;
 
 /// The start of a message about `field`; `entry` >= 0 points at that row or entry of the
 /// field's list (used for the position in a file), -1 at the field as a whole.
 using Where = std::function<std::string(std::string_view field, int entry)>;
 
 std::string count(Index n, std::string_view noun) {
-  return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+  return strict_yaml::count(n, noun, std::string(noun) + "s");
 }
-
-std::string entryText(Index i) { return "entry " + std::to_string(i + 1); }
-std::string rowText(Index i) { return "row " + std::to_string(i + 1); }
 
 void checkFinite(const Mat& a, std::string_view field, const Where& at) {
   for (Index i = 0; i < a.rows(); ++i) {
@@ -223,169 +202,48 @@ std::string format(const PolicyFileData& d, std::string_view what) {
 
 class Reader {
  public:
-  explicit Reader(std::string_view source) : source_(source) {}
+  explicit Reader(std::string_view source) : doc_(source, kKeys) {}
 
   PolicyFileData read(std::string_view text);
 
  private:
-  struct Entry {
-    YAML::Node key, value;
-  };
-
-  [[nodiscard]] std::string at(const YAML::Mark& mark) const {
-    if (mark.is_null()) return source_ + ": ";
-    return source_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": ";
-  }
-  [[nodiscard]] std::string at(std::string_view field, const YAML::Node& node) const {
-    return at(node.Mark()) + "field " + inQuotes(field) + ": ";
-  }
-  /// Where for checkData: the position of the field's value, or of one of its entries.
-  [[nodiscard]] std::string atField(std::string_view field, int entry) const {
-    const auto found = fields_.find(std::string(field));
-    if (found == fields_.end()) return source_ + ": field " + inQuotes(field) + ": ";
-    const YAML::Node& value = found->second.value;
-    if (entry >= 0 && value.IsSequence() && static_cast<std::size_t>(entry) < value.size()) {
-      return at(field, value[static_cast<std::size_t>(entry)]);
-    }
-    return at(field, value);
-  }
-
-  [[nodiscard]] const YAML::Node& require(const std::string& key, std::string_view why) const {
-    const auto found = fields_.find(key);
-    if (found == fields_.end()) throw InvalidArgument(source_ + ": missing key " + inQuotes(key) + std::string(why));
-    return found->second.value;
-  }
-
-  double number(std::string_view field, const YAML::Node& node, const std::string& what) const;
-  Vec vector(std::string_view field, const YAML::Node& node) const;
-  Mat matrix(std::string_view field, const YAML::Node& node, Index expectedColumns, std::string_view reason) const;
-  std::vector<std::string> names(std::string_view field, const YAML::Node& node) const;
-
-  std::string source_;
-  std::map<std::string, Entry> fields_;
+  strict_yaml::Reader doc_;
 };
 
-double Reader::number(std::string_view field, const YAML::Node& node, const std::string& what) const {
-  const std::string where = at(field, node) + what + ": ";
-  if (!node.IsScalar()) throw InvalidArgument(where + "expected a number");
-  const std::string& text = node.Scalar();
-  if (node.Tag() == "!") throw InvalidArgument(where + "expected a number, got the quoted string " + inQuotes(text));
-  const ParsedNumber parsed = parseNumber(text);
-  std::string lower;
-  for (char c : text) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  const bool yamlNonFinite = lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan";
-  if (parsed.status == NumberStatus::not_finite || yamlNonFinite) {
-    throw InvalidArgument(where + inQuotes(text) + " is not allowed (numbers must be finite)");
-  }
-  if (parsed.status == NumberStatus::out_of_range) {
-    throw InvalidArgument(where + inQuotes(text) + " is out of the range of double");
-  }
-  if (parsed.status != NumberStatus::ok) throw InvalidArgument(where + inQuotes(text) + " is not a number");
-  return parsed.value;
-}
-
-Vec Reader::vector(std::string_view field, const YAML::Node& node) const {
-  if (!node.IsSequence()) throw InvalidArgument(at(field, node) + "expected a list of numbers");
-  Vec v(static_cast<Index>(node.size()));
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    v(static_cast<Index>(i)) = number(field, node[i], entryText(static_cast<Index>(i)));
-  }
-  return v;
-}
-
-/// A list of rows, each a list of `expectedColumns` numbers (-1: as many as the first row).
-Mat Reader::matrix(std::string_view field, const YAML::Node& node, Index expectedColumns,
-                   std::string_view reason) const {
-  if (!node.IsSequence()) throw InvalidArgument(at(field, node) + "expected a list of rows, each a list of numbers");
-  const auto rows = static_cast<Index>(node.size());
-  if (rows > 0 && expectedColumns < 0 && node[0].IsSequence()) {
-    expectedColumns = static_cast<Index>(node[0].size());
-    reason = "as in row 1";
-  }
-  Mat a(rows, std::max<Index>(expectedColumns, 0));
-  for (Index i = 0; i < rows; ++i) {
-    const YAML::Node row = node[static_cast<std::size_t>(i)];
-    if (!row.IsSequence()) throw InvalidArgument(at(field, row) + rowText(i) + ": expected a list of numbers");
-    if (static_cast<Index>(row.size()) != expectedColumns) {
-      throw InvalidArgument(at(field, row) + rowText(i) + " has " + count(static_cast<Index>(row.size()), "number") +
-                            ", expected " + std::to_string(expectedColumns) + " (" + std::string(reason) +
-                            ")");
-    }
-    for (Index j = 0; j < expectedColumns; ++j) {
-      a(i, j) = number(field, row[static_cast<std::size_t>(j)], rowText(i) + ", " + entryText(j));
-    }
-  }
-  return a;
-}
-
-std::vector<std::string> Reader::names(std::string_view field, const YAML::Node& node) const {
-  if (!node.IsSequence()) throw InvalidArgument(at(field, node) + "expected a list of names");
-  std::vector<std::string> result;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    if (!node[i].IsScalar()) {
-      throw InvalidArgument(at(field, node[i]) + entryText(static_cast<Index>(i)) + ": expected a name");
-    }
-    result.push_back(node[i].Scalar());
-  }
-  return result;
-}
-
 PolicyFileData Reader::read(std::string_view text) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw InvalidArgument(at(e.mark) + "invalid YAML: " + e.msg);
-  }
-  if (documents.empty() || documents[0].IsNull()) {
-    throw InvalidArgument(source_ + ": empty document, expected a mapping with the keys " + keyList());
-  }
-  if (documents.size() > 1) throw InvalidArgument(at(documents[1].Mark()) + "more than one YAML document");
-  const YAML::Node& root = documents[0];
-  if (!root.IsMap()) throw InvalidArgument(at(root.Mark()) + "expected a mapping with the keys " + keyList());
-
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (!it->first.IsScalar()) throw InvalidArgument(at(it->first.Mark()) + "expected a key name");
-    const std::string key = it->first.Scalar();
-    if (!contains(kKeys, key)) {
-      throw InvalidArgument(at(it->first.Mark()) + "unknown key " + inQuotes(key) + " (known keys: " + keyList() + ")");
-    }
-    if (!fields_.emplace(key, Entry{it->first, it->second}).second) {
-      throw InvalidArgument(at(it->first.Mark()) + "duplicate key " + inQuotes(key));
-    }
-  }
-
+  doc_.load(text);
   PolicyFileData d;
-  const YAML::Node& type = require("type", " ('linear' or 'rbf')");
+  const YAML::Node& type = doc_.require("type", " ('linear' or 'rbf')");
   if (!type.IsScalar() || (type.Scalar() != "linear" && type.Scalar() != "rbf")) {
-    throw InvalidArgument(at("type", type) + "expected 'linear' or 'rbf'" +
+    throw InvalidArgument(doc_.at("type", type) + "expected 'linear' or 'rbf'" +
                           (type.IsScalar() ? ", got " + inQuotes(type.Scalar()) : std::string()));
   }
   d.type = type.Scalar();
   const bool linear = d.type == "linear";
-  for (const auto& [key, entry] : fields_) {
+  for (const auto& [key, entry] : doc_.fields()) {
     if (linear ? contains(kRbfKeys, key) : contains(kLinearKeys, key)) {
-      throw InvalidArgument(at(entry.key.Mark()) + "key " + inQuotes(key) + " is not allowed for type " +
+      throw InvalidArgument(doc_.at(entry.first.Mark()) + "key " + inQuotes(key) + " is not allowed for type " +
                             inQuotes(d.type));
     }
   }
 
-  const Where where = [this](std::string_view field, int entry) { return atField(field, entry); };
-  d.inputs = names("inputs", require("inputs", ""));
+  const Where where = [this](std::string_view field, int entry) { return doc_.atField(field, entry); };
+  d.inputs = doc_.names("inputs", doc_.require("inputs", ""));
   // Before the matrices, whose row lengths are checked against the number of inputs.
   checkInputs(d.inputs, where);
-  d.max_control = vector("max_control", require("max_control", " (use [] for an unsquashed policy)"));
+  d.max_control = doc_.vector("max_control", doc_.require("max_control", " (use [] for an unsquashed policy)"));
   const auto D = static_cast<Index>(d.inputs.size());
   const std::string forType = " (required for type " + inQuotes(d.type) + ")";
   if (linear) {
-    d.weights = matrix("weights", require("weights", forType), D, "one per input");
-    d.bias = vector("bias", require("bias", forType));
+    d.weights = doc_.matrix("weights", doc_.require("weights", forType), D, "one per input");
+    d.bias = doc_.vector("bias", doc_.require("bias", forType));
   } else {
-    d.centres = matrix("centres", require("centres", forType), D, "one per input");
-    d.targets = matrix("targets", require("targets", forType), -1, "");
-    const YAML::Node& logHyper = require("log_hyper", forType);
-    d.log_hyper = d.targets.cols() > 0 ? matrix("log_hyper", logHyper, d.targets.cols(), "one per column of 'targets'")
-                                       : matrix("log_hyper", logHyper, -1, "");
+    d.centres = doc_.matrix("centres", doc_.require("centres", forType), D, "one per input");
+    d.targets = doc_.matrix("targets", doc_.require("targets", forType), -1, "");
+    const YAML::Node& logHyper = doc_.require("log_hyper", forType);
+    d.log_hyper = d.targets.cols() > 0
+                      ? doc_.matrix("log_hyper", logHyper, d.targets.cols(), "one per column of 'targets'")
+                      : doc_.matrix("log_hyper", logHyper, -1, "");
   }
   checkData(d, where);
   return d;
