@@ -7,6 +7,7 @@
 
 #include "pilco/core/check.hpp"
 #include "pilco/cost/distance_cost.hpp"
+#include "pilco/io/number_text.hpp"
 #include "pilco/plant/cart_double_pendulum.hpp"
 #include "pilco/plant/cart_pole.hpp"
 #include "pilco/plant/double_pendulum.hpp"
@@ -347,8 +348,8 @@ void registerCosts(CostRegistry& r) {
          }});
   const auto links = [](double l1, double l2) {
     YAML::Node def(YAML::NodeType::Sequence);
-    def.push_back(spec::formatNumber(l1));
-    def.push_back(spec::formatNumber(l2));
+    def.push_back(formatShortest(l1));
+    def.push_back(formatShortest(l2));
     return spec::array("link lengths [m], inner then outer", spec::number("", kPositive), 2, 2, def);
   };
   r.add({"double_pendulum_distance",

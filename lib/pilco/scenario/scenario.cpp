@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pilco/core/error.hpp"
+#include "pilco/io/number_text.hpp"
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/moments/trig.hpp"
 #include "pilco/scenario/registry.hpp"
@@ -421,14 +422,14 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     YAML::Node ordered(YAML::NodeType::Map);
     for (const auto& entry : plant) {
       ordered[entry.first.Scalar()] = entry.second;
-      if (entry.first.Scalar() == "control_hold") ordered["hold_time"] = spec::formatNumber(sc.simulator.tau);
+      if (entry.first.Scalar() == "control_hold") ordered["hold_time"] = formatShortest(sc.simulator.tau);
     }
     eff["plant"] = ordered;
   }
   if (sc.simulator.hold == ControlHold::FirstOrder && sc.simulator.tau > sc.simulator.dt) {
     check.fail({"plant", "hold_time"}, "plant.hold_time",
                "the foh rise time must not exceed the sampling time " +
-                   spec::formatNumber(sc.simulator.dt));
+                   formatShortest(sc.simulator.dt));
   }
   sc.simulator.relTol = plant["ode_relative_tolerance"].as<double>();
   sc.simulator.absTol = plant["ode_absolute_tolerance"].as<double>();

@@ -11,6 +11,9 @@
 #include <system_error>
 #include <variant>
 
+#include "pilco/io/number_text.hpp"
+#include "pilco/io/yaml_text.hpp"
+
 namespace pilco::spec {
 
 namespace {
@@ -86,22 +89,21 @@ bool isPlain(const YAML::Node& node) { return node.Tag() != "!"; }
 
 std::optional<double> parseDouble(const YAML::Node& node) {
   if (!node.IsScalar() || !isPlain(node)) return std::nullopt;
-  std::string text = node.Scalar();
-  if (!text.empty() && text[0] == '+') text.erase(0, 1);
+  std::string_view text = node.Scalar();
+  if (!text.empty() && text[0] == '+') text.remove_prefix(1);
   if (text.empty()) return std::nullopt;
-  // from_chars also reads "inf" and "nan"; a scenario wants finite numbers only.
+  // Decimal numbers only: not YAML's .inf and .nan, nor the words "inf" and "nan".
   const char first = text[0] == '-' ? (text.size() > 1 ? text[1] : '\0') : text[0];
   if (!(std::isdigit(static_cast<unsigned char>(first)) || first == '.')) return std::nullopt;
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
+  const ParsedNumber parsed = parseNumber(text);
+  if (parsed.status != NumberStatus::ok) return std::nullopt;
+  return parsed.value;
 }
 
 std::string rangeText(const Range& r) {
   std::vector<std::string> parts;
-  if (r.min) parts.push_back((r.exclusiveMin ? "> " : ">= ") + formatNumber(*r.min));
-  if (r.max) parts.push_back((r.exclusiveMax ? "< " : "<= ") + formatNumber(*r.max));
+  if (r.min) parts.push_back((r.exclusiveMin ? "> " : ">= ") + formatShortest(*r.min));
+  if (r.max) parts.push_back((r.exclusiveMax ? "< " : "<= ") + formatShortest(*r.max));
   return join(parts, " and ");
 }
 
@@ -275,7 +277,7 @@ void dump(const Json& json, int indent, std::string& out) {
 Json jsonValue(const YAML::Node& value, const Node& spec) {
   switch (spec.kind) {
     case Kind::Number:
-    case Kind::Integer: return {Raw{formatNumber(*parseDouble(value))}};
+    case Kind::Integer: return {Raw{formatShortest(*parseDouble(value))}};
     case Kind::Boolean: return {Raw{value.Scalar()}};
     case Kind::String: return {value.Scalar()};
     case Kind::Array: {
@@ -323,8 +325,8 @@ Json schemaOf(const Node& spec) {
       out.emplace_back("type", Json{std::string(spec.kind == Kind::Number ? "number" : "integer")});
       describe();
       const Range& r = spec.range;
-      if (r.min) out.emplace_back(r.exclusiveMin ? "exclusiveMinimum" : "minimum", Json{Raw{formatNumber(*r.min)}});
-      if (r.max) out.emplace_back(r.exclusiveMax ? "exclusiveMaximum" : "maximum", Json{Raw{formatNumber(*r.max)}});
+      if (r.min) out.emplace_back(r.exclusiveMin ? "exclusiveMinimum" : "minimum", Json{Raw{formatShortest(*r.min)}});
+      if (r.max) out.emplace_back(r.exclusiveMax ? "exclusiveMaximum" : "maximum", Json{Raw{formatShortest(*r.max)}});
       withDefault();
       return {out};
     }
@@ -397,8 +399,7 @@ void emit(YAML::Emitter& e, const YAML::Node& node) {
     case YAML::NodeType::Scalar: {
       const std::string& t = node.Scalar();
       const bool ambiguous = t.empty() || parseDouble(node.Tag() == "!" ? YAML::Node(t) : node) ||
-                             t == "true" || t == "false" || t == "True" || t == "False" ||
-                             t == "null" || t == "~" || t == "yes" || t == "no";
+                             t == "~" || isYamlReservedWord(t);
       if (node.Tag() == "!" && ambiguous) {
         e << YAML::DoubleQuoted << t;
       } else {
@@ -415,7 +416,7 @@ void emit(YAML::Emitter& e, const YAML::Node& node) {
 NodePtr number(std::string description, Range range, std::optional<double> def) {
   auto n = make(Kind::Number, std::move(description));
   n->range = range;
-  if (def) n->defaultValue = YAML::Node(formatNumber(*def));
+  if (def) n->defaultValue = YAML::Node(formatShortest(*def));
   return n;
 }
 
@@ -501,12 +502,6 @@ Eigen::VectorXd vectorOf(const YAML::Node& list) {
 }
 
 std::string joinNames(const std::vector<std::string>& names) { return join(names, ", "); }
-
-std::string formatNumber(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 std::string location(const std::string& source, const YAML::Mark& mark) {
   if (mark.is_null()) return source;

@@ -83,9 +83,6 @@ Eigen::VectorXd vectorOf(const YAML::Node& list);
 /// "a, b, c".
 std::string joinNames(const std::vector<std::string>& names);
 
-/// Formats a double as the shortest text that reads back to the same value.
-std::string formatNumber(double value);
-
 /// Where a node came from, for messages: "file:line:col".
 std::string location(const std::string& source, const YAML::Mark& mark);
 

@@ -17,12 +17,6 @@ namespace pilco {
 
 namespace {
 
-/// The optimiser's progress callback that stops it once *stop is set (none without a flag).
-std::function<bool(const MinimiseProgress&)> continueUnlessStopped(const std::atomic<bool>* stop) {
-  if (stop == nullptr) return {};
-  return [stop](const MinimiseProgress&) { return !stop->load(); };
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
