@@ -1,6 +1,7 @@
 #include "pilco/io/trajectory_file.hpp"
 
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 #include "pilco/core/error.hpp"
@@ -38,7 +39,8 @@ void checkColumnNames(const std::vector<std::string_view>& names, const std::str
   }
 }
 
-std::string formatTable(const TrajectoryTable& table, std::string_view what) {
+std::string formatTable(const TrajectoryTable& table, std::string_view what, MissingValues missing) {
+  const bool emptyForNaN = missing == MissingValues::Empty;
   const std::string where = std::string(what) + ": ";
   checkColumnNames(std::vector<std::string_view>(table.columns.begin(), table.columns.end()), where);
   if (table.values.cols() != static_cast<Index>(table.columns.size())) {
@@ -48,7 +50,7 @@ std::string formatTable(const TrajectoryTable& table, std::string_view what) {
   for (Index i = 0; i < table.values.rows(); ++i) {
     for (Index j = 0; j < table.values.cols(); ++j) {
       const double value = table.values(i, j);
-      if (!std::isfinite(value)) {
+      if (!std::isfinite(value) && !(emptyForNaN && std::isnan(value))) {
         throw InvalidArgument(where + "row " + std::to_string(i + 1) + ", column " + std::to_string(j + 1) + " (" +
                               inQuotes(table.columns[static_cast<std::size_t>(j)]) + "): " + formatShortest(value) +
                               " is not allowed (values must be finite)");
@@ -74,7 +76,7 @@ std::string formatTable(const TrajectoryTable& table, std::string_view what) {
   for (Index i = 0; i < table.values.rows(); ++i) {
     for (Index j = 0; j < table.values.cols(); ++j) {
       if (j > 0) text += ',';
-      appendShortest(text, table.values(i, j));
+      if (!std::isnan(table.values(i, j))) appendShortest(text, table.values(i, j));
     }
     text += '\n';
   }
@@ -113,13 +115,15 @@ bool isValidColumnName(std::string_view name) {
   return true;
 }
 
-std::string formatCsv(const TrajectoryTable& table) { return formatTable(table, "trajectory table"); }
-
-void writeCsv(const std::filesystem::path& path, const TrajectoryTable& table) {
-  writeFileAtomically(path, formatTable(table, "trajectory file '" + path.string() + "'"));
+std::string formatCsv(const TrajectoryTable& table, MissingValues missing) {
+  return formatTable(table, "trajectory table", missing);
 }
 
-TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName) {
+void writeCsv(const std::filesystem::path& path, const TrajectoryTable& table, MissingValues missing) {
+  writeFileAtomically(path, formatTable(table, "trajectory file '" + path.string() + "'", missing));
+}
+
+TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName, MissingValues missing) {
   TrajectoryTable table;
   std::vector<double> rowMajor;
   std::vector<std::string_view> fields;
@@ -169,6 +173,10 @@ TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName) {
         rowMajor.push_back(number.value);
         continue;
       }
+      if (fields[j].empty() && missing == MissingValues::Empty) {
+        rowMajor.push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
       const std::string column = where + "column " + std::to_string(j + 1) + " (" + inQuotes(table.columns[j]) + "): ";
       if (fields[j].empty()) throw InvalidArgument(column + "empty field, expected a number");
       switch (number.status) {
@@ -194,6 +202,8 @@ TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName) {
   return table;
 }
 
-TrajectoryTable readCsv(const std::filesystem::path& path) { return parseCsv(readFile(path), path.string()); }
+TrajectoryTable readCsv(const std::filesystem::path& path, MissingValues missing) {
+  return parseCsv(readFile(path), path.string(), missing);
+}
 
 }  // namespace pilco

@@ -30,6 +30,10 @@ struct TrajectoryTable {
   std::vector<std::string> comments;  // written as "# <comment>" lines before the header
 };
 
+/// Whether a table may hold missing values: NaN in the values, an empty field in the text (for
+/// records where a figure does not apply, such as trials.csv). Trajectories have none.
+enum class MissingValues { Rejected, Empty };
+
 /// The characters allowed in a column name (for messages).
 inline constexpr std::string_view kColumnNameCharacters = "letters, digits and _ . ( ) [ ] -";
 
@@ -39,20 +43,25 @@ inline constexpr std::string_view kColumnNameCharacters = "letters, digits and _
 /// The CSV text of `table`. Throws InvalidArgument for an invalid or duplicate column name,
 /// values whose column count differs from the names, a non-finite value (naming its row and
 /// column, 1-based) or a comment containing a line break.
-[[nodiscard]] std::string formatCsv(const TrajectoryTable& table);
+/// With MissingValues::Empty, NaN is written as an empty field (infinities are still refused).
+[[nodiscard]] std::string formatCsv(const TrajectoryTable& table, MissingValues missing = MissingValues::Rejected);
 
 /// formatCsv written with writeFileAtomically. Throws InvalidArgument (bad table, message
 /// naming the file) or IoError (filesystem).
-void writeCsv(const std::filesystem::path& path, const TrajectoryTable& table);
+void writeCsv(const std::filesystem::path& path, const TrajectoryTable& table,
+              MissingValues missing = MissingValues::Rejected);
 
 /// Parses CSV text. Throws InvalidArgument whose message starts with "<sourceName>:<line>:"
 /// (1-based) and names the column where one is at fault, e.g.
 ///   "t.csv:4: column 3 ('theta'): 'abc' is not a number"
 ///   "t.csv:5: 3 fields, expected 7 (header has 7 columns)"
-[[nodiscard]] TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName);
+/// With MissingValues::Empty, an empty field reads as NaN.
+[[nodiscard]] TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName,
+                                       MissingValues missing = MissingValues::Rejected);
 
 /// parseCsv of the file's contents, with the path as source name. Throws IoError when the
 /// file cannot be read.
-[[nodiscard]] TrajectoryTable readCsv(const std::filesystem::path& path);
+[[nodiscard]] TrajectoryTable readCsv(const std::filesystem::path& path,
+                                      MissingValues missing = MissingValues::Rejected);
 
 }  // namespace pilco

@@ -1,5 +1,6 @@
 #include "pilco/learn/learning_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "pilco/learn/stages.hpp"
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/spec.hpp"
 #include "pilco/scenario/trajectory.hpp"
 #include "pilco/train/gp_training.hpp"
 #include "pilco/train/model_io.hpp"
@@ -57,84 +59,49 @@ const char* const kTrialColumns[] = {"trial",         "iteration",     "data_poi
                                      "learn_seconds",  "rollout_seconds", "optimiser_iterations",
                                      "evaluations"};
 
-void appendField(std::string& out, double value) {
-  if (std::isfinite(value)) appendShortest(out, value);  // empty: does not apply
-}
-
 std::string formatTrials(const std::vector<TrialRecord>& records) {
-  std::string out = "# pilco run: one row per trial; empty fields do not apply\n";
-  for (const char* c : kTrialColumns) {
-    if (out.back() != '\n') out += ',';
-    out += c;
+  TrajectoryTable table;
+  table.comments = {"pilco run: one row per trial; empty fields do not apply"};
+  table.columns.assign(std::begin(kTrialColumns), std::end(kTrialColumns));
+  table.values.resize(static_cast<Index>(records.size()), static_cast<Index>(table.columns.size()));
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const TrialRecord& r = records[k];
+    table.values.row(static_cast<Index>(k)) << static_cast<double>(r.trial), static_cast<double>(r.iteration),
+        static_cast<double>(r.dataPoints), r.predictedCost, r.realCost, r.finalCost, static_cast<double>(r.steps),
+        r.solved ? 1.0 : 0.0, r.trainSeconds, r.learnSeconds, r.rolloutSeconds,
+        static_cast<double>(r.optimiserIterations), static_cast<double>(r.evaluations);
   }
-  out += '\n';
-  for (const auto& r : records) {
-    const double fields[] = {static_cast<double>(r.trial), static_cast<double>(r.iteration),
-                             static_cast<double>(r.dataPoints), r.predictedCost, r.realCost,
-                             r.finalCost, static_cast<double>(r.steps), r.solved ? 1.0 : 0.0,
-                             r.trainSeconds, r.learnSeconds, r.rolloutSeconds,
-                             static_cast<double>(r.optimiserIterations),
-                             static_cast<double>(r.evaluations)};
-    bool first = true;
-    for (const double f : fields) {
-      if (!first) out += ',';
-      first = false;
-      appendField(out, f);
-    }
-    out += '\n';
-  }
-  return out;
+  return formatCsv(table, MissingValues::Empty);
 }
 
 std::vector<TrialRecord> parseTrials(const std::string& text, const std::string& source) {
+  TrajectoryTable table;
+  try {
+    table = parseCsv(text, source, MissingValues::Empty);
+  } catch (const InvalidArgument& e) {
+    throw IoError(e.what());  // a damaged run folder, not a bad argument
+  }
+  if (!std::equal(table.columns.begin(), table.columns.end(), std::begin(kTrialColumns), std::end(kTrialColumns)))
+    throw IoError(source + ": the columns are not those of a trials table (" + spec::joinNames(table.columns) + ")");
   std::vector<TrialRecord> records;
-  std::istringstream in(text);
-  std::string line;
-  int lineNo = 0;
-  bool header = false;
-  constexpr std::size_t kColumns = std::size(kTrialColumns);
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    std::vector<double> f;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', start);
-      const std::string field = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      if (field.empty()) {
-        f.push_back(kNaN);
-      } else {
-        const ParsedNumber n = parseNumber(field);
-        if (n.status != NumberStatus::ok)
-          throw IoError(source + ":" + std::to_string(lineNo) + ": '" + field + "' is not a number");
-        f.push_back(n.value);
-      }
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    if (f.size() != kColumns)
-      throw IoError(source + ":" + std::to_string(lineNo) + ": " + std::to_string(f.size()) +
-                    " fields, expected " + std::to_string(kColumns));
+  for (Index k = 0; k < table.values.rows(); ++k) {
+    const auto f = table.values.row(k);
     TrialRecord r;
-    r.trial = static_cast<Index>(f[0]);
-    r.iteration = static_cast<Index>(f[1]);
-    r.dataPoints = static_cast<Index>(f[2]);
-    r.predictedCost = f[3];
-    r.realCost = f[4];
-    r.finalCost = f[5];
-    r.steps = static_cast<Index>(f[6]);
-    r.solved = f[7] != 0;
-    r.trainSeconds = f[8];
-    r.learnSeconds = f[9];
-    r.rolloutSeconds = f[10];
-    r.optimiserIterations = static_cast<Index>(f[11]);
-    r.evaluations = static_cast<Index>(f[12]);
+    r.trial = static_cast<Index>(f(0));
+    r.iteration = static_cast<Index>(f(1));
+    r.dataPoints = static_cast<Index>(f(2));
+    r.predictedCost = f(3);
+    r.realCost = f(4);
+    r.finalCost = f(5);
+    r.steps = static_cast<Index>(f(6));
+    r.solved = f(7) != 0;
+    r.trainSeconds = f(8);
+    r.learnSeconds = f(9);
+    r.rolloutSeconds = f(10);
+    r.optimiserIterations = static_cast<Index>(f(11));
+    r.evaluations = static_cast<Index>(f(12));
     if (r.trial != static_cast<Index>(records.size()))
-      throw IoError(source + ":" + std::to_string(lineNo) + ": trial " + std::to_string(r.trial) +
+      throw IoError(source + ": row " + std::to_string(k + 1) + ": trial " + formatShortest(f(0)) +
                     " out of order (expected " + std::to_string(records.size()) + ")");
     records.push_back(r);
   }

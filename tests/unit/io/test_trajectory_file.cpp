@@ -1,4 +1,5 @@
 // Trajectory CSV files: exact numbers, comments, and the reader's error messages.
+#include <cmath>
 #include <limits>
 
 #include "io_testing.hpp"
@@ -213,4 +214,26 @@ TEST_CASE("readCsv names the file in its messages", "[io]") {
   writePlain(dir / "bad.csv", "t,x\n0,zero\n");
   REQUIRE_THROWS_MATCHES(readCsv(dir / "bad.csv"), InvalidArgument,
                          Message((dir / "bad.csv").string() + ":2: column 2 ('x'): 'zero' is not a number"));
+}
+
+TEST_CASE("tables with missing values write NaN as an empty field and read it back as NaN", "[io]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  TrajectoryTable table;
+  table.columns = {"trial", "cost"};
+  table.values.resize(2, 2);
+  table.values << 0, nan, 1, 0.25;
+  const std::string text = formatCsv(table, MissingValues::Empty);
+  CHECK(text == "trial,cost\n0,\n1,0.25\n");
+  const TrajectoryTable back = parseCsv(text, "r.csv", MissingValues::Empty);
+  REQUIRE(back.values.rows() == 2);
+  CHECK(std::isnan(back.values(0, 1)));
+  CHECK(back.values(1, 1) == 0.25);
+  // Trajectories have no missing values: an empty field and NaN stay errors by default.
+  REQUIRE_THROWS_MATCHES(parseCsv(text, "t.csv"), InvalidArgument,
+                         Message("t.csv:2: column 2 ('cost'): empty field, expected a number"));
+  REQUIRE_THROWS_AS(formatCsv(table), InvalidArgument);
+  // Infinities are never missing values.
+  table.values(0, 1) = std::numeric_limits<double>::infinity();
+  REQUIRE_THROWS_AS(formatCsv(table, MissingValues::Empty), InvalidArgument);
+  REQUIRE_THROWS_AS(parseCsv("trial,cost\n0,inf\n", "r.csv", MissingValues::Empty), InvalidArgument);
 }
