@@ -18,6 +18,7 @@
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/io/yaml_text.hpp"
+#include "pilco/io/yaml_writer.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/learn/prediction_table.hpp"
@@ -140,25 +141,25 @@ int runEvaluate(const EvaluateOptions& options) {
     writeFileAtomically(dir / "gradient.yaml", text);
   }
 
-  std::string summary = "# pilco evaluate: expected cost of a policy on a model, and real rollouts\n";
-  summary += "scenario: " + options.scenario + "\nmodel: " + options.model + "\npolicy: " + options.policy + "\n";
-  summary += "horizon: " + std::to_string(problem.horizon) + "\ndiscount: " + number(problem.discount) + "\n";
-  summary += "start_means: " + std::to_string(problem.startMeans.cols()) + "\n";
-  summary += "expected_cost: " + number(value.J) + "\n";
-  if (options.gradient) summary += "gradient_norm: " + number(value.dJdp.norm()) + "\n";
-  summary += "rollouts:";
-  if (rollouts.empty()) summary += " []";
-  summary += "\n";
+  YamlWriter summary;
+  summary.comment("pilco evaluate: expected cost of a policy on a model, and real rollouts").beginMap();
+  summary.text("scenario", options.scenario).text("model", options.model).text("policy", options.policy);
+  summary.integer("horizon", problem.horizon).number("discount", problem.discount);
+  summary.integer("start_means", problem.startMeans.cols()).number("expected_cost", value.J);
+  if (options.gradient) summary.number("gradient_norm", value.dJdp.norm());
+  summary.key("rollouts").beginSeq();
   double realSum = 0;
   for (std::size_t k = 0; k < rollouts.size(); ++k) {
     const auto& o = outcomes[k];
     realSum += o.realCost;
-    summary += "  - {file: " + trialFileName(static_cast<Index>(k)) + ", seed: " + std::to_string(rollouts[k].seed) +
-               ", real_cost: " + number(o.realCost) + ", steps: " + std::to_string(o.steps) +
-               ", solved: " + (o.solved ? "true" : "false") + "}\n";
+    summary.beginMap().text("file", trialFileName(static_cast<Index>(k)));
+    summary.unsignedInteger("seed", rollouts[k].seed).number("real_cost", o.realCost);
+    summary.integer("steps", o.steps).boolean("solved", o.solved).endMap();
   }
-  if (!rollouts.empty()) summary += "real_cost_mean: " + number(realSum / static_cast<double>(rollouts.size())) + "\n";
-  writeFileAtomically(dir / "summary.yaml", summary);
+  summary.endSeq();
+  if (!rollouts.empty()) summary.number("real_cost_mean", realSum / static_cast<double>(rollouts.size()));
+  summary.endMap();
+  writeFileAtomically(dir / "summary.yaml", summary.str());
   log->info("results written to {}", dir.string());
   return kSuccess;
 }

@@ -18,6 +18,7 @@
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/io/yaml_text.hpp"
+#include "pilco/io/yaml_writer.hpp"
 #include "pilco/learn/prediction_table.hpp"
 #include "pilco/learn/stages.hpp"
 #include "pilco/learn/trial_outcome.hpp"
@@ -122,38 +123,22 @@ struct LearningFigures {
 };
 
 std::string formatFigures(const LearningFigures& f) {
-  std::string out = "# pilco policy optimisation of one iteration\n";
-  const auto number = [&](const char* key, double v) {
-    out += key;
-    out += ": ";
-    appendYamlNumber(out, v);
-    out += '\n';
-  };
-  number("data_points", static_cast<double>(f.dataPoints));
-  number("train_seconds", f.trainSeconds);
-  number("initial_cost", f.initialCost);
-  number("predicted_cost", f.predictedCost);
-  number("iterations", static_cast<double>(f.iterations));
-  number("evaluations", static_cast<double>(f.evaluations));
-  number("failed_evaluations", static_cast<double>(f.failedEvaluations));
-  number("limited_steps", static_cast<double>(f.limitedSteps));
-  out += "status: " + f.status + "\n";
-  number("seconds", f.seconds);
-  out += "start: " + f.start + "\n";
+  YamlWriter w;
+  w.comment("pilco policy optimisation of one iteration").beginMap();
+  w.integer("data_points", f.dataPoints).number("train_seconds", f.trainSeconds);
+  w.number("initial_cost", f.initialCost).number("predicted_cost", f.predictedCost);
+  w.integer("iterations", f.iterations).integer("evaluations", f.evaluations);
+  w.integer("failed_evaluations", f.failedEvaluations).integer("limited_steps", f.limitedSteps);
+  w.text("status", f.status).number("seconds", f.seconds).text("start", f.start);
   if (!f.otherStarts.empty()) {
-    out += "other_starts:\n";
+    w.key("other_starts").beginSeq();
     for (const SearchStart& o : f.otherStarts) {
-      out += "  - start: " + o.start + "\n";
-      out += "    initial_cost: ";
-      appendYamlNumber(out, o.initialCost);
-      out += "\n    predicted_cost: ";
-      appendYamlNumber(out, o.predictedCost);
-      out += "\n    evaluations: ";
-      appendYamlNumber(out, static_cast<double>(o.evaluations));
-      out += "\n";
+      w.beginMap().text("start", o.start).number("initial_cost", o.initialCost);
+      w.number("predicted_cost", o.predictedCost).integer("evaluations", o.evaluations).endMap();
     }
+    w.endSeq();
   }
-  return out;
+  return w.endMap().str();
 }
 
 LearningFigures readFigures(const fs::path& path) {
@@ -471,15 +456,11 @@ struct RunFile {
 };
 
 std::string formatRunFile(const RunFile& r) {
-  std::ostringstream out;
-  out << "# pilco run: what `pilco run --resume` continues with\n";
-  YAML::Emitter e;
-  e << YAML::BeginMap << YAML::Key << "scenario" << YAML::Value << r.scenarioSource
-    << YAML::Key << "seed" << YAML::Value << r.seed << YAML::Key << "iterations" << YAML::Value
-    << r.iterations << YAML::Key << "stop_when_solved" << YAML::Value << r.stopWhenSolved
-    << YAML::EndMap;
-  out << e.c_str() << "\n";
-  return out.str();
+  YamlWriter w;
+  w.comment("pilco run: what `pilco run --resume` continues with").beginMap();
+  w.text("scenario", r.scenarioSource).unsignedInteger("seed", r.seed);
+  w.integer("iterations", r.iterations).boolean("stop_when_solved", r.stopWhenSolved);
+  return w.endMap().str();
 }
 
 RunFile readRunFile(const fs::path& path) {
