@@ -31,8 +31,8 @@ void logLearningResult(spdlog::logger& log, const PolicyLearningResult& r) {
            r.iterations, r.evaluations,
            r.failedEvaluations > 0 ? " of which " + std::to_string(r.failedEvaluations) + " failed" : std::string(),
            r.limitedSteps > 0 ? ", " + std::to_string(r.limitedSteps) + " steps cut back to max_step" : std::string(),
-           r.status, r.seconds);
-  if (r.status == "Start_Point_Failed")
+           statusName(r.status), r.seconds);
+  if (r.status == OptimiserStatus::StartPointFailed)
     log.error("the start policy cannot be evaluated on this model; it is kept unchanged");
 }
 

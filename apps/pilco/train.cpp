@@ -62,7 +62,7 @@ int runTrain(const TrainOptions& options) {
     log->info("{}: noise std {:.4g}, signal std {:.4g}, signal-to-noise {:.4g}; objective {:.8g} -> {:.8g}; "
               "{} iterations ({}), {:.2f} s{}",
               o.name, o.noiseStd, o.signalStd, o.signalToNoise, o.objectiveBefore, o.objectiveAfter,
-              o.iterations, o.status, o.seconds,
+              o.iterations, statusName(o.status), o.seconds,
               o.restarts > 0 ? ", " + std::to_string(o.restarts) + " restarts with more noise" : "");
   }
   writeModelFile(options.out, modelFileData(scenario, result));

@@ -185,7 +185,7 @@ void benchTraining() {
       std::printf("%-38s %5ld %9.2f %6ld %6ld %12.6g %12.6g %9.4f  %s\n", name, static_cast<long>(n), seconds,
                   static_cast<long>(r.sparseIterations), static_cast<long>(r.sparseEvaluations),
                   r.sparseObjectiveBefore, r.sparseObjectiveAfter, heldOutError(r.model, test),
-                  r.sparseStatus.c_str());
+                  statusText(r.sparseStatus).c_str());
     } else {
       std::printf("%-38s %5ld %9.2f %6s %6s %12s %12s %9.4f\n", name, static_cast<long>(n), seconds, "-", "-", "-",
                   "-", heldOutError(r.model, test));

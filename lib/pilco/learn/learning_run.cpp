@@ -356,7 +356,7 @@ class Run {
       o.signalStd = std::exp(r.model.hyp(D, a));
       o.noiseStd = std::exp(r.model.hyp(D + 1, a));
       o.signalToNoise = o.signalStd / o.noiseStd;
-      o.status = "Training_Failed";
+      o.status = OptimiserStatus::TrainingFailed;
       r.outputs.push_back(o);
     }
     return r;
@@ -381,7 +381,7 @@ class Run {
       obs_.warning(iterationText(i) + ": the policy search failed (" + e.what() + "); the previous policy is kept");
       f.initialCost = kNaN;
       f.predictedCost = kNaN;
-      f.status = "Failed";
+      f.status = statusText(OptimiserStatus::Failed);
       writeFileAtomically(file(stageFileName("learning", i, "yaml")), formatFigures(f));
       writePolicyFile(file(stageFileName("policy", i, "yaml")), policyFileData(sc_, *start));
       return true;
@@ -432,7 +432,7 @@ class Run {
     f.evaluations = r.evaluations;
     f.failedEvaluations = r.failedEvaluations;
     f.limitedSteps = r.limitedSteps;
-    f.status = r.status;
+    f.status = statusText(r.status);
     f.seconds = r.seconds;
     writeFileAtomically(file(stageFileName("learning", i, "yaml")), formatFigures(f));
     // Last: the policy file marks the stage as done.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -99,17 +100,17 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     x0 = x0.cwiseMax(ms.lower).cwiseMin(ms.upper);
   }
   StallRule stall(settings.stallIterations, settings.stallTolerance);
-  std::string ownStop;  // why the optimisation was ended here, if it was
+  std::optional<OptimiserStatus> ownStop;  // why the optimisation was ended here, if it was
   ms.progress = [&](const MinimiseProgress& p) {
     const double seconds = elapsed();
     if (settings.progress) settings.progress({p.iteration, p.evaluations, p.value, p.bestValue, seconds});
     if (settings.stop != nullptr && settings.stop->load()) return false;
     if (stall.stalled(p.bestValue)) {
-      ownStop = "Stalled";
+      ownStop = OptimiserStatus::Stalled;
       return false;
     }
     if (settings.maxSeconds > 0 && seconds >= settings.maxSeconds) {
-      ownStop = "Time_Limit";
+      ownStop = OptimiserStatus::TimeLimit;
       return false;
     }
     return true;
@@ -126,8 +127,8 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     result.evaluations = r.evaluations;
     result.failedEvaluations = r.failedEvaluations;
     result.limitedSteps = r.limitedSteps;
-    result.status = r.status == "Stopped_By_Caller" && !ownStop.empty() ? ownStop : r.status;
-    result.interrupted = result.status == "Stopped_By_Caller";
+    result.status = r.status == OptimiserStatus::StoppedByCaller && ownStop ? *ownStop : r.status;
+    result.interrupted = result.status == OptimiserStatus::StoppedByCaller;
   } catch (const NumericalError&) {
     // The start itself cannot be evaluated: keep it, so that a long run goes on.
     result.policy = start.clone();
@@ -135,7 +136,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     result.value = result.initialValue;
     result.evaluations = 1;
     result.failedEvaluations = 1;
-    result.status = "Start_Point_Failed";
+    result.status = OptimiserStatus::StartPointFailed;
   }
   result.seconds = elapsed();
   result.evaluationSeconds = evaluationSeconds;
@@ -173,7 +174,7 @@ MultiStartResult learnPolicyFromStarts(const PolicyEvaluationProblem& problem,
   for (Index k = 0; k < count; ++k) {
     const PolicyLearningResult& r = out.searches[static_cast<std::size_t>(k)];
     out.interrupted = out.interrupted || r.interrupted;
-    if (r.status != "Start_Point_Failed" && std::isfinite(r.value) && r.value < bestValue) {
+    if (r.status != OptimiserStatus::StartPointFailed && std::isfinite(r.value) && r.value < bestValue) {
       bestValue = r.value;
       out.best = k;
     }

@@ -92,7 +92,7 @@ struct PolicyLearningResult {
   double value = 0;                ///< J of `policy`
   Index iterations = 0, evaluations = 0, failedEvaluations = 0;
   Index limitedSteps = 0;          ///< trial points refused for lying beyond maxStep
-  std::string status;              ///< Ipopt's status, "Stopped_By_Caller", "Stalled", ...
+  OptimiserStatus status = OptimiserStatus::UnknownStatus;  ///< minimise's, or Stalled, TimeLimit, StartPointFailed
   bool interrupted = false;        ///< stopped through settings.stop
   double seconds = 0;
   double evaluationSeconds = 0;    ///< of `seconds`, spent evaluating J and dJ/dp

@@ -28,7 +28,7 @@ SearchStart searchStart(const std::string& name, const PolicyLearningResult& r) 
 
 }  // namespace
 
-bool startFailed(const PolicyLearningResult& r) { return r.status == "Start_Point_Failed"; }
+bool startFailed(const PolicyLearningResult& r) { return r.status == OptimiserStatus::StartPointFailed; }
 
 GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSettings& settings,
                                  const GpModel* previous, const StageReport& report,
@@ -45,7 +45,7 @@ GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSetti
   if (result.sparse)
     report.say(label + "inducing inputs: FITC objective " + formatShortest(result.sparseObjectiveBefore) +
                " -> " + formatShortest(result.sparseObjectiveAfter) + ", " +
-               std::to_string(result.sparseIterations) + " iterations (" + result.sparseStatus + ")");
+               std::to_string(result.sparseIterations) + " iterations (" + statusText(result.sparseStatus) + ")");
   report.say(label + "model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");
   for (const auto& o : result.outputs)
     if (o.signalToNoise > kSignalToNoiseWarning)
@@ -85,7 +85,7 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
     for (std::size_t k = 0; k < searches.searches.size(); ++k) {
       const PolicyLearningResult& s = searches.searches[k];
       report.say(label + "search from the " + startName(k) + " policy: J " + shortNumber(s.initialValue) +
-                 " -> " + shortNumber(s.value) + " (" + s.status + ")" +
+                 " -> " + shortNumber(s.value) + " (" + statusText(s.status) + ")" +
                  (static_cast<Index>(k) == searches.best ? ", the best" : ""));
     }
   }
@@ -130,7 +130,7 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
       return out;
     }
     report.say(label + "search from the " + startName(k) + " policy: J " + shortNumber(again.initialValue) +
-               " -> " + shortNumber(again.value) + " (" + again.status + ")");
+               " -> " + shortNumber(again.value) + " (" + statusText(again.status) + ")");
     if (!startFailed(again) && again.value < r.value) {
       out.otherStarts.push_back(searchStart(out.start, r));
       out.start = startName(k);

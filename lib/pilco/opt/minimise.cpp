@@ -46,29 +46,30 @@ void limitBlasThreads() {
   });
 }
 
-const char* statusName(Ipopt::ApplicationReturnStatus status) {
+OptimiserStatus optimiserStatus(Ipopt::ApplicationReturnStatus status) {
+  using S = OptimiserStatus;
   switch (status) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded: return S::SolveSucceeded;
+    case Ipopt::Solved_To_Acceptable_Level: return S::SolvedToAcceptableLevel;
+    case Ipopt::Infeasible_Problem_Detected: return S::InfeasibleProblemDetected;
+    case Ipopt::Search_Direction_Becomes_Too_Small: return S::SearchDirectionBecomesTooSmall;
+    case Ipopt::Diverging_Iterates: return S::DivergingIterates;
+    case Ipopt::User_Requested_Stop: return S::UserRequestedStop;
+    case Ipopt::Feasible_Point_Found: return S::FeasiblePointFound;
+    case Ipopt::Maximum_Iterations_Exceeded: return S::MaximumIterationsExceeded;
+    case Ipopt::Restoration_Failed: return S::RestorationFailed;
+    case Ipopt::Error_In_Step_Computation: return S::ErrorInStepComputation;
+    case Ipopt::Maximum_CpuTime_Exceeded: return S::MaximumCpuTimeExceeded;
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return S::NotEnoughDegreesOfFreedom;
+    case Ipopt::Invalid_Problem_Definition: return S::InvalidProblemDefinition;
+    case Ipopt::Invalid_Option: return S::InvalidOption;
+    case Ipopt::Invalid_Number_Detected: return S::InvalidNumberDetected;
+    case Ipopt::Unrecoverable_Exception: return S::UnrecoverableException;
+    case Ipopt::NonIpopt_Exception_Thrown: return S::NonIpoptExceptionThrown;
+    case Ipopt::Insufficient_Memory: return S::InsufficientMemory;
+    case Ipopt::Internal_Error: return S::InternalError;
   }
-  return "Unknown_Status";
+  return S::UnknownStatus;
 }
 
 /// One evaluation of the objective: value and gradient at one point.
@@ -437,12 +438,11 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   result.limitedSteps = nlp->limitedSteps();
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
   result.iterations = Ipopt::IsValid(statistics) ? statistics->IterationCount() : nlp->iterations();
-  result.status = nlp->exhausted()           ? "Maximum_Evaluations_Exceeded"
-                  : nlp->lineSearchStalled() ? "Line_Search_Stalled"
-                  : nlp->stoppedByCaller() ? "Stopped_By_Caller"
-                                           : statusName(status);
-  result.converged =
-      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  result.status = nlp->exhausted()           ? OptimiserStatus::MaximumEvaluationsExceeded
+                  : nlp->lineSearchStalled() ? OptimiserStatus::LineSearchStalled
+                  : nlp->stoppedByCaller() ? OptimiserStatus::StoppedByCaller
+                                           : optimiserStatus(status);
+  result.converged = converged(optimiserStatus(status));
   return result;
 }
 

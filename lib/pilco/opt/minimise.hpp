@@ -47,6 +47,7 @@
 #include <string>
 
 #include "pilco/core/types.hpp"
+#include "pilco/opt/optimiser_status.hpp"
 
 namespace pilco {
 
@@ -151,10 +152,9 @@ struct MinimiseResult {
   Index evaluations = 0;    ///< calls of f (distinct points), the start point included
   Index failedEvaluations = 0;  ///< of which failed (NumericalError or non-finite result)
   Index limitedSteps = 0;  ///< trial points refused unevaluated for lying beyond maxStep
-  /// Ipopt's return status as text, e.g. "Solve_Succeeded", "Solved_To_Acceptable_Level",
-  /// "Maximum_Iterations_Exceeded", "Maximum_CpuTime_Exceeded", "Restoration_Failed", and our
-  /// own "Maximum_Evaluations_Exceeded", "Line_Search_Stalled" and "Stopped_By_Caller".
-  std::string status;
+  /// Ipopt's return status (SolveSucceeded, MaximumIterationsExceeded, RestorationFailed, ...)
+  /// or the optimiser's own MaximumEvaluationsExceeded, LineSearchStalled and StoppedByCaller.
+  OptimiserStatus status = OptimiserStatus::UnknownStatus;
   bool converged = false;  ///< status is Solve_Succeeded or Solved_To_Acceptable_Level
 };
 

@@ -80,7 +80,7 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
       out.objectiveBefore = r.initialValue;
       out.objectiveAfter = r.value;
       out.iterations = r.iterations;
-      out.status = stalled ? "Stalled" : r.status;
+      out.status = stalled ? OptimiserStatus::Stalled : r.status;
       start = r.x;
       break;
     } catch (const NumericalError&) {
@@ -88,7 +88,7 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
       // start (a previous model may carry a degenerate noise level), then raise the noise to
       // where the kernel matrix factorises (noise/signal of about sqrt(n eps)) and beyond.
       if (attempt == 3) {
-        out.status = "Start_Point_Not_Factorisable";
+        out.status = OptimiserStatus::StartPointNotFactorisable;
         out.objectiveBefore = out.objectiveAfter = 0.0;  // not evaluated; the status says so
         break;
       }
@@ -266,18 +266,18 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
       result.sparseObjectiveAfter = r.value;
       result.sparseIterations = r.iterations;
       result.sparseEvaluations = r.evaluations;
-      result.sparseStatus = stalled ? "Stalled" : r.status;
+      result.sparseStatus = stalled ? OptimiserStatus::Stalled : r.status;
     } catch (const NumericalError&) {
       // The start set cannot be used (e.g. coinciding inducing inputs): keep it untrained
       // rather than stop; the FITC posterior adds a ridge to Kmm.
-      result.sparseStatus = "Start_Point_Not_Factorisable";
+      result.sparseStatus = OptimiserStatus::StartPointNotFactorisable;
     }
     result.model.induce = std::move(inducing);
     result.sparse = true;
   }
-  result.interrupted = result.sparseStatus == "Stopped_By_Caller";
+  result.interrupted = result.sparseStatus == OptimiserStatus::StoppedByCaller;
   for (const auto& o : result.outputs)
-    if (o.status == "Stopped_By_Caller") result.interrupted = true;
+    if (o.status == OptimiserStatus::StoppedByCaller) result.interrupted = true;
   result.seconds = secondsSince(t0);
   return result;
 }

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "pilco/gp/gp_model.hpp"
+#include "pilco/opt/optimiser_status.hpp"
 #include "pilco/train/training_data.hpp"
 
 namespace pilco {
@@ -60,7 +61,7 @@ struct OutputTraining {
   double noiseStd = 0, signalStd = 0, signalToNoise = 0;
   Index iterations = 0;
   Index restarts = 0;  ///< start points retried (train.m's start, then more noise)
-  std::string status;
+  OptimiserStatus status = OptimiserStatus::UnknownStatus;
   double seconds = 0;
 };
 
@@ -71,7 +72,7 @@ struct GpTrainingResult {
   double sparseObjectiveBefore = 0, sparseObjectiveAfter = 0;  ///< FITC, summed over outputs
   Index sparseIterations = 0;
   Index sparseEvaluations = 0;  ///< FITC evidence evaluations, the start point included
-  std::string sparseStatus;
+  OptimiserStatus sparseStatus = OptimiserStatus::UnknownStatus;
   bool interrupted = false;  ///< settings.stop ended an optimisation: not a trained model
   double seconds = 0;
 };

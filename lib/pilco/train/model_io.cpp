@@ -30,10 +30,10 @@ ModelFileData modelFileData(const Scenario& sc, const GpTrainingResult& r) {
   f.training_seconds = r.seconds;
   // Only when the inducing inputs were optimised: a start set that could not be factorised
   // has no objective to record.
-  if (r.sparse && r.sparseStatus != "Start_Point_Not_Factorisable") {
+  if (r.sparse && r.sparseStatus != OptimiserStatus::StartPointNotFactorisable) {
     f.inducing_training = InducingTraining{r.sparseObjectiveBefore, r.sparseObjectiveAfter,
                                            static_cast<long>(r.sparseIterations),
-                                           static_cast<long>(r.sparseEvaluations), r.sparseStatus};
+                                           static_cast<long>(r.sparseEvaluations), statusText(r.sparseStatus)};
   }
   for (std::size_t a = 0; a < r.outputs.size(); ++a) {
     const OutputTraining& o = r.outputs[a];
@@ -45,7 +45,7 @@ ModelFileData modelFileData(const Scenario& sc, const GpTrainingResult& r) {
     d.objective_before = o.objectiveBefore;
     d.objective_after = o.objectiveAfter;
     d.iterations = static_cast<long>(o.iterations);
-    d.status = o.status;
+    d.status = statusText(o.status);
     d.seconds = o.seconds;
     f.diagnostics.push_back(d);
   }

@@ -109,7 +109,7 @@ TEST_CASE("policy optimisation: 20 Ipopt iterations lower J at least as far as t
   const PolicyLearningResult r = learnPolicy(p.problem, *start, settings);
   CHECK(r.initialValue == Approx(fX(0, 0)).epsilon(1e-8));
   CHECK(r.iterations <= 20);
-  CHECK(r.status == "Maximum_Iterations_Exceeded");
+  CHECK(r.status == OptimiserStatus::MaximumIterationsExceeded);
   CHECK(r.value <= referenceJ);
   // The result is a policy whose J is what was reported.
   CHECK(evaluatePolicy(p.problem, *r.policy, false).J == Approx(r.value).epsilon(1e-12));
@@ -152,7 +152,7 @@ TEST_CASE("policy optimisation: a start that cannot be evaluated is kept, not fa
   PolicyEvaluationProblem problem = p.problem;
   problem.cost = &failing;
   const PolicyLearningResult r = learnPolicy(problem, *start, PolicyLearningSettings{});
-  CHECK(r.status == "Start_Point_Failed");
+  CHECK(r.status == OptimiserStatus::StartPointFailed);
   CHECK(std::isnan(r.value));
   CHECK(r.policy->params() == start->params());
 }
@@ -164,7 +164,7 @@ TEST_CASE("policy optimisation: evaluation limit, bounds and the stop flag", "[l
     PolicyLearningSettings settings;
     settings.maxEvaluations = 5;
     const PolicyLearningResult r = learnPolicy(p.problem, *start, settings);
-    CHECK(r.status == "Maximum_Evaluations_Exceeded");
+    CHECK(r.status == OptimiserStatus::MaximumEvaluationsExceeded);
     CHECK(r.evaluations == 5);
   }
   {
@@ -290,7 +290,7 @@ TEST_CASE("policy optimisation: the stopping rule ends a search that no longer i
   std::vector<double> seen;
   rule.progress = [&](const PolicyLearningProgress& pr) { seen.push_back(pr.bestValue); };
   const PolicyLearningResult stopped = learnPolicy(p.problem, *start, rule);
-  CHECK(stopped.status == "Stalled");
+  CHECK(stopped.status == OptimiserStatus::Stalled);
   CHECK_FALSE(stopped.interrupted);
   CHECK(seen.size() <= stopAt + 1);
   CHECK(seen.size() >= 4);
@@ -305,7 +305,7 @@ TEST_CASE("policy optimisation: the stopping rule ends a search that no longer i
   PolicyLearningSettings capped = free;
   capped.maxSeconds = 1e-9;
   const PolicyLearningResult timed = learnPolicy(p.problem, *start, capped);
-  CHECK(timed.status == "Time_Limit");
+  CHECK(timed.status == OptimiserStatus::TimeLimit);
   CHECK(timed.iterations <= 1);
   CHECK(timed.evaluationSeconds <= timed.seconds);
   CHECK(timed.evaluationSeconds > 0);

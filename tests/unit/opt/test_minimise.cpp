@@ -77,7 +77,7 @@ TEST_CASE("Rosenbrock in 2 dimensions converges from (-1.2, 1)", "[opt]") {
   const Vec x0 = rosenbrockStart(2);
   const MinimiseResult r = minimise(rosenbrock, x0);
   CHECK(r.converged);
-  CHECK(r.status == "Solve_Succeeded");
+  CHECK(r.status == OptimiserStatus::SolveSucceeded);
   CHECK((r.x - Vec::Ones(2)).cwiseAbs().maxCoeff() < 1e-6);
   CHECK(r.value < 1e-12);
   CHECK(r.initialValue == Approx(24.2).epsilon(1e-14));
@@ -168,14 +168,14 @@ TEST_CASE("maxIterations is respected and reported", "[opt]") {
   MinimiseSettings settings;
   settings.maxIterations = 3;
   const MinimiseResult r = minimise(rosenbrock, rosenbrockStart(2), settings);
-  CHECK(r.status == "Maximum_Iterations_Exceeded");
+  CHECK(r.status == OptimiserStatus::MaximumIterationsExceeded);
   CHECK_FALSE(r.converged);
   CHECK(r.iterations == 3);
   CHECK(r.value <= r.initialValue);
 
   settings.maxIterations = 0;
   const MinimiseResult zero = minimise(rosenbrock, rosenbrockStart(2), settings);
-  CHECK(zero.status == "Maximum_Iterations_Exceeded");
+  CHECK(zero.status == OptimiserStatus::MaximumIterationsExceeded);
   CHECK(zero.iterations == 0);
   CHECK(zero.x == rosenbrockStart(2));
   CHECK(zero.value == zero.initialValue);
@@ -190,7 +190,7 @@ TEST_CASE("maxEvaluations bounds the calls of the objective", "[opt]") {
   MinimiseSettings settings;
   settings.maxEvaluations = 30;
   const MinimiseResult r = minimise(counted, rosenbrockStart(4), settings);
-  CHECK(r.status == "Maximum_Evaluations_Exceeded");
+  CHECK(r.status == OptimiserStatus::MaximumEvaluationsExceeded);
   CHECK_FALSE(r.converged);
   CHECK(calls == 30);
   CHECK(r.evaluations == 30);
@@ -217,10 +217,10 @@ TEST_CASE("maxEvaluationsPerIteration ends a line search that cannot find a lowe
     const MinimiseResult r = minimise(failing, rosenbrockStart(4), settings);
     CHECK(r.value == bestSeen);
     if (cap == 0) {
-      CHECK(r.status != "Line_Search_Stalled");
+      CHECK(r.status != OptimiserStatus::LineSearchStalled);
       CHECK(calls > 8 + 5);  // without the cap Ipopt keeps cutting the step back
     } else {
-      CHECK(r.status == "Line_Search_Stalled");
+      CHECK(r.status == OptimiserStatus::LineSearchStalled);
       CHECK_FALSE(r.converged);
       CHECK(calls <= 8 + cap);
     }
@@ -278,7 +278,7 @@ TEST_CASE("the progress callback sees every iteration and can stop the optimisat
     return p.iteration < 5;
   };
   const MinimiseResult r = minimise(rosenbrock, rosenbrockStart(2), settings);
-  CHECK(r.status == "Stopped_By_Caller");
+  CHECK(r.status == OptimiserStatus::StoppedByCaller);
   REQUIRE(seen.size() == 6);
   for (std::size_t k = 0; k < seen.size(); ++k) {
     CHECK(seen[k].iteration == static_cast<Index>(k));
@@ -453,7 +453,7 @@ TEST_CASE("maxCpuSeconds stops a long optimisation", "[opt]") {
   settings.maxIterations = 100000;
   settings.tolerance = 1e-14;
   const MinimiseResult r = minimise(slow, rosenbrockStart(10), settings);
-  CHECK(r.status == "Maximum_CpuTime_Exceeded");
+  CHECK(r.status == OptimiserStatus::MaximumCpuTimeExceeded);
   CHECK_FALSE(r.converged);
   CHECK(r.value < r.initialValue);
 }

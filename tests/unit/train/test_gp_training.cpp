@@ -69,7 +69,7 @@ TEST_CASE("GP training: a stop request ends the optimisations and marks the resu
   settings.stop = &stop;
   const GpTrainingResult stopped = trainDynamicsModel(data, settings);
   CHECK(stopped.interrupted);
-  for (const auto& o : stopped.outputs) CHECK(o.status == "Stopped_By_Caller");
+  for (const auto& o : stopped.outputs) CHECK(o.status == OptimiserStatus::StoppedByCaller);
   stop = false;
   const GpTrainingResult whole = trainDynamicsModel(data, settings);
   CHECK_FALSE(whole.interrupted);

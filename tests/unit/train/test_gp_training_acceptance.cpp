@@ -294,7 +294,7 @@ TEST_CASE("GP training: training recovers from a start point that cannot be fact
     INFO("restarts " << o.restarts << ", status " << o.status << ", objective " << o.objectiveBefore << " -> "
                      << o.objectiveAfter << ", log noise " << r.model.hyp(noise, 0));
     CHECK(o.restarts > 0);
-    CHECK_FALSE(o.status.empty());
+    CHECK(o.status != OptimiserStatus::UnknownStatus);
     CHECK(r.model.hyp.allFinite());
     CHECK(std::isfinite(o.noiseStd));
   }
