@@ -10,32 +10,9 @@
 
 #include "pilco/core/error.hpp"
 #include "pilco/core/parallel.hpp"
-#include "pilco/learn/start_state.hpp"
 #include "pilco/opt/minimise.hpp"
 
 namespace pilco {
-
-PolicyEvaluationProblem evaluationProblem(const Scenario& scenario, const GpPredictor& dynamics,
-                                          const Cost& cost) {
-  const StartDistribution start = predictionStart(scenario);
-  PolicyEvaluationProblem p;
-  p.startMeans = start.means;
-  p.startCovariance = start.covariance;
-  p.layout = scenario.layout;
-  p.dynamics = &dynamics;
-  p.cost = &cost;
-  p.horizon = static_cast<int>(scenario.learning.horizon);
-  p.discount = scenario.costBlock["discount"].as<double>();
-  return p;
-}
-
-ValueResult evaluatePolicy(const PolicyEvaluationProblem& problem, const Policy& policy,
-                           bool gradient) {
-  if (problem.dynamics == nullptr || problem.cost == nullptr)
-    throw InvalidArgument("evaluatePolicy: the problem has no dynamics model or cost");
-  return value(problem.startMeans, problem.startCovariance, problem.layout, *problem.dynamics,
-               policy, *problem.cost, problem.horizon, problem.discount, gradient);
-}
 
 PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
   const OptimiserSettings& o = scenario.learning.optimiser;
@@ -61,6 +38,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   const auto began = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - began).count(); };
 
+  const std::unique_ptr<PolicyEvaluator> evaluator = makePolicyEvaluator(problem, settings.evaluator);
   std::unique_ptr<Policy> candidate = start.clone();
   double evaluationSeconds = 0;
   // Every breakdown of one evaluation (a factorisation, a covariance that lost its positive
@@ -74,7 +52,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
       ~Timer() { total += std::chrono::duration<double>(Clock::now() - began).count(); }
     } timer{evaluationBegan, evaluationSeconds};
     try {
-      const ValueResult r = evaluatePolicy(problem, *candidate, gradient != nullptr);
+      const ValueResult r = evaluator->evaluate(*candidate, gradient != nullptr);
       if (gradient != nullptr) *gradient = r.dJdp;
       if (!std::isfinite(r.J) || (gradient != nullptr && !gradient->allFinite()))
         throw NumericalError("the expected cost or its gradient is not finite");

@@ -18,32 +18,13 @@
 
 #include "pilco/cost/cost.hpp"
 #include "pilco/gp/moment_matching.hpp"
+#include "pilco/learn/policy_evaluator.hpp"
 #include "pilco/opt/minimise.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/propagation/value.hpp"
 #include "pilco/scenario/scenario.hpp"
 
 namespace pilco {
-
-/// Everything J(p) depends on besides p. Points to the model and cost: they must outlive it.
-struct PolicyEvaluationProblem {
-  Mat startMeans;       ///< D x K
-  Mat startCovariance;  ///< D x D
-  StateLayout layout;
-  const GpPredictor* dynamics = nullptr;
-  const Cost* cost = nullptr;
-  int horizon = 1;
-  double discount = 1.0;
-};
-
-/// The scenario's problem: its start distribution (predictionStart), layout, horizon and
-/// discount, with the given model and cost.
-PolicyEvaluationProblem evaluationProblem(const Scenario& scenario, const GpPredictor& dynamics,
-                                          const Cost& cost);
-
-/// J and, with `gradient`, dJ/dp in the policy's parameter order.
-ValueResult evaluatePolicy(const PolicyEvaluationProblem& problem, const Policy& policy,
-                           bool gradient);
 
 /// Progress of one optimisation, after every iteration.
 struct PolicyLearningProgress {
@@ -81,6 +62,8 @@ struct PolicyLearningSettings {
   std::function<void(const std::string& message)> onFailure;
   /// When set and it becomes true, the optimisation stops at the next iteration.
   const std::atomic<bool>* stop = nullptr;
+  /// The registered policy evaluator that computes J and dJ/dp (policy_evaluator.hpp).
+  std::string evaluator = "cpu";
 };
 
 /// The scenario's learning.optimiser settings.

@@ -3,6 +3,7 @@
 // after 20 line searches of the original's minimize), and recovery from failed evaluations.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -349,4 +350,52 @@ TEST_CASE("policy optimisation from several starts keeps the lowest J, whatever 
   // Progress reports come from the first search only.
   CHECK(reports == multi.searches[0].iterations + 1);
   CHECK_THROWS_AS(learnPolicyFromStarts(p.problem, {}, settings), InvalidArgument);
+}
+
+namespace {
+
+/// A back end that counts its evaluations and delegates to the CPU evaluator.
+class CountingEvaluator final : public PolicyEvaluator {
+ public:
+  CountingEvaluator(const PolicyEvaluationProblem& problem, std::atomic<long>& calls)
+      : cpu_(makePolicyEvaluator(problem, "cpu")), calls_(calls) {}
+  [[nodiscard]] ValueResult evaluate(const Policy& policy, bool gradient) const override {
+    ++calls_;
+    return cpu_->evaluate(policy, gradient);
+  }
+
+ private:
+  std::unique_ptr<PolicyEvaluator> cpu_;
+  std::atomic<long>& calls_;
+};
+
+}  // namespace
+
+TEST_CASE("policy optimisation evaluates J through the policy evaluator it names", "[learn][evaluator]") {
+  const Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  std::atomic<long> calls{0};
+  registerPolicyEvaluator("counting", [&](const PolicyEvaluationProblem& problem) {
+    return std::make_unique<CountingEvaluator>(problem, calls);
+  });
+  const std::vector<std::string> names = policyEvaluatorNames();
+  CHECK(std::find(names.begin(), names.end(), "cpu") != names.end());
+  CHECK(std::find(names.begin(), names.end(), "counting") != names.end());
+
+  PolicyLearningSettings settings;
+  settings.maxIterations = 5;
+  const PolicyLearningResult cpu = learnPolicy(p.problem, *start, settings);
+  CHECK(calls == 0);
+  settings.evaluator = "counting";
+  const PolicyLearningResult counted = learnPolicy(p.problem, *start, settings);
+  CHECK(calls == counted.evaluations);
+  // The same numbers, so the same search.
+  CHECK(counted.value == cpu.value);
+  CHECK(counted.policy->params() == cpu.policy->params());
+
+  settings.evaluator = "no_such_back_end";
+  REQUIRE_THROWS_AS(learnPolicy(p.problem, *start, settings), InvalidArgument);
+  REQUIRE_THROWS_WITH(learnPolicy(p.problem, *start, settings),
+                      Catch::Matchers::Contains("unknown policy evaluator 'no_such_back_end'") &&
+                          Catch::Matchers::Contains("cpu"));
 }
