@@ -14,10 +14,10 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/io_error.hpp"
+#include "pilco/io/number_text.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
-#include "pilco/io/yaml_text.hpp"
 #include "pilco/io/yaml_writer.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/learn/policy_learning.hpp"
@@ -46,12 +46,6 @@ struct EvaluateOptions {
   Index rollouts = 0;
   std::optional<std::uint64_t> seed;
 };
-
-std::string number(double v) {
-  std::string text;
-  appendYamlNumber(text, v);
-  return text;
-}
 
 int runEvaluate(const EvaluateOptions& options) {
   auto log = logger("evaluate");
@@ -134,7 +128,7 @@ int runEvaluate(const EvaluateOptions& options) {
     auto gradient = policy->clone();
     gradient->setParams(value.dJdp);
     PolicyFileData data = policyFileData(scenario, *gradient);
-    std::string text = "# dJ/dp: the gradient of the expected cumulative cost (J = " + number(value.J) +
+    std::string text = "# dJ/dp: the gradient of the expected cumulative cost (J = " + formatShortest(value.J) +
                        ") with respect to the parameters of " + options.policy +
                        ", in its layout (max_control is the policy's, not a gradient)\n";
     text += formatPolicyYaml(data);

@@ -296,7 +296,6 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
 
   // Direct parts of M and V.
   for (Index a = 0; a < E; ++a) {
-    const ModelTerms& o = terms[static_cast<std::size_t>(a)];
     const InputTerms& it = in[static_cast<std::size_t>(a)];
     const Vec& bq = it.bq;
     M(a) = bq.sum();

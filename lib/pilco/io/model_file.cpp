@@ -13,8 +13,8 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/number_text.hpp"
-#include "pilco/io/strict_yaml.hpp"
-#include "pilco/io/yaml_text.hpp"
+#include "pilco/io/internal/strict_yaml.hpp"
+#include "pilco/io/internal/yaml_text.hpp"
 #include "pilco/io/trajectory_file.hpp"
 
 namespace pilco {

@@ -1,9 +1,11 @@
 #include "pilco/io/yaml_writer.hpp"
 
+#include <yaml-cpp/emitter.h>
+
 #include <cctype>
 
 #include "pilco/core/error.hpp"
-#include "pilco/io/yaml_text.hpp"
+#include "pilco/io/internal/yaml_text.hpp"
 
 namespace pilco {
 namespace {
@@ -33,7 +35,12 @@ bool needsYamlQuotes(std::string_view text) {
   return text.empty() || text == "~" || isYamlReservedWord(text) || mayReadAsNumber(text);
 }
 
-YamlWriter::YamlWriter() { emitter_.SetIndent(2); }
+struct YamlWriter::Emitter {
+  YAML::Emitter e;
+};
+
+YamlWriter::YamlWriter() : emitter_(std::make_unique<Emitter>()) { emitter_->e.SetIndent(2); }
+YamlWriter::~YamlWriter() = default;
 
 YamlWriter& YamlWriter::comment(std::string_view text) {
   comments_.emplace_back(text);
@@ -42,70 +49,70 @@ YamlWriter& YamlWriter::comment(std::string_view text) {
 
 YamlWriter& YamlWriter::beginMap() {
   ++depth_;
-  emitter_ << YAML::BeginMap;
+  emitter_->e << YAML::BeginMap;
   return *this;
 }
 
 YamlWriter& YamlWriter::endMap() {
   if (--depth_ < 0) unmatched_ = true;
-  emitter_ << YAML::EndMap;
+  emitter_->e << YAML::EndMap;
   return *this;
 }
 
 YamlWriter& YamlWriter::beginSeq(bool flow) {
   ++depth_;
-  emitter_ << (flow ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
+  emitter_->e << (flow ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
   return *this;
 }
 
 YamlWriter& YamlWriter::endSeq() {
   if (--depth_ < 0) unmatched_ = true;
-  emitter_ << YAML::EndSeq;
+  emitter_->e << YAML::EndSeq;
   return *this;
 }
 
 YamlWriter& YamlWriter::key(std::string_view name) {
-  emitter_ << YAML::Key;
+  emitter_->e << YAML::Key;
   text(name);
-  emitter_ << YAML::Value;
+  emitter_->e << YAML::Value;
   return *this;
 }
 
 YamlWriter& YamlWriter::number(double value) {
   std::string out;
   appendYamlNumber(out, value);
-  emitter_ << out;  // plain: the number's own text
+  emitter_->e << out;  // plain: the number's own text
   return *this;
 }
 
 YamlWriter& YamlWriter::integer(long long value) {
-  emitter_ << value;
+  emitter_->e << value;
   return *this;
 }
 
 YamlWriter& YamlWriter::unsignedInteger(unsigned long long value) {
-  emitter_ << value;
+  emitter_->e << value;
   return *this;
 }
 
 YamlWriter& YamlWriter::text(std::string_view value) {
   const std::string s(value);
-  if (needsYamlQuotes(s)) emitter_ << YAML::DoubleQuoted;
-  emitter_ << s;
+  if (needsYamlQuotes(s)) emitter_->e << YAML::DoubleQuoted;
+  emitter_->e << s;
   return *this;
 }
 
 YamlWriter& YamlWriter::boolean(bool value) {
-  emitter_ << value;  // true, false
+  emitter_->e << value;  // true, false
   return *this;
 }
 
 std::string YamlWriter::str() const {
-  if (!emitter_.good()) throw InvalidArgument("YAML writer: " + emitter_.GetLastError());
+  if (!emitter_->e.good()) throw InvalidArgument("YAML writer: " + emitter_->e.GetLastError());
   if (unmatched_ || depth_ != 0) throw InvalidArgument("YAML writer: unbalanced mappings or lists");
   std::string out;
   for (const std::string& c : comments_) out += c.empty() ? "#\n" : "# " + c + "\n";
-  out += emitter_.c_str();
+  out += emitter_->e.c_str();
   out += '\n';
   return out;
 }

@@ -3,8 +3,7 @@
 // yaml-cpp's emitter for the structure, numbers as the shortest text that reads back as exactly
 // the same double (appendYamlNumber), and texts quoted whenever a YAML reader could take them
 // for anything but a string.
-#include <yaml-cpp/emitter.h>
-
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +18,9 @@ bool needsYamlQuotes(std::string_view text);
 class YamlWriter {
  public:
   YamlWriter();
+  ~YamlWriter();
+  YamlWriter(const YamlWriter&) = delete;
+  YamlWriter& operator=(const YamlWriter&) = delete;
 
   /// A "# ..." line before the document (only before the first value).
   YamlWriter& comment(std::string_view text);
@@ -48,8 +50,9 @@ class YamlWriter {
   [[nodiscard]] std::string str() const;
 
  private:
+  struct Emitter;  // yaml-cpp's, kept out of this header
   std::vector<std::string> comments_;
-  YAML::Emitter emitter_;
+  std::unique_ptr<Emitter> emitter_;
   int depth_ = 0;       ///< open mappings and lists
   bool unmatched_ = false;  ///< an end without its begin
 };

@@ -17,7 +17,6 @@
 #include "pilco/io/number_text.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
-#include "pilco/io/yaml_text.hpp"
 #include "pilco/io/yaml_writer.hpp"
 #include "pilco/learn/prediction_table.hpp"
 #include "pilco/learn/stages.hpp"

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "pilco/core/error.hpp"
-#include "pilco/plant/parameter_checks.hpp"
+#include "pilco/plant/internal/parameter_checks.hpp"
 
 namespace pilco {
 namespace {

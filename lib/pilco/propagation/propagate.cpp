@@ -7,7 +7,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/moments/joint_gaussian.hpp"
 #include "pilco/moments/trig.hpp"
-#include "pilco/propagation/propagate_detail.hpp"
+#include "pilco/propagation/internal/propagate_detail.hpp"
 
 namespace pilco {
 namespace {

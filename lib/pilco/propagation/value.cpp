@@ -6,7 +6,7 @@
 #include "pilco/core/check.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/moments/joint_gaussian.hpp"
-#include "pilco/propagation/propagate_detail.hpp"
+#include "pilco/propagation/internal/propagate_detail.hpp"
 
 namespace pilco {
 namespace {

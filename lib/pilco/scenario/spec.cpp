@@ -12,7 +12,7 @@
 #include <variant>
 
 #include "pilco/io/number_text.hpp"
-#include "pilco/io/yaml_text.hpp"
+#include "pilco/io/yaml_writer.hpp"
 
 namespace pilco::spec {
 
@@ -398,8 +398,7 @@ void emit(YAML::Emitter& e, const YAML::Node& node) {
     }
     case YAML::NodeType::Scalar: {
       const std::string& t = node.Scalar();
-      const bool ambiguous = t.empty() || parseDouble(node.Tag() == "!" ? YAML::Node(t) : node) ||
-                             t == "~" || isYamlReservedWord(t);
+      const bool ambiguous = needsYamlQuotes(t);
       if (node.Tag() == "!" && ambiguous) {
         e << YAML::DoubleQuoted << t;
       } else {

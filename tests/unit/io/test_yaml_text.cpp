@@ -7,7 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "pilco/io/yaml_text.hpp"
+#include "pilco/io/internal/yaml_text.hpp"
 
 using namespace pilco;
 

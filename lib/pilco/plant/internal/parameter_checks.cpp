@@ -1,4 +1,4 @@
-#include "pilco/plant/parameter_checks.hpp"
+#include "pilco/plant/internal/parameter_checks.hpp"
 
 #include <cmath>
 #include <sstream>

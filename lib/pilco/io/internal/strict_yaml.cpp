@@ -1,4 +1,4 @@
-#include "pilco/io/strict_yaml.hpp"
+#include "pilco/io/internal/strict_yaml.hpp"
 
 #include <charconv>
 #include <system_error>

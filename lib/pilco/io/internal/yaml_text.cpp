@@ -1,4 +1,4 @@
-#include "pilco/io/yaml_text.hpp"
+#include "pilco/io/internal/yaml_text.hpp"
 
 #include <array>
 #include <cmath>
