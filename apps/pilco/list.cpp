@@ -40,8 +40,15 @@ void printFields(const spec::Node& node, const std::string& indent) {
 }
 
 template <class RegistryT>
-void printFamily(const RegistryT& registry, const std::string& key) {
+void printFamily(const RegistryT& registry, const std::string& key,
+                 const std::vector<spec::Property>& common = {}) {
   std::cout << key << " types (" << key << ": {type: ...}):\n";
+  if (!common.empty()) {
+    std::cout << "\n  keys of every " << key << " type:\n";
+    spec::Node keys;
+    keys.properties = common;
+    printFields(keys, "    ");
+  }
   for (const auto& entry : registry.entries()) {
     std::cout << "\n  " << entry.type << "\n    " << entry.description << "\n";
     if (entry.block->properties.empty()) {
@@ -57,7 +64,7 @@ int runList(const ListOptions& options) {
   const std::string& f = options.family;
   if (f.empty() || f == "plant") printFamily(plants(), "plant");
   if (f.empty() || f == "policy") printFamily(policies(), "policy");
-  if (f.empty() || f == "cost") printFamily(costs(), "cost");
+  if (f.empty() || f == "cost") printFamily(costs(), "cost", commonCostKeys());
   if (f.empty() || f == "dynmodel") printFamily(dynamicsModels(), "dynmodel");
   return kSuccess;
 }

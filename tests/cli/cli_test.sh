@@ -134,6 +134,8 @@ case $case_name in
     grep -q "pole_length (a number > 0), default 0.5" "$out" || fail "no parameter line with bound and default"
     run list cost
     expect_code 0
+    grep -q "keys of every cost type" "$out" || fail "list cost does not show the keys of every cost"
+    grep -q "discount (a number > 0 and <= 1), default 1" "$out" || fail "list cost does not describe discount"
     grep -q "^  cart_pole$" "$out" && fail "list cost also lists plants"
     run list nonsense
     expect_code 2

@@ -22,14 +22,14 @@ class CpuPolicyEvaluator final : public PolicyEvaluator {
   const PolicyEvaluationProblem& problem_;
 };
 
-struct Registry {
+struct EvaluatorRegistry {
   std::mutex mutex;
   std::map<std::string, PolicyEvaluatorFactory, std::less<>> factories{
       {"cpu", [](const PolicyEvaluationProblem& p) { return std::make_unique<CpuPolicyEvaluator>(p); }}};
 };
 
-Registry& registry() {
-  static Registry r;
+EvaluatorRegistry& registry() {
+  static EvaluatorRegistry r;
   return r;
 }
 
@@ -45,7 +45,7 @@ PolicyEvaluationProblem evaluationProblem(const Scenario& scenario, const GpPred
   p.dynamics = &dynamics;
   p.cost = &cost;
   p.horizon = static_cast<int>(scenario.learning.horizon);
-  p.discount = scenario.costBlock["discount"].as<double>();
+  p.discount = scenario.cost.discount;
   return p;
 }
 
@@ -59,7 +59,7 @@ ValueResult evaluatePolicy(const PolicyEvaluationProblem& problem, const Policy&
 
 void registerPolicyEvaluator(const std::string& name, PolicyEvaluatorFactory factory) {
   if (name.empty() || !factory) throw InvalidArgument("registerPolicyEvaluator: a name and a factory are needed");
-  Registry& r = registry();
+  EvaluatorRegistry& r = registry();
   const std::lock_guard<std::mutex> guard(r.mutex);
   r.factories[name] = std::move(factory);
 }
@@ -68,7 +68,7 @@ std::unique_ptr<PolicyEvaluator> makePolicyEvaluator(const PolicyEvaluationProbl
                                                      std::string_view name) {
   PolicyEvaluatorFactory factory;
   {
-    Registry& r = registry();
+    EvaluatorRegistry& r = registry();
     const std::lock_guard<std::mutex> guard(r.mutex);
     const auto found = r.factories.find(name);
     if (found == r.factories.end()) {
@@ -83,7 +83,7 @@ std::unique_ptr<PolicyEvaluator> makePolicyEvaluator(const PolicyEvaluationProbl
 }
 
 std::vector<std::string> policyEvaluatorNames() {
-  Registry& r = registry();
+  EvaluatorRegistry& r = registry();
   const std::lock_guard<std::mutex> guard(r.mutex);
   std::vector<std::string> names;
   for (const auto& entry : r.factories) names.push_back(entry.first);

@@ -17,7 +17,7 @@ Vec stepCosts(const Scenario& scenario, const ScenarioRollout& trial) {
 TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial) {
   const Rollout& r = trial.rollout;
   const Index H = scenario.learning.horizon;
-  const double gamma = scenario.costBlock["discount"].as<double>();
+  const double gamma = scenario.cost.discount;
   const double dt = scenario.simulator.dt;
   const SuccessCriterion& success = scenario.learning.success;
   const Vec costs = stepCosts(scenario, trial);

@@ -311,21 +311,11 @@ void registerPolicies(PolicyRegistry& r) {
 
 // --- costs -----------------------------------------------------------------------------------
 
-std::vector<spec::Property> commonCostKeys() {
-  return {spec::optional("exploration",
-                         spec::number("UCB exploration weight kappa: the cost is E[c] + kappa "
-                                      "sqrt(V[c]); negative values explore (the original's expl)",
-                                      {}, 0.0)),
-          spec::optional("discount",
-                         spec::number("discount factor gamma of the summed costs",
-                                      Range{0.0, 1.0, true, false}, 1.0))};
-}
 
 spec::NodePtr distanceBlock(std::vector<spec::Property> keys, double defaultWidth) {
   keys.push_back(spec::optional(
       "width", spec::number("width sigma_c of the saturating cost 1 - exp(-d^2 / (2 sigma_c^2)) [m]",
                             kPositive, defaultWidth)));
-  for (auto& k : commonCostKeys()) keys.push_back(k);
   return spec::object("", std::move(keys));
 }
 
@@ -430,10 +420,29 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
                              spec::number("length-scale to data-spread ratio above which the "
                                           "penalty sets in (hypCurb's ls)",
                                           kPositive, 100.0))}),
-         [](const YAML::Node&, const NoContext&) { return 0; }});
+         [](const YAML::Node& b, const NoContext&) {
+           DynamicsModelSettings s;
+           s.inducingPoints = b["inducing_points"].as<Index>();
+           s.sharedInducing = b["shared_inducing"].as<bool>();
+           s.fullIterations = b["full_iterations"].as<Index>();
+           s.sparseIterations = b["sparse_iterations"].as<Index>();
+           s.signalToNoise = b["signal_to_noise"].as<double>();
+           s.lengthScaleRatio = b["length_scale_ratio"].as<double>();
+           return s;
+         }});
 }
 
 }  // namespace
+
+std::vector<spec::Property> commonCostKeys() {
+  return {spec::optional("exploration",
+                         spec::number("UCB exploration weight kappa: the cost is E[c] + kappa "
+                                      "sqrt(V[c]); negative values explore (the original's expl)",
+                                      {}, 0.0)),
+          spec::optional("discount",
+                         spec::number("discount factor gamma of the summed costs",
+                                      Range{0.0, 1.0, true, false}, 1.0))};
+}
 
 const PlantRegistry& plants() {
   static const PlantRegistry registry = [] {

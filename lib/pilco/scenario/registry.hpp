@@ -90,8 +90,20 @@ struct NoContext {};
 using PlantRegistry = Registry<std::shared_ptr<const Dynamics>, NoContext>;
 using PolicyRegistry = Registry<std::unique_ptr<Policy>, PolicyContext>;
 using CostRegistry = Registry<std::unique_ptr<Cost>, CostContext>;
-/// Dynamics models are configured here and built by the training stage.
-using DynamicsModelRegistry = Registry<int, NoContext>;
+/// The dynamics model's settings, from its block; the training stage builds the model.
+struct DynamicsModelSettings {
+  Index inducingPoints = 300;   ///< FITC once the training set is larger
+  bool sharedInducing = true;   ///< one inducing set for all outputs
+  Index fullIterations = 300;   ///< optimiser iterations, full GP
+  Index sparseIterations = 500; ///< optimiser iterations, FITC inducing inputs
+  double signalToNoise = 1000;  ///< hypCurb's snr
+  double lengthScaleRatio = 100;  ///< hypCurb's ls
+};
+using DynamicsModelRegistry = Registry<DynamicsModelSettings, NoContext>;
+
+/// The keys every cost block has besides its type's own (UCB exploration, discount),
+/// declared once for all cost types.
+std::vector<spec::Property> commonCostKeys();
 
 /// The registries with every built-in component.
 const PlantRegistry& plants();

@@ -92,7 +92,7 @@ spec::NodePtr buildScenarioSpec() {
                                                    "start from the first distribution",
                                                    YAML::Load("[]")))})),
       required("policy", policies().choiceSpec("the controller")),
-      required("cost", costs().choiceSpec("the immediate cost of a state")),
+      required("cost", costs().choiceSpec("the immediate cost of a state", commonCostKeys())),
       required("dynmodel", dynamicsModels().choiceSpec("the learned dynamics model")),
       required(
           "learning",
@@ -519,8 +519,11 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   }
   sc.costBlock = eff["cost"];
   sc.costType = sc.costBlock["type"].Scalar();
+  sc.cost.discount = sc.costBlock["discount"].as<double>();
+  sc.cost.exploration = sc.costBlock["exploration"].as<double>();
   sc.dynmodelBlock = eff["dynmodel"];
   sc.dynmodelType = sc.dynmodelBlock["type"].Scalar();
+  sc.dynamicsModel = dynamicsModels().find(sc.dynmodelType).build(sc.dynmodelBlock, NoContext{});
 
   // Learning.
   const YAML::Node learning = eff["learning"];

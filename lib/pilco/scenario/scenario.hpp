@@ -31,6 +31,7 @@
 #include "pilco/plant/simulator.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/propagation/propagate.hpp"
+#include "pilco/scenario/registry.hpp"
 #include "pilco/scenario/spec.hpp"
 
 namespace pilco {
@@ -57,6 +58,12 @@ struct OptimiserSettings {
 struct SuccessCriterion {
   double costBelow = 0.2;
   double overLast = 1.0;
+};
+
+/// The keys every cost block has (registry.hpp's commonCostKeys).
+struct CostSettings {
+  double discount = 1.0;     ///< gamma of the summed costs
+  double exploration = 0.0;  ///< UCB weight kappa
 };
 
 struct LearningSettings {
@@ -93,10 +100,12 @@ struct Scenario {
   Vec startMean, startStd;
   std::vector<Vec> extraStartMeans;  ///< further start means for policy evaluation (K - 1)
 
-  // Components, as validated blocks (defaults filled in).
+  // Components, as validated blocks (defaults filled in), and the settings other stages read.
   YAML::Node policyBlock, costBlock, dynmodelBlock;
   std::string policyType, costType, dynmodelType;
   Vec maxControl;
+  CostSettings cost;
+  DynamicsModelSettings dynamicsModel;
 
   LearningSettings learning;
 

@@ -7,14 +7,14 @@
 namespace pilco {
 
 GpTrainingSettings trainingSettings(const Scenario& sc) {
-  const YAML::Node& b = sc.dynmodelBlock;
+  const DynamicsModelSettings& m = sc.dynamicsModel;
   GpTrainingSettings s;
-  s.inducingPoints = b["inducing_points"].as<Index>();
-  s.sharedInducing = b["shared_inducing"].as<bool>();
-  s.fullIterations = b["full_iterations"].as<Index>();
-  s.sparseIterations = b["sparse_iterations"].as<Index>();
-  s.signalToNoise = b["signal_to_noise"].as<double>();
-  s.lengthScaleRatio = b["length_scale_ratio"].as<double>();
+  s.inducingPoints = m.inducingPoints;
+  s.sharedInducing = m.sharedInducing;
+  s.fullIterations = m.fullIterations;
+  s.sparseIterations = m.sparseIterations;
+  s.signalToNoise = m.signalToNoise;
+  s.lengthScaleRatio = m.lengthScaleRatio;
   s.seed = sc.seed;
   return s;
 }

@@ -52,7 +52,7 @@ TEST_CASE("trial outcome: real cost and the success criterion of the last second
   CHECK(perStep(0) == 1.0);  // the start state's cost
   CHECK(perStep.tail(40).isApprox(Vec::Constant(40, 0.05)));
   // Discounting.
-  sc.costBlock["discount"] = 0.5;
+  sc.cost.discount = 0.5;
   o = assessTrial(sc, trialWithCosts(Vec::Constant(40, 1.0)));
   CHECK(o.realCost == Approx(1.0 - std::pow(0.5, 40)));
 }

@@ -2,6 +2,7 @@
 // vectors of the original dynamics_*.m and loss_*.m, and costs placed into other state orders.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -371,4 +372,40 @@ TEST_CASE("a linear system is described by its file", "[scenario][registry][line
                        MessageAt("test.yaml:4:5: field 'plant.parameters': linear system: A is 1 x 2, expected 2 x 2"));
   CHECK_THROWS_MATCHES(parseLines(scenario("[[0, 1], [1]]", "[[1, 0], [0, 1]]")), spec::InputError,
                        MessageHas("field 'plant.parameters': A: row 2 has 1 numbers, expected 2"));
+}
+
+TEST_CASE("the cost's common keys and the dynamics model's settings are typed once, at load",
+          "[scenario][registry]") {
+  std::string text = readText(configPath("pendulum.yaml"));
+  const std::string dynmodel = "  inducing_points: 300";
+  REQUIRE(text.find(dynmodel) != std::string::npos);
+  text.replace(text.find(dynmodel), dynmodel.size(),
+               "  inducing_points: 120\n  sparse_iterations: 77\n  signal_to_noise: 250");
+  const std::string costType = "  type: pendulum_distance";
+  REQUIRE(text.find(costType) != std::string::npos);
+  text.replace(text.find(costType), costType.size(), costType + "\n  discount: 0.9\n  exploration: -0.2");
+  const Scenario sc = parseScenario(text, "typed.yaml");
+  CHECK(sc.cost.discount == 0.9);
+  CHECK(sc.cost.exploration == -0.2);
+  CHECK(sc.dynamicsModel.inducingPoints == 120);
+  CHECK(sc.dynamicsModel.sparseIterations == 77);
+  CHECK(sc.dynamicsModel.signalToNoise == 250);
+  // Defaults are filled in from the one declaration.
+  CHECK(sc.dynamicsModel.fullIterations == 300);
+  CHECK(sc.dynamicsModel.sharedInducing);
+  CHECK(sc.dynamicsModel.lengthScaleRatio == 100);
+  const Scenario plain = loadScenario(configPath("pendulum.yaml"));
+  CHECK(plain.cost.discount == 1.0);
+  CHECK(plain.cost.exploration == 0.0);
+  // Every cost type takes the common keys, declared once for all of them.
+  for (const auto& entry : costs().entries()) {
+    INFO(entry.type);
+    for (const auto& key : commonCostKeys()) {
+      const bool own = std::any_of(entry.block->properties.begin(), entry.block->properties.end(),
+                                   [&](const spec::Property& p) { return p.name == key.name; });
+      CHECK_FALSE(own);
+    }
+  }
+  CHECK_THROWS_AS(parseScenario(std::string(text).replace(text.find("discount: 0.9"), 13, "discount: 1.5"), "bad.yaml"),
+                  InvalidArgument);
 }
