@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "pilco/core/check.hpp"
+#include "pilco/cost/basic_costs.hpp"
+#include "pilco/cost/composite_costs.hpp"
 #include "pilco/cost/distance_cost.hpp"
 #include "pilco/io/number_text.hpp"
 #include "pilco/plant/cart_double_pendulum.hpp"
@@ -390,6 +393,78 @@ void registerCosts(CostRegistry& r) {
          }});
 }
 
+/// The cost with the block's UCB exploration term (none for kappa = 0).
+std::unique_ptr<Cost> explored(std::unique_ptr<Cost> cost, const YAML::Node& block) {
+  const double kappa = block["exploration"].as<double>();
+  if (kappa == 0.0) return cost;
+  return std::make_unique<ExploringCost>(std::shared_ptr<const Cost>(std::move(cost)), kappa);
+}
+
+/// A vector or matrix of the cost block sized for the scenario's predicted state.
+void requireStateSize(Index got, Index expected, const std::string& what) {
+  if (got != expected)
+    throw InvalidArgument(what + " has " + std::to_string(got) + " entries, expected " +
+                          std::to_string(expected) + " (one per indices.state variable)");
+}
+
+void registerBasicCosts(CostRegistry& r) {
+  r.add({"quadratic",
+         "quadratic cost (x - t)' W (x - t) of the predicted state x (the original's lossQuad); "
+         "unbounded, for regulation near a target",
+         spec::object("", {spec::required("target", spec::numbers("target state t, one value per "
+                                                                  "indices.state variable", {}, 1)),
+                           spec::required("weights", spec::matrix("W, one row and one column per "
+                                                                  "indices.state variable (only its "
+                                                                  "symmetric part matters)"))}),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           const auto d = static_cast<Index>(c.stateNames.size());
+           const Vec target = spec::vectorOf(b["target"]);
+           const Mat w = readMatrix(b["weights"], "cost.weights");
+           requireStateSize(target.size(), d, "cost.target");
+           requireStateSize(w.rows(), d, "cost.weights (rows)");
+           requireStateSize(w.cols(), d, "cost.weights (columns)");
+           return explored(std::make_unique<QuadraticCost>(w, target), b);
+         }});
+  r.add({"linear",
+         "linear cost a' (x - b) of the predicted state x (the original's lossLin)",
+         spec::object("", {spec::required("slope", spec::numbers("a, one value per indices.state "
+                                                                 "variable", {}, 1)),
+                           spec::required("offset", spec::numbers("b, one value per indices.state "
+                                                                  "variable", {}, 1))}),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           const auto d = static_cast<Index>(c.stateNames.size());
+           const Vec a = spec::vectorOf(b["slope"]);
+           const Vec offset = spec::vectorOf(b["offset"]);
+           requireStateSize(a.size(), d, "cost.slope");
+           requireStateSize(offset.size(), d, "cost.offset");
+           return explored(std::make_unique<LinearCost>(a, offset), b);
+         }});
+  r.add({"hinge",
+         "hinge cost a (max(0, x - upper) + max(0, lower - x)) of one predicted variable x (the "
+         "original's lossHinge): zero between the corners, linear outside; a corner left out is "
+         "absent (a one-sided hinge)",
+         spec::object("", {spec::required("state", spec::string("the variable, one of indices.state")),
+                           spec::optional("lower", spec::number("lower corner")),
+                           spec::optional("upper", spec::number("upper corner")),
+                           spec::optional("slope", spec::number("slope a", kPositive, 1.0))}),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           const std::string name = b["state"].Scalar();
+           const auto found = std::find(c.stateNames.begin(), c.stateNames.end(), name);
+           if (found == c.stateNames.end())
+             throw InvalidArgument("cost.state: '" + name + "' is not a predicted variable (indices.state: " +
+                                   spec::joinNames(c.stateNames) + ")");
+           constexpr double inf = std::numeric_limits<double>::infinity();
+           const double lower = b["lower"] ? b["lower"].as<double>() : -inf;
+           const double upper = b["upper"] ? b["upper"].as<double>() : inf;
+           if (!(lower <= upper))
+             throw InvalidArgument("cost.lower (" + formatShortest(lower) + ") is above cost.upper (" +
+                                   formatShortest(upper) + ")");
+           auto hinge = std::make_shared<HingeCost>(b["slope"].as<double>(), lower, upper);
+           const std::vector<Index> at{static_cast<Index>(found - c.stateNames.begin())};
+           return explored(std::make_unique<SelectedCost>(hinge, at, static_cast<Index>(c.stateNames.size())), b);
+         }});
+}
+
 // --- dynamics models -------------------------------------------------------------------------
 
 void registerDynamicsModels(DynamicsModelRegistry& r) {
@@ -467,6 +542,7 @@ const CostRegistry& costs() {
   static const CostRegistry registry = [] {
     CostRegistry r("cost");
     registerCosts(r);
+    registerBasicCosts(r);
     return r;
   }();
   return registry;

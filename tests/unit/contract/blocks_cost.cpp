@@ -9,6 +9,7 @@
 #include "cost/cost_testing.hpp"
 #include "pilco/core/random.hpp"
 #include "pilco/cost/basic_costs.hpp"
+#include "pilco/cost/composite_costs.hpp"
 #include "pilco/cost/distance_cost.hpp"
 
 namespace pilco::test {
@@ -44,6 +45,19 @@ std::vector<BlockCase> costBlocks() {
   out.push_back(costCase("lossLin D3",
                          std::make_shared<LinearCost>(rng.normalVector(3), rng.normalVector(3)),
                          rng.normalVector(3), rng.spdMatrix(3)));
+  out.push_back(costCase("hinge of variable 3 of 4 (SelectedCost)",
+                         std::make_shared<SelectedCost>(std::make_shared<HingeCost>(0.9, -0.4, 0.3),
+                                                        std::vector<Index>{2}, 4),
+                         0.5 * rng.normalVector(4), rng.spdMatrix(4, 0.3)));
+  out.push_back(costCase("lossQuad of variables 4, 1 of 5 (SelectedCost)",
+                         std::make_shared<SelectedCost>(
+                             std::make_shared<QuadraticCost>(rng.normalMatrix(2, 2), rng.normalVector(2)),
+                             std::vector<Index>{3, 0}, 5),
+                         rng.normalVector(5), rng.spdMatrix(5, 0.4)));
+  out.push_back(costCase("lossQuad with exploration (ExploringCost)",
+                         std::make_shared<ExploringCost>(
+                             std::make_shared<QuadraticCost>(rng.spdMatrix(3), rng.normalVector(3)), -0.4),
+                         rng.normalVector(3), rng.spdMatrix(3, 0.5)));
   out.push_back(costCase("loss_cp",
                          std::make_shared<DistanceCost>((Vec(4) << 0.0, 0.0, 0.0, pi).finished(),
                                                         std::vector<Index>{3},

@@ -204,11 +204,11 @@ TEST_CASE("an unknown component type lists the known types", "[scenario][loader]
   CHECK(policy.rfind("test.yaml:17:9: field 'policy.type': unknown type 'gaussian_process'; known "
                      "types: rbf, linear",
                      0) == 0);
-  const std::string cost = errorOf(withLine(cartPoleLines(), 21, "  type: quadratic"));
+  const std::string cost = errorOf(withLine(cartPoleLines(), 21, "  type: cubic"));
   INFO(cost);
-  CHECK(contains(cost, "field 'cost.type': unknown type 'quadratic'"));
+  CHECK(contains(cost, "field 'cost.type': unknown type 'cubic'"));
   CHECK(contains(cost, "known types: pendulum_distance, cart_pole_distance, double_pendulum_distance, "
-                       "cart_double_pendulum_distance, unicycle_distance, saturating"));
+                       "cart_double_pendulum_distance, unicycle_distance, saturating, quadratic, linear, hinge"));
   const std::string model = errorOf(withLine(cartPoleLines(), 23, "  type: sparse_gp"));
   INFO(model);
   CHECK(contains(model, "test.yaml:23:9: field 'dynmodel.type': unknown type 'sparse_gp'"));

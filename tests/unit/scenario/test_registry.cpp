@@ -104,7 +104,8 @@ TEST_CASE("the registries list the built-in components", "[scenario][registry]")
   CHECK(typesOf(policies()) == std::vector<std::string>{"rbf", "linear"});
   CHECK(typesOf(costs()) ==
         std::vector<std::string>{"pendulum_distance", "cart_pole_distance", "double_pendulum_distance",
-                                 "cart_double_pendulum_distance", "unicycle_distance", "saturating"});
+                                 "cart_double_pendulum_distance", "unicycle_distance", "saturating",
+                                         "quadratic", "linear", "hinge"});
   CHECK(typesOf(dynamicsModels()) == std::vector<std::string>{"gp"});
   for (const auto& e : plants().entries()) {
     INFO(e.type);
@@ -408,4 +409,50 @@ TEST_CASE("the cost's common keys and the dynamics model's settings are typed on
   }
   CHECK_THROWS_AS(parseScenario(std::string(text).replace(text.find("discount: 0.9"), 13, "discount: 1.5"), "bad.yaml"),
                   InvalidArgument);
+}
+
+namespace {
+
+/// The pendulum scenario with its cost block replaced by `cost` (YAML lines, indented by two).
+Scenario pendulumWithCost(const std::string& cost) {
+  std::string text = readText(configPath("pendulum.yaml"));
+  const std::string block = "  type: pendulum_distance             # loss_pendulum: tip to upright\n  length: 1\n  width: 0.5\n";
+  REQUIRE(text.find(block) != std::string::npos);
+  text.replace(text.find(block), block.size(), cost);
+  return parseScenario(text, "costs.yaml");
+}
+
+}  // namespace
+
+TEST_CASE("the quadratic, linear and hinge costs are built from a scenario's cost block", "[scenario][registry][cost]") {
+  const Vec x = (Vec(2) << 0.5, 2.5).finished();  // dtheta, theta
+  {
+    const Scenario sc = pendulumWithCost("  type: quadratic\n  target: [0, 3]\n  weights: [[1, 0], [0, 2]]\n");
+    CHECK(buildCost(sc)->pointCost(x) == Approx(0.25 + 2 * 0.25).epsilon(1e-15));
+  }
+  {
+    const Scenario sc = pendulumWithCost("  type: linear\n  slope: [1, -1]\n  offset: [0, 1]\n");
+    CHECK(buildCost(sc)->pointCost(x) == Approx(0.5 - 1.5).epsilon(1e-15));
+  }
+  {
+    const Scenario sc = pendulumWithCost("  type: hinge\n  state: theta\n  lower: 1\n  upper: 2\n  slope: 3\n");
+    CHECK(buildCost(sc)->pointCost(x) == Approx(3 * 0.5).epsilon(1e-15));
+    CHECK(buildCost(sc)->pointCost((Vec(2) << 9.0, 1.5).finished()) == 0.0);  // between the corners
+  }
+  {
+    // One-sided, with exploration: the spread lowers the expected cost.
+    const Scenario sc = pendulumWithCost("  type: hinge\n  state: dtheta\n  upper: 0\n  exploration: -1\n");
+    const auto cost = buildCost(sc);
+    CHECK(cost->pointCost(x) == Approx(0.5).epsilon(1e-15));
+    const Mat s = Mat::Identity(2, 2) * 0.1;
+    const auto plain = buildCost(pendulumWithCost("  type: hinge\n  state: dtheta\n  upper: 0\n"));
+    CHECK(cost->evaluate(x, s).L < plain->evaluate(x, s).L);
+  }
+  // Wrong sizes and names are load errors, naming the field.
+  CHECK_THROWS_WITH(pendulumWithCost("  type: quadratic\n  target: [0]\n  weights: [[1, 0], [0, 2]]\n"),
+                    Catch::Matchers::Contains("cost.target has 1 entries, expected 2"));
+  CHECK_THROWS_WITH(pendulumWithCost("  type: hinge\n  state: omega\n  upper: 1\n"),
+                    Catch::Matchers::Contains("'omega' is not a predicted variable"));
+  CHECK_THROWS_WITH(pendulumWithCost("  type: hinge\n  state: theta\n  lower: 2\n  upper: 1\n"),
+                    Catch::Matchers::Contains("above cost.upper"));
 }
