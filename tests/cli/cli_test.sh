@@ -34,6 +34,11 @@ timeless() {
   grep -v '^#' "$1" | sed -E 's/seconds: [0-9.e+-]+/seconds: -/g'
 }
 
+# Whether two run-folder files agree but for their timings and comments.
+same_timeless() {
+  cmp -s <(timeless "$1") <(timeless "$2")
+}
+
 expect_code() {
   [[ $code -eq $1 ]] || fail "expected exit code $1, got $code"
 }
@@ -403,13 +408,13 @@ YAML
     run train "$work/small.yaml" --data "$work/run/trial_000.csv" "$work/run/trial_001.csv" \
       --init "$work/run/model_001.yaml" --out "$work/model_002.yaml"
     expect_code 0
-    cmp -s <(timeless "$work/run/model_002.yaml") <(timeless "$work/model_002.yaml") \
+    same_timeless "$work/run/model_002.yaml" "$work/model_002.yaml" \
       || fail "pilco train did not reproduce the run's model_002.yaml"
     run learn "$work/small.yaml" --seed 3 --iteration 2 --model "$work/run/model_002.yaml" \
       --policy "$work/run/policy_001.yaml" --out "$work/policy_002.yaml"
     expect_code 0
     grep -qF "$fresh_in_run" "$err" || fail "pilco learn's fresh start is not the run's: $fresh_in_run"
-    cmp -s <(timeless "$work/run/policy_002.yaml") <(timeless "$work/policy_002.yaml") \
+    same_timeless "$work/run/policy_002.yaml" "$work/policy_002.yaml" \
       || fail "pilco learn did not reproduce the run's policy_002.yaml"
     # Another iteration's fresh start is another random policy.
     run learn "$work/small.yaml" --seed 3 --iteration 7 --model "$work/run/model_002.yaml" \
