@@ -133,7 +133,7 @@ case $case_name in
     expect_code 0
     for type in pendulum cart_pole pendubot double_pendulum cart_double_pendulum unicycle \
         rbf linear pendulum_distance cart_pole_distance double_pendulum_distance \
-        cart_double_pendulum_distance unicycle_distance saturating quadratic linear hinge gp; do
+        cart_double_pendulum_distance unicycle_distance saturating quadratic linear hinge sum gp; do
       grep -Eq "^  $type$" "$out" || fail "'$type' is not listed"
     done
     grep -q "pole_length (a number > 0), default 0.5" "$out" || fail "no parameter line with bound and default"

@@ -89,4 +89,61 @@ CostMoments ExploringCost::doEvaluate(const Vec& m, const Mat& s, Derivatives de
   return c;
 }
 
+SumCost::SumCost(std::vector<std::shared_ptr<const Cost>> parts) : parts_(std::move(parts)) {
+  if (parts_.empty()) throw InvalidArgument("SumCost: no costs to add");
+  for (const auto& p : parts_) {
+    if (!p) throw InvalidArgument("SumCost: a cost is missing");
+    if (p->dim() != parts_.front()->dim())
+      throw InvalidArgument("SumCost: costs of " + std::to_string(parts_.front()->dim()) + " and " +
+                            std::to_string(p->dim()) + " variables");
+  }
+}
+
+CostMoments SumCost::doEvaluate(const Vec& m, const Mat& s, Derivatives derivs) const {
+  const Index D = m.size();
+  const bool d = derivs != Derivatives::None;
+  std::vector<CostMoments> parts;
+  parts.reserve(parts_.size());
+  for (const auto& p : parts_) {
+    parts.push_back(p->evaluate(m, s, derivs));
+    if (parts.back().C.size() != D)
+      throw InvalidArgument("SumCost: every part must provide s^-1 cov(x, c) (a distance cost does not)");
+  }
+  CostMoments out;
+  out.C = Vec::Zero(D);
+  if (d) {
+    out.dLdm = out.dSdm = RowVec::Zero(D);
+    out.dLds = out.dSds = RowVec::Zero(D * D);
+    out.dCdm = Mat::Zero(D, D);
+    out.dCds = Mat::Zero(D, D * D);
+  }
+  for (const CostMoments& p : parts) {
+    out.L += p.L;
+    out.S += p.S;
+    out.C += p.C;
+    if (!d) continue;
+    out.dLdm += p.dLdm;
+    out.dLds += p.dLds;
+    out.dSdm += p.dSdm;
+    out.dSds += p.dSds;
+    out.dCdm += p.dCdm;
+    out.dCds += p.dCds;
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    for (std::size_t j = i + 1; j < parts.size(); ++j) {
+      const CostMoments& a = parts[i];
+      const CostMoments& b = parts[j];
+      const Vec sa = s * a.C;
+      const Vec sb = s * b.C;
+      out.S += 2 * a.C.dot(sb);
+      if (!d) continue;
+      out.dSdm += 2 * (sb.transpose() * a.dCdm + sa.transpose() * b.dCdm);
+      const Mat outer = a.C * b.C.transpose() + b.C * a.C.transpose();  // symmetric convention: / 2
+      out.dSds += 2 * (sb.transpose() * a.dCds + sa.transpose() * b.dCds) +
+                  Eigen::Map<const RowVec>(outer.data(), D * D);
+    }
+  }
+  return out;
+}
+
 }  // namespace pilco

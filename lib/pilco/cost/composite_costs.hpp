@@ -42,4 +42,22 @@ class ExploringCost final : public Cost {
   double kappa_;
 };
 
+/// The sum of costs of the same state (the original's lossAdd): L = sum L_i, C = sum C_i, and
+/// V[sum c_i] = sum S_i + 2 sum_{i<j} cov(c_i, c_j) with the cross-covariances linearised,
+/// cov(c_i, c_j) ~ C_i' s C_j (exact for linear costs). Every part must provide C (the basic
+/// costs do; the distance costs do not). Derivatives of the cross terms:
+///   d(C_i' s C_j)/dm = (s C_j)' dC_i/dm + (s C_i)' dC_j/dm,
+///   d(C_i' s C_j)/ds = (s C_j)' dC_i/ds + (s C_i)' dC_j/ds + vec(C_i C_j' + C_j C_i') / 2.
+class SumCost final : public Cost {
+ public:
+  explicit SumCost(std::vector<std::shared_ptr<const Cost>> parts);
+  [[nodiscard]] Index dim() const override { return parts_.front()->dim(); }
+
+ protected:
+  [[nodiscard]] CostMoments doEvaluate(const Vec& m, const Mat& s, Derivatives derivs) const override;
+
+ private:
+  std::vector<std::shared_ptr<const Cost>> parts_;
+};
+
 }  // namespace pilco

@@ -395,7 +395,8 @@ void registerCosts(CostRegistry& r) {
 
 /// The cost with the block's UCB exploration term (none for kappa = 0).
 std::unique_ptr<Cost> explored(std::unique_ptr<Cost> cost, const YAML::Node& block) {
-  const double kappa = block["exploration"].as<double>();
+  // The terms of a sum have no exploration of their own: the sum's block has it.
+  const double kappa = block["exploration"] ? block["exploration"].as<double>() : 0.0;
   if (kappa == 0.0) return cost;
   return std::make_unique<ExploringCost>(std::shared_ptr<const Cost>(std::move(cost)), kappa);
 }
@@ -462,6 +463,27 @@ void registerBasicCosts(CostRegistry& r) {
            auto hinge = std::make_shared<HingeCost>(b["slope"].as<double>(), lower, upper);
            const std::vector<Index> at{static_cast<Index>(found - c.stateNames.begin())};
            return explored(std::make_unique<SelectedCost>(hinge, at, static_cast<Index>(c.stateNames.size())), b);
+         }});
+
+  // The costs a sum can add: those that provide s^-1 cov(x, c), which the cross terms need.
+  std::vector<std::pair<std::string, spec::NodePtr>> terms;
+  for (const auto& e : r.entries()) {
+    if (e.type != "quadratic" && e.type != "linear" && e.type != "hinge") continue;
+    auto described = std::make_shared<spec::Node>(*e.block);
+    described->description = e.description;
+    terms.emplace_back(e.type, described);
+  }
+  r.add({"sum",
+         "sum of quadratic, linear and hinge costs of the predicted state (the original's "
+         "lossAdd), e.g. a target plus a penalty near a limit; the variance adds the parts' "
+         "covariances, linearised",
+         spec::object("", {spec::required("terms", spec::array("the costs to add, each a block with its "
+                                                               "own type and parameters",
+                                                               spec::choice("a cost to add", std::move(terms)), 1))}),
+         [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
+           std::vector<std::shared_ptr<const Cost>> parts;
+           for (const YAML::Node& term : b["terms"]) parts.push_back(costs().find(term["type"].Scalar()).build(term, c));
+           return explored(std::make_unique<SumCost>(std::move(parts)), b);
          }});
 }
 

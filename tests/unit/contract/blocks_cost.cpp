@@ -45,19 +45,6 @@ std::vector<BlockCase> costBlocks() {
   out.push_back(costCase("lossLin D3",
                          std::make_shared<LinearCost>(rng.normalVector(3), rng.normalVector(3)),
                          rng.normalVector(3), rng.spdMatrix(3)));
-  out.push_back(costCase("hinge of variable 3 of 4 (SelectedCost)",
-                         std::make_shared<SelectedCost>(std::make_shared<HingeCost>(0.9, -0.4, 0.3),
-                                                        std::vector<Index>{2}, 4),
-                         0.5 * rng.normalVector(4), rng.spdMatrix(4, 0.3)));
-  out.push_back(costCase("lossQuad of variables 4, 1 of 5 (SelectedCost)",
-                         std::make_shared<SelectedCost>(
-                             std::make_shared<QuadraticCost>(rng.normalMatrix(2, 2), rng.normalVector(2)),
-                             std::vector<Index>{3, 0}, 5),
-                         rng.normalVector(5), rng.spdMatrix(5, 0.4)));
-  out.push_back(costCase("lossQuad with exploration (ExploringCost)",
-                         std::make_shared<ExploringCost>(
-                             std::make_shared<QuadraticCost>(rng.spdMatrix(3), rng.normalVector(3)), -0.4),
-                         rng.normalVector(3), rng.spdMatrix(3, 0.5)));
   out.push_back(costCase("loss_cp",
                          std::make_shared<DistanceCost>((Vec(4) << 0.0, 0.0, 0.0, pi).finished(),
                                                         std::vector<Index>{3},
@@ -90,6 +77,28 @@ std::vector<BlockCase> costBlocks() {
   out.push_back(costCase("loss_unicycle",
                          std::make_shared<const DistanceCost>(DistanceCost::unicycle(0.22, 0.81)),
                          0.4 * rng.normalVector(10), rng.spdMatrix(10, 0.05)));
+  // Composite costs, with their own draws (the points above stay as they were).
+  Rng own(778);
+  out.push_back(costCase("hinge of variable 3 of 4 (SelectedCost)",
+                         std::make_shared<SelectedCost>(std::make_shared<HingeCost>(0.9, -0.4, 0.3),
+                                                        std::vector<Index>{2}, 4),
+                         0.5 * own.normalVector(4), own.spdMatrix(4, 0.3)));
+  out.push_back(costCase("lossQuad of variables 4, 1 of 5 (SelectedCost)",
+                         std::make_shared<SelectedCost>(
+                             std::make_shared<QuadraticCost>(own.normalMatrix(2, 2), own.normalVector(2)),
+                             std::vector<Index>{3, 0}, 5),
+                         own.normalVector(5), own.spdMatrix(5, 0.4)));
+  out.push_back(costCase("lossQuad with exploration (ExploringCost)",
+                         std::make_shared<ExploringCost>(
+                             std::make_shared<QuadraticCost>(own.spdMatrix(3), own.normalVector(3)), -0.4),
+                         own.normalVector(3), own.spdMatrix(3, 0.5)));
+  out.push_back(costCase("lossAdd of quadratic, hinge and linear (SumCost)",
+                         std::make_shared<SumCost>(std::vector<std::shared_ptr<const Cost>>{
+                             std::make_shared<QuadraticCost>(own.spdMatrix(3), own.normalVector(3)),
+                             std::make_shared<SelectedCost>(std::make_shared<HingeCost>(0.7, -0.3, 0.2),
+                                                            std::vector<Index>{1}, 3),
+                             std::make_shared<LinearCost>(own.normalVector(3), own.normalVector(3))}),
+                         0.5 * own.normalVector(3), own.spdMatrix(3, 0.4)));
   return out;
 }
 

@@ -51,10 +51,33 @@ TEST_CASE("the exploration term adds kappa sqrt(V[c]) and nothing else", "[cost]
   CHECK(ExploringCost(quad, -0.5).pointCost(m) == quad->pointCost(m));
 }
 
+TEST_CASE("a sum of costs adds their moments; for linear parts its variance is exact", "[cost][composite]") {
+  Rng rng(43);
+  auto a = std::make_shared<LinearCost>(rng.normalVector(3), rng.normalVector(3));
+  auto b = std::make_shared<LinearCost>(rng.normalVector(3), rng.normalVector(3));
+  auto q = std::make_shared<QuadraticCost>(rng.spdMatrix(3), rng.normalVector(3));
+  const Vec m = rng.normalVector(3);
+  const Mat s = rng.spdMatrix(3, 0.5);
+  const SumCost linear({a, b});
+  const CostMoments c = linear.evaluate(m, s);
+  const CostSamples mc = sampleCost([&](const Vec& x) { return linear.pointCost(x); }, m, s, 200000, 9);
+  CHECK(c.L == Approx(a->evaluate(m, s).L + b->evaluate(m, s).L).epsilon(1e-14));
+  CHECK(c.L == Approx(mc.mean).margin(5 * mc.meanSe));
+  CHECK(c.S == Approx(mc.var).margin(5 * mc.varSe));
+  for (Index i = 0; i < 3; ++i) CHECK(c.C(i) == Approx(mc.c(i)).margin(5 * mc.cSe(i)));
+  // With a non-linear part the expected cost is still the exact sum.
+  const SumCost mixed({a, q});
+  CHECK(mixed.evaluate(m, s).L == Approx(a->evaluate(m, s).L + q->evaluate(m, s).L).epsilon(1e-14));
+  CHECK(mixed.evaluate(m, s).S >= 0.0);
+  CHECK(mixed.pointCost(m) == Approx(a->pointCost(m) + q->pointCost(m)).epsilon(1e-14));
+}
+
 TEST_CASE("composite costs refuse what they cannot be", "[cost][composite][invalid]") {
   auto hinge = std::make_shared<HingeCost>(1.0, 0.0, 1.0);
   CHECK_THROWS_AS(SelectedCost(hinge, {0, 1}, 3), InvalidArgument);  // 2 indices, a 1-variable cost
   CHECK_THROWS_AS(SelectedCost(hinge, {3}, 3), InvalidArgument);
   CHECK_THROWS_AS(SelectedCost(nullptr, {0}, 3), InvalidArgument);
   CHECK_THROWS_AS(ExploringCost(hinge, std::nan("")), InvalidArgument);
+  CHECK_THROWS_AS(SumCost({}), InvalidArgument);
+  CHECK_THROWS_AS(SumCost({hinge, std::make_shared<LinearCost>(Vec::Ones(2), Vec::Zero(2))}), InvalidArgument);
 }

@@ -208,7 +208,7 @@ TEST_CASE("an unknown component type lists the known types", "[scenario][loader]
   INFO(cost);
   CHECK(contains(cost, "field 'cost.type': unknown type 'cubic'"));
   CHECK(contains(cost, "known types: pendulum_distance, cart_pole_distance, double_pendulum_distance, "
-                       "cart_double_pendulum_distance, unicycle_distance, saturating, quadratic, linear, hinge"));
+                       "cart_double_pendulum_distance, unicycle_distance, saturating, quadratic, linear, hinge, sum"));
   const std::string model = errorOf(withLine(cartPoleLines(), 23, "  type: sparse_gp"));
   INFO(model);
   CHECK(contains(model, "test.yaml:23:9: field 'dynmodel.type': unknown type 'sparse_gp'"));

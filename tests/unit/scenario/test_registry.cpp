@@ -105,7 +105,7 @@ TEST_CASE("the registries list the built-in components", "[scenario][registry]")
   CHECK(typesOf(costs()) ==
         std::vector<std::string>{"pendulum_distance", "cart_pole_distance", "double_pendulum_distance",
                                  "cart_double_pendulum_distance", "unicycle_distance", "saturating",
-                                         "quadratic", "linear", "hinge"});
+                                         "quadratic", "linear", "hinge", "sum"});
   CHECK(typesOf(dynamicsModels()) == std::vector<std::string>{"gp"});
   for (const auto& e : plants().entries()) {
     INFO(e.type);
@@ -447,6 +447,14 @@ TEST_CASE("the quadratic, linear and hinge costs are built from a scenario's cos
     const Mat s = Mat::Identity(2, 2) * 0.1;
     const auto plain = buildCost(pendulumWithCost("  type: hinge\n  state: dtheta\n  upper: 0\n"));
     CHECK(cost->evaluate(x, s).L < plain->evaluate(x, s).L);
+  }
+  {
+    const Scenario sc = pendulumWithCost(
+        "  type: sum\n  terms:\n    - {type: linear, slope: [1, -1], offset: [0, 1]}\n"
+        "    - {type: hinge, state: theta, lower: 1, upper: 2, slope: 3}\n");
+    CHECK(buildCost(sc)->pointCost(x) == Approx(0.5 - 1.5 + 3 * 0.5).epsilon(1e-15));
+    CHECK_THROWS_WITH(pendulumWithCost("  type: sum\n  terms:\n    - {type: pendulum_distance}\n"),
+                      Catch::Matchers::Contains("unknown type 'pendulum_distance'; known types: quadratic, linear, hinge"));
   }
   // Wrong sizes and names are load errors, naming the field.
   CHECK_THROWS_WITH(pendulumWithCost("  type: quadratic\n  target: [0]\n  weights: [[1, 0], [0, 2]]\n"),
