@@ -4,25 +4,23 @@
 #include <sstream>
 
 #include "pilco/core/error.hpp"
-#include "pilco/plant/internal/parameter_checks.hpp"
 
 namespace pilco {
-namespace {
 
-constexpr const char* kParams = "CartDoublePendulumParams";
-void requirePositive(const char* name, double value) { requirePositiveParameter(kParams, name, value); }
-void requireNonNegative(const char* name, double value) { requireNonNegativeParameter(kParams, name, value); }
-
-}  // namespace
+std::span<const PhysicalParameter<CartDoublePendulumParams>> cartDoublePendulumParameters() {
+  static const PhysicalParameter<CartDoublePendulumParams> table[] = {
+      {"cart_mass", &CartDoublePendulumParams::cart_mass, "cart mass [kg]", ParameterBound::Positive},
+      {"link1_mass", &CartDoublePendulumParams::link1_mass, "inner link mass [kg]", ParameterBound::Positive},
+      {"link2_mass", &CartDoublePendulumParams::link2_mass, "outer link mass [kg]", ParameterBound::Positive},
+      {"link1_length", &CartDoublePendulumParams::link1_length, "inner link length [m]", ParameterBound::Positive},
+      {"link2_length", &CartDoublePendulumParams::link2_length, "outer link length [m]", ParameterBound::Positive},
+      {"friction", &CartDoublePendulumParams::friction, "viscous friction between cart and track [N s/m]", ParameterBound::NonNegative},
+      {"gravity", &CartDoublePendulumParams::gravity, "acceleration of gravity [m/s^2]", ParameterBound::Positive}};
+  return table;
+}
 
 CartDoublePendulum::CartDoublePendulum(CartDoublePendulumParams params) : params_(params) {
-  requirePositive("cart_mass", params_.cart_mass);
-  requirePositive("link1_mass", params_.link1_mass);
-  requirePositive("link2_mass", params_.link2_mass);
-  requirePositive("link1_length", params_.link1_length);
-  requirePositive("link2_length", params_.link2_length);
-  requireNonNegative("friction", params_.friction);
-  requirePositive("gravity", params_.gravity);
+  checkPhysicalParameters<CartDoublePendulumParams>(params_, cartDoublePendulumParameters(), "CartDoublePendulumParams: ");
 }
 
 Eigen::Matrix3d CartDoublePendulum::massMatrix(double theta1, double theta2) const {

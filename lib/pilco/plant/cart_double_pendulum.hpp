@@ -25,10 +25,12 @@
 //
 // Mechanical energy: E = dq' H dq / 2 + V. It is what the original's dynamics_cdp(t, z) (its
 // two-argument branch) returns.
+#include <span>
 #include <string>
 #include <vector>
 
 #include "pilco/plant/dynamics.hpp"
+#include "pilco/plant/physical_parameters.hpp"
 
 namespace pilco {
 
@@ -42,6 +44,10 @@ struct CartDoublePendulumParams {
   double friction = 0.1;      ///< b [N s / m] between cart and track, >= 0
   double gravity = 9.82;      ///< g [m / s^2], > 0
 };
+
+/// The parameters' names, meanings and bounds, declared once: the constructor checks them and
+/// the scenario registry makes the plant block of them.
+std::span<const PhysicalParameter<CartDoublePendulumParams>> cartDoublePendulumParameters();
 
 class CartDoublePendulum final : public Dynamics {
  public:

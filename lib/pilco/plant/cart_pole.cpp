@@ -4,23 +4,21 @@
 #include <sstream>
 
 #include "pilco/core/error.hpp"
-#include "pilco/plant/internal/parameter_checks.hpp"
 
 namespace pilco {
-namespace {
 
-constexpr const char* kParams = "CartPoleParams";
-void requirePositive(const char* name, double value) { requirePositiveParameter(kParams, name, value); }
-void requireNonNegative(const char* name, double value) { requireNonNegativeParameter(kParams, name, value); }
-
-}  // namespace
+std::span<const PhysicalParameter<CartPoleParams>> cartPoleParameters() {
+  static const PhysicalParameter<CartPoleParams> table[] = {
+      {"cart_mass", &CartPoleParams::cart_mass, "cart mass [kg]", ParameterBound::Positive},
+      {"pole_mass", &CartPoleParams::pole_mass, "pole mass [kg]", ParameterBound::Positive},
+      {"pole_length", &CartPoleParams::pole_length, "pole length [m]", ParameterBound::Positive},
+      {"friction", &CartPoleParams::friction, "viscous friction between cart and track [N s/m]", ParameterBound::NonNegative},
+      {"gravity", &CartPoleParams::gravity, "acceleration of gravity [m/s^2]", ParameterBound::Positive}};
+  return table;
+}
 
 CartPole::CartPole(CartPoleParams params) : params_(params) {
-  requirePositive("cart_mass", params_.cart_mass);
-  requirePositive("pole_mass", params_.pole_mass);
-  requirePositive("pole_length", params_.pole_length);
-  requireNonNegative("friction", params_.friction);
-  requirePositive("gravity", params_.gravity);
+  checkPhysicalParameters<CartPoleParams>(params_, cartPoleParameters(), "CartPoleParams: ");
 }
 
 Eigen::Matrix2d CartPole::massMatrix(double theta) const {

@@ -17,10 +17,12 @@
 //
 // Mechanical energy: E = dq' H dq / 2 - m g l cos(theta) / 2. It is what the original's
 // dynamics_cp(t, z) (its two-argument branch) returns.
+#include <span>
 #include <string>
 #include <vector>
 
 #include "pilco/plant/dynamics.hpp"
+#include "pilco/plant/physical_parameters.hpp"
 
 namespace pilco {
 
@@ -32,6 +34,10 @@ struct CartPoleParams {
   double friction = 0.1;     ///< b [N s / m] between cart and track, >= 0
   double gravity = 9.82;     ///< g [m / s^2], > 0
 };
+
+/// The parameters' names, meanings and bounds, declared once: the constructor checks them and
+/// the scenario registry makes the plant block of them.
+std::span<const PhysicalParameter<CartPoleParams>> cartPoleParameters();
 
 class CartPole final : public Dynamics {
  public:

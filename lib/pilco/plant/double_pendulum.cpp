@@ -4,26 +4,24 @@
 #include <sstream>
 
 #include "pilco/core/error.hpp"
-#include "pilco/plant/internal/parameter_checks.hpp"
 
 namespace pilco {
-namespace {
 
-constexpr const char* kParams = "DoublePendulumParams";
-void requirePositive(const char* name, double value) { requirePositiveParameter(kParams, name, value); }
-void requireNonNegative(const char* name, double value) { requireNonNegativeParameter(kParams, name, value); }
-
-}  // namespace
+std::span<const PhysicalParameter<DoublePendulumParams>> doublePendulumParameters() {
+  static const PhysicalParameter<DoublePendulumParams> table[] = {
+      {"link1_mass", &DoublePendulumParams::link1_mass, "inner link mass [kg]", ParameterBound::Positive},
+      {"link2_mass", &DoublePendulumParams::link2_mass, "outer link mass [kg]", ParameterBound::Positive},
+      {"link1_length", &DoublePendulumParams::link1_length, "inner link length [m]", ParameterBound::Positive},
+      {"link2_length", &DoublePendulumParams::link2_length, "outer link length [m]", ParameterBound::Positive},
+      {"friction1", &DoublePendulumParams::friction1, "viscous friction at the shoulder [N m s]", ParameterBound::NonNegative},
+      {"friction2", &DoublePendulumParams::friction2, "viscous friction at the elbow [N m s]", ParameterBound::NonNegative},
+      {"gravity", &DoublePendulumParams::gravity, "acceleration of gravity [m/s^2]", ParameterBound::Positive}};
+  return table;
+}
 
 DoublePendulum::DoublePendulum(DoublePendulumParams params, int actuators)
     : params_(params), actuators_(actuators) {
-  requirePositive("link1_mass", params_.link1_mass);
-  requirePositive("link2_mass", params_.link2_mass);
-  requirePositive("link1_length", params_.link1_length);
-  requirePositive("link2_length", params_.link2_length);
-  requireNonNegative("friction1", params_.friction1);
-  requireNonNegative("friction2", params_.friction2);
-  requirePositive("gravity", params_.gravity);
+  checkPhysicalParameters<DoublePendulumParams>(params_, doublePendulumParameters(), "DoublePendulumParams: ");
   if (actuators_ != 1 && actuators_ != 2) {
     throw InvalidArgument("DoublePendulum: actuators must be 1 (pendubot) or 2, got " +
                           std::to_string(actuators_));

@@ -23,10 +23,12 @@
 //
 // Mechanical energy: E = dq' H dq / 2 + V. It is what the original's dynamics_pendubot(t, z)
 // and dynamics_dp(t, z) (their two-argument branches) return.
+#include <span>
 #include <string>
 #include <vector>
 
 #include "pilco/plant/dynamics.hpp"
+#include "pilco/plant/physical_parameters.hpp"
 
 namespace pilco {
 
@@ -41,6 +43,10 @@ struct DoublePendulumParams {
   double friction2 = 0.0;     ///< b2 [N m s / rad] at the second joint, >= 0
   double gravity = 9.82;      ///< g [m / s^2], > 0
 };
+
+/// The parameters' names, meanings and bounds, declared once: the constructor checks them and
+/// the scenario registry makes the plant block of them.
+std::span<const PhysicalParameter<DoublePendulumParams>> doublePendulumParameters();
 
 class DoublePendulum final : public Dynamics {
  public:

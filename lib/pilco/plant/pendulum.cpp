@@ -4,22 +4,20 @@
 #include <sstream>
 
 #include "pilco/core/error.hpp"
-#include "pilco/plant/internal/parameter_checks.hpp"
 
 namespace pilco {
-namespace {
 
-constexpr const char* kParams = "PendulumParams";
-void requirePositive(const char* name, double value) { requirePositiveParameter(kParams, name, value); }
-void requireNonNegative(const char* name, double value) { requireNonNegativeParameter(kParams, name, value); }
-
-}  // namespace
+std::span<const PhysicalParameter<PendulumParams>> pendulumParameters() {
+  static const PhysicalParameter<PendulumParams> table[] = {
+      {"mass", &PendulumParams::mass, "pendulum mass m [kg]", ParameterBound::Positive},
+      {"length", &PendulumParams::length, "pendulum length l [m]", ParameterBound::Positive},
+      {"friction", &PendulumParams::friction, "viscous friction b at the joint [N m s]", ParameterBound::NonNegative},
+      {"gravity", &PendulumParams::gravity, "acceleration of gravity g [m/s^2]", ParameterBound::Positive}};
+  return table;
+}
 
 Pendulum::Pendulum(PendulumParams params) : params_(params) {
-  requirePositive("mass", params_.mass);
-  requirePositive("length", params_.length);
-  requireNonNegative("friction", params_.friction);
-  requirePositive("gravity", params_.gravity);
+  checkPhysicalParameters<PendulumParams>(params_, pendulumParameters(), "PendulumParams: ");
   inertia_ = params_.mass * params_.length * params_.length / 3.0;
 }
 

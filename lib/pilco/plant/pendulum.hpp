@@ -13,10 +13,12 @@
 //   dz/dt = [ (u - b z1 - m g l sin(z2) / 2) / J,  z1 ].
 //
 // Mechanical energy: E = J dtheta^2 / 2 - m g l cos(theta) / 2 (zero potential at the pivot).
+#include <span>
 #include <string>
 #include <vector>
 
 #include "pilco/plant/dynamics.hpp"
+#include "pilco/plant/physical_parameters.hpp"
 
 namespace pilco {
 
@@ -27,6 +29,10 @@ struct PendulumParams {
   double friction = 0.01;  ///< b [N m s / rad], >= 0
   double gravity = 9.82;   ///< g [m / s^2], > 0
 };
+
+/// The parameters' names, meanings and bounds, declared once: the constructor checks them and
+/// the scenario registry makes the plant block of them.
+std::span<const PhysicalParameter<PendulumParams>> pendulumParameters();
 
 class Pendulum final : public Dynamics {
  public:

@@ -148,31 +148,29 @@ Vec5 residuals(const UnicycleParams& p, UnicycleModel model, const Eigen::Ref<co
   return res;
 }
 
-void requirePositive(double value, const char* name) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    std::ostringstream o;
-    o << "Unicycle: parameter " << name << " must be positive and finite, got " << value;
-    throw InvalidArgument(o.str());
-  }
-}
-
 }  // namespace
 
+std::span<const PhysicalParameter<UnicycleParams>> unicycleParameters() {
+  static const PhysicalParameter<UnicycleParams> table[] = {
+      {"wheel_mass", &UnicycleParams::wheel_mass, "wheel mass m_w [kg]", ParameterBound::Positive},
+      {"wheel_radius", &UnicycleParams::wheel_radius, "wheel radius r_w [m]", ParameterBound::Positive},
+      {"wheel_inertia_axial", &UnicycleParams::wheel_inertia_axial, "wheel moment of inertia A_w [kg m^2]", ParameterBound::Positive},
+      {"wheel_inertia_spin", &UnicycleParams::wheel_inertia_spin, "wheel moment of inertia about the axle C_w [kg m^2]", ParameterBound::Positive},
+      {"frame_mass", &UnicycleParams::frame_mass, "frame mass m_f [kg]", ParameterBound::Positive},
+      {"frame_com_to_wheel", &UnicycleParams::frame_com_to_wheel, "frame centre of mass to wheel centre r_f [m]", ParameterBound::Positive},
+      {"frame_inertia_i", &UnicycleParams::frame_inertia_i, "frame moment of inertia A_f [kg m^2]", ParameterBound::Positive},
+      {"frame_inertia_j", &UnicycleParams::frame_inertia_j, "frame moment of inertia B_f [kg m^2]", ParameterBound::Positive},
+      {"frame_inertia_k", &UnicycleParams::frame_inertia_k, "frame moment of inertia C_f [kg m^2]", ParameterBound::Positive},
+      {"turntable_mass", &UnicycleParams::turntable_mass, "turntable mass m_t [kg]", ParameterBound::Positive},
+      {"turntable_to_frame_com", &UnicycleParams::turntable_to_frame_com, "frame centre of mass to turntable r_t [m]", ParameterBound::Positive},
+      {"turntable_inertia_axial", &UnicycleParams::turntable_inertia_axial, "turntable moment of inertia A_t [kg m^2]", ParameterBound::Positive},
+      {"turntable_inertia_spin", &UnicycleParams::turntable_inertia_spin, "turntable moment of inertia about its axis C_t [kg m^2]", ParameterBound::Positive},
+      {"gravity", &UnicycleParams::gravity, "acceleration of gravity [m/s^2]", ParameterBound::Positive}};
+  return table;
+}
+
 Unicycle::Unicycle(UnicycleParams p, UnicycleModel model) : p_(p), model_(model) {
-  requirePositive(p_.wheel_mass, "wheel_mass");
-  requirePositive(p_.wheel_radius, "wheel_radius");
-  requirePositive(p_.wheel_inertia_axial, "wheel_inertia_axial");
-  requirePositive(p_.wheel_inertia_spin, "wheel_inertia_spin");
-  requirePositive(p_.frame_mass, "frame_mass");
-  requirePositive(p_.frame_com_to_wheel, "frame_com_to_wheel");
-  requirePositive(p_.frame_inertia_i, "frame_inertia_i");
-  requirePositive(p_.frame_inertia_j, "frame_inertia_j");
-  requirePositive(p_.frame_inertia_k, "frame_inertia_k");
-  requirePositive(p_.turntable_mass, "turntable_mass");
-  requirePositive(p_.turntable_to_frame_com, "turntable_to_frame_com");
-  requirePositive(p_.turntable_inertia_axial, "turntable_inertia_axial");
-  requirePositive(p_.turntable_inertia_spin, "turntable_inertia_spin");
-  requirePositive(p_.gravity, "gravity");
+  checkPhysicalParameters<UnicycleParams>(p_, unicycleParameters(), "Unicycle: parameter ");
   if (model_ != UnicycleModel::Physical && model_ != UnicycleModel::Original) {
     throw InvalidArgument("Unicycle: unknown model");
   }

@@ -67,11 +67,13 @@
 //             coordinates (along d and n): (xc, yc) = -(x cos phi + y sin phi,
 //                                                    -x sin phi + y cos phi),
 //   dxc, dyc  their time derivatives: dxc = -r_w dpsiw + dphi yc, dyc = -dphi xc.
+#include <span>
 #include <string>
 #include <vector>
 
 #include "pilco/core/types.hpp"
 #include "pilco/plant/dynamics.hpp"
+#include "pilco/plant/physical_parameters.hpp"
 
 namespace pilco {
 
@@ -93,6 +95,10 @@ struct UnicycleParams {
   double turntable_inertia_spin = 0.2;     ///< C_t, about the spin axis k_t
   double gravity = 9.82;                   ///< g
 };
+
+/// The parameters' names, meanings and bounds, declared once: the constructor checks them and
+/// the scenario registry makes the plant block of them.
+std::span<const PhysicalParameter<UnicycleParams>> unicycleParameters();
 
 /// Which equations of motion (see the header comment): the rigid-body model, or those of the
 /// original dynamics_unicycle.m, which use C_w for C_f in one term and do not conserve energy.

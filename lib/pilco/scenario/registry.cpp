@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 
 #include "pilco/core/check.hpp"
 #include "pilco/cost/basic_costs.hpp"
@@ -46,29 +47,22 @@ Mat readMatrix(const YAML::Node& rows, const std::string& field) {
 
 // --- plants ----------------------------------------------------------------------------------
 
-/// One physical parameter of a plant: a double member of its parameter struct.
 template <class Params>
-struct PhysicalParameter {
-  const char* name;
-  double Params::*member;
-  const char* description;
-  Range range;
-};
-
-template <class Params>
-Params readParameters(const YAML::Node& block, const std::vector<PhysicalParameter<Params>>& fields,
+Params readParameters(const YAML::Node& block, std::span<const PhysicalParameter<Params>> fields,
                       Params params) {
   const YAML::Node node = block["parameters"];
   for (const auto& f : fields) params.*(f.member) = node[f.name].template as<double>();
   return params;
 }
 
+Range rangeOf(ParameterBound bound) { return bound == ParameterBound::Positive ? kPositive : kNonNegative; }
+
 /// The plant's own keys: its physical parameters (all with defaults, so optional).
 template <class Params>
-spec::NodePtr plantBlock(const std::vector<PhysicalParameter<Params>>& fields, const Params& defaults) {
+spec::NodePtr plantBlock(std::span<const PhysicalParameter<Params>> fields, const Params& defaults) {
   std::vector<spec::Property> props;
   for (const auto& f : fields) {
-    props.push_back(spec::optional(f.name, spec::number(f.description, f.range, defaults.*(f.member))));
+    props.push_back(spec::optional(f.name, spec::number(f.description, rangeOf(f.bound), defaults.*(f.member))));
   }
   return spec::object("", {spec::optional("parameters",
                                           spec::defaultedObject("physical parameters (defaults: "
@@ -78,11 +72,7 @@ spec::NodePtr plantBlock(const std::vector<PhysicalParameter<Params>>& fields, c
 
 void registerPlants(PlantRegistry& r) {
   {
-    const std::vector<PhysicalParameter<PendulumParams>> fields{
-        {"mass", &PendulumParams::mass, "pendulum mass m [kg]", kPositive},
-        {"length", &PendulumParams::length, "pendulum length l [m]", kPositive},
-        {"friction", &PendulumParams::friction, "viscous friction b at the joint [N m s]", kNonNegative},
-        {"gravity", &PendulumParams::gravity, "acceleration of gravity g [m/s^2]", kPositive}};
+    const auto fields = pendulumParameters();
     r.add({"pendulum",
            "pendulum driven by a torque at its joint; state dtheta, theta (from hanging down)",
            plantBlock(fields, PendulumParams{}),
@@ -91,12 +81,7 @@ void registerPlants(PlantRegistry& r) {
            }});
   }
   {
-    const std::vector<PhysicalParameter<CartPoleParams>> fields{
-        {"cart_mass", &CartPoleParams::cart_mass, "cart mass [kg]", kPositive},
-        {"pole_mass", &CartPoleParams::pole_mass, "pole mass [kg]", kPositive},
-        {"pole_length", &CartPoleParams::pole_length, "pole length [m]", kPositive},
-        {"friction", &CartPoleParams::friction, "viscous friction between cart and track [N s/m]", kNonNegative},
-        {"gravity", &CartPoleParams::gravity, "acceleration of gravity [m/s^2]", kPositive}};
+    const auto fields = cartPoleParameters();
     r.add({"cart_pole",
            "cart on a track pushed by a force, with a freely swinging pole; state x, v, dtheta, "
            "theta (from hanging down)",
@@ -106,14 +91,7 @@ void registerPlants(PlantRegistry& r) {
            }});
   }
   {
-    const std::vector<PhysicalParameter<DoublePendulumParams>> fields{
-        {"link1_mass", &DoublePendulumParams::link1_mass, "inner link mass [kg]", kPositive},
-        {"link2_mass", &DoublePendulumParams::link2_mass, "outer link mass [kg]", kPositive},
-        {"link1_length", &DoublePendulumParams::link1_length, "inner link length [m]", kPositive},
-        {"link2_length", &DoublePendulumParams::link2_length, "outer link length [m]", kPositive},
-        {"friction1", &DoublePendulumParams::friction1, "viscous friction at the shoulder [N m s]", kNonNegative},
-        {"friction2", &DoublePendulumParams::friction2, "viscous friction at the elbow [N m s]", kNonNegative},
-        {"gravity", &DoublePendulumParams::gravity, "acceleration of gravity [m/s^2]", kPositive}};
+    const auto fields = doublePendulumParameters();
     r.add({"pendubot",
            "double pendulum with a torque at the shoulder only; state dtheta1, dtheta2, theta1, "
            "theta2 (from upright)",
@@ -133,14 +111,7 @@ void registerPlants(PlantRegistry& r) {
   }
   {
     using P = CartDoublePendulumParams;
-    const std::vector<PhysicalParameter<P>> fields{
-        {"cart_mass", &P::cart_mass, "cart mass [kg]", kPositive},
-        {"link1_mass", &P::link1_mass, "inner link mass [kg]", kPositive},
-        {"link2_mass", &P::link2_mass, "outer link mass [kg]", kPositive},
-        {"link1_length", &P::link1_length, "inner link length [m]", kPositive},
-        {"link2_length", &P::link2_length, "outer link length [m]", kPositive},
-        {"friction", &P::friction, "viscous friction between cart and track [N s/m]", kNonNegative},
-        {"gravity", &P::gravity, "acceleration of gravity [m/s^2]", kPositive}};
+    const auto fields = cartDoublePendulumParameters();
     r.add({"cart_double_pendulum",
            "cart pushed by a force, carrying a double pendulum; state x, v, dtheta1, dtheta2, "
            "theta1, theta2 (from upright)",
@@ -151,21 +122,7 @@ void registerPlants(PlantRegistry& r) {
   }
   {
     using P = UnicycleParams;
-    const std::vector<PhysicalParameter<P>> fields{
-        {"wheel_mass", &P::wheel_mass, "wheel mass m_w [kg]", kPositive},
-        {"wheel_radius", &P::wheel_radius, "wheel radius r_w [m]", kPositive},
-        {"wheel_inertia_axial", &P::wheel_inertia_axial, "wheel moment of inertia A_w [kg m^2]", kPositive},
-        {"wheel_inertia_spin", &P::wheel_inertia_spin, "wheel moment of inertia about the axle C_w [kg m^2]", kPositive},
-        {"frame_mass", &P::frame_mass, "frame mass m_f [kg]", kPositive},
-        {"frame_com_to_wheel", &P::frame_com_to_wheel, "frame centre of mass to wheel centre r_f [m]", kPositive},
-        {"frame_inertia_i", &P::frame_inertia_i, "frame moment of inertia A_f [kg m^2]", kPositive},
-        {"frame_inertia_j", &P::frame_inertia_j, "frame moment of inertia B_f [kg m^2]", kPositive},
-        {"frame_inertia_k", &P::frame_inertia_k, "frame moment of inertia C_f [kg m^2]", kPositive},
-        {"turntable_mass", &P::turntable_mass, "turntable mass m_t [kg]", kPositive},
-        {"turntable_to_frame_com", &P::turntable_to_frame_com, "frame centre of mass to turntable r_t [m]", kPositive},
-        {"turntable_inertia_axial", &P::turntable_inertia_axial, "turntable moment of inertia A_t [kg m^2]", kPositive},
-        {"turntable_inertia_spin", &P::turntable_inertia_spin, "turntable moment of inertia about its axis C_t [kg m^2]", kPositive},
-        {"gravity", &P::gravity, "acceleration of gravity [m/s^2]", kPositive}};
+    const auto fields = unicycleParameters();
     auto block = std::make_shared<spec::Node>(*plantBlock(fields, P{}));
     block->properties.push_back(spec::optional(
         "equations",
