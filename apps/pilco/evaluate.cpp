@@ -22,6 +22,7 @@
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/learn/prediction_table.hpp"
+#include "pilco/learn/stages.hpp"
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/scenario.hpp"
@@ -57,30 +58,20 @@ int runEvaluate(const EvaluateOptions& options) {
   const auto cost = buildCost(scenario);
   const PolicyEvaluationProblem problem = evaluationProblem(scenario, dynamics, *cost);
 
-  const ValueResult value = evaluatePolicy(problem, *policy, options.gradient);
-  const Trajectory prediction =
-      predictTrajectory(problem.startMeans.col(0), problem.startCovariance, problem.layout, dynamics,
-                        *policy, *cost, problem.horizon);
+  // Everything is computed (real rollouts included) before anything is written.
+  const PolicyAssessment assessment =
+      evaluatePolicyStage(scenario, problem, *policy, options.gradient, options.rollouts, options.policy);
+  const ValueResult& value = assessment.value;
+  const Trajectory& prediction = assessment.prediction;
+  const std::vector<ScenarioRollout>& rollouts = assessment.rollouts;
+  const std::vector<TrialOutcome>& outcomes = assessment.outcomes;
+  const std::vector<Vec>& realCosts = assessment.realCosts;
+  const Index H = scenario.learning.horizon;
   log->info("expected cumulative cost J = {:.10g} over {} steps ({} start mean{})", value.J, problem.horizon,
             problem.startMeans.cols(), problem.startMeans.cols() == 1 ? "" : "s");
-
-  // Real rollouts first, so that nothing is written when one fails.
-  const Index H = scenario.learning.horizon;
-  std::vector<ScenarioRollout> rollouts;
-  std::vector<TrialOutcome> outcomes;
-  std::vector<Vec> realCosts;  // per rollout, the cost at t = 0..H
-  for (Index k = 0; k < options.rollouts; ++k) {
-    RolloutRequest request;
-    request.seed = trialSeed(scenario.seed, k);
-    request.horizon = H;
-    request.policy = policy->clone();
-    request.policySource = options.policy;
-    rollouts.push_back(runScenarioRollout(scenario, request));
-    outcomes.push_back(assessTrial(scenario, rollouts.back()));
-    realCosts.push_back(stepCosts(scenario, rollouts.back()));
-    log->info("rollout {}: real cost {:.6g} over {} steps{}", k + 1, outcomes.back().realCost,
-              outcomes.back().steps, outcomes.back().solved ? ", solved" : "");
-  }
+  for (std::size_t k = 0; k < outcomes.size(); ++k)
+    log->info("rollout {}: real cost {:.6g} over {} steps{}", k + 1, outcomes[k].realCost, outcomes[k].steps,
+              outcomes[k].solved ? ", solved" : "");
 
   const fs::path dir = options.out;
   std::error_code ec;

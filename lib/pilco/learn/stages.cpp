@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "pilco/io/number_text.hpp"
+#include "pilco/learn/learning_run.hpp"
 #include "pilco/scenario/trajectory.hpp"
 
 namespace pilco {
@@ -144,6 +145,26 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
   else if (r.failedEvaluations > 0)
     report.warn(label + std::to_string(r.failedEvaluations) + " evaluations failed and were cut back");
   out.result = std::move(r);
+  return out;
+}
+
+PolicyAssessment evaluatePolicyStage(const Scenario& scenario, const PolicyEvaluationProblem& problem,
+                                     const Policy& policy, bool gradient, Index rollouts,
+                                     const std::string& policySource) {
+  PolicyAssessment out;
+  out.value = evaluatePolicy(problem, policy, gradient);
+  out.prediction = predictTrajectory(problem.startMeans.col(0), problem.startCovariance, problem.layout,
+                                     *problem.dynamics, policy, *problem.cost, problem.horizon);
+  for (Index k = 0; k < rollouts; ++k) {
+    RolloutRequest request;
+    request.seed = trialSeed(scenario.seed, k);
+    request.horizon = scenario.learning.horizon;
+    request.policy = policy.clone();
+    request.policySource = policySource;
+    out.rollouts.push_back(runScenarioRollout(scenario, request));
+    out.outcomes.push_back(assessTrial(scenario, out.rollouts.back()));
+    out.realCosts.push_back(stepCosts(scenario, out.rollouts.back()));
+  }
   return out;
 }
 

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "pilco/learn/policy_learning.hpp"
+#include "pilco/learn/trial_outcome.hpp"
+#include "pilco/scenario/trajectory.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/train/gp_training.hpp"
 #include "pilco/train/training_data.hpp"
@@ -85,6 +87,21 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
                                       const PolicySearchRequest& request,
                                       PolicyLearningSettings settings, const StageReport& report,
                                       const std::string& label);
+
+/// A policy judged on a model and, optionally, on the plant: what `pilco evaluate` reports.
+struct PolicyAssessment {
+  ValueResult value;       ///< J (and dJ/dp when asked for) on the model
+  Trajectory prediction;   ///< the predicted state and cost distribution from the first start mean
+  std::vector<ScenarioRollout> rollouts;  ///< real rollouts, trial k with the seed a run gives trial k
+  std::vector<TrialOutcome> outcomes;     ///< their real costs and success
+  std::vector<Vec> realCosts;             ///< per rollout, the immediate cost at t = 0..H
+};
+
+/// Evaluates `policy` on the problem's model (with dJ/dp when `gradient`) and applies it
+/// `rollouts` times to the scenario's plant. Numerical failures propagate.
+PolicyAssessment evaluatePolicyStage(const Scenario& scenario, const PolicyEvaluationProblem& problem,
+                                     const Policy& policy, bool gradient, Index rollouts,
+                                     const std::string& policySource);
 
 /// Whether a policy search ended without evaluating its start.
 bool startFailed(const PolicyLearningResult& r);

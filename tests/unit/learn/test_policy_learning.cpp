@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "pilco/core/error.hpp"
+#include "pilco/learn/learning_run.hpp"
 #include "pilco/learn/policy_learning.hpp"
+#include "pilco/learn/stages.hpp"
 #include "pilco/learn/start_state.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "propagation/fixtures.hpp"
@@ -398,4 +400,24 @@ TEST_CASE("policy optimisation evaluates J through the policy evaluator it names
   REQUIRE_THROWS_WITH(learnPolicy(p.problem, *start, settings),
                       Catch::Matchers::Contains("unknown policy evaluator 'no_such_back_end'") &&
                           Catch::Matchers::Contains("cpu"));
+}
+
+TEST_CASE("the evaluation stage gives the model's J, the prediction and rollouts with a run's trial seeds",
+          "[learn][stages]") {
+  const Pipeline p = pipeline();
+  const Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  const auto policy = referencePolicy(p, "initial_policy");
+  const PolicyAssessment a = evaluatePolicyStage(sc, p.problem, *policy, true, 2, "reference policy");
+  CHECK(a.value.J == Approx(evaluatePolicy(p.problem, *policy, false).J).epsilon(1e-12));
+  CHECK(a.value.dJdp.size() == policy->numParams());
+  const auto H = static_cast<std::size_t>(sc.learning.horizon);
+  CHECK(a.prediction.costMean.size() == H + 1);
+  REQUIRE(a.rollouts.size() == 2);
+  REQUIRE(a.outcomes.size() == 2);
+  REQUIRE(a.realCosts.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(a.rollouts[k].seed == trialSeed(sc.seed, static_cast<Index>(k)));
+    CHECK(a.realCosts[k].size() == sc.learning.horizon + 1);
+    CHECK(a.outcomes[k].realCost == Approx(a.realCosts[k].tail(sc.learning.horizon).sum()).epsilon(1e-12));
+  }
 }
