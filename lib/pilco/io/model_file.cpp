@@ -456,6 +456,10 @@ ModelFileData parseModelYaml(std::string_view text, std::string_view sourceName)
   return Reader(sourceName).read(text);
 }
 
+std::span<const std::string_view> modelFileKeys() { return kKeys; }
+std::span<const std::string_view> modelDiagnosticsKeys() { return kDiagnosticsKeys; }
+std::span<const std::string_view> modelInducingTrainingKeys() { return kInducingTrainingKeys; }
+
 ModelFileData readModelFile(const std::filesystem::path& path) { return parseModelYaml(readFile(path), path.string()); }
 
 }  // namespace pilco

@@ -63,6 +63,7 @@
 // inducing_training record without inducing inputs, or with unknown, duplicate or missing keys.
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -118,5 +119,11 @@ void writeModelFile(const std::filesystem::path& path, const ModelFileData& data
 /// parseModelYaml of the file's contents, with the path as source name. Throws IoError when
 /// the file cannot be read.
 [[nodiscard]] ModelFileData readModelFile(const std::filesystem::path& path);
+
+/// The keys of a model file, of a diagnostics entry and of the inducing-inputs record, as the
+/// reader knows them (for documentation and its checks).
+[[nodiscard]] std::span<const std::string_view> modelFileKeys();
+[[nodiscard]] std::span<const std::string_view> modelDiagnosticsKeys();
+[[nodiscard]] std::span<const std::string_view> modelInducingTrainingKeys();
 
 }  // namespace pilco

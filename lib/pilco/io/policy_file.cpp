@@ -261,6 +261,8 @@ PolicyFileData parsePolicyYaml(std::string_view text, std::string_view sourceNam
   return Reader(sourceName).read(text);
 }
 
+std::span<const std::string_view> policyFileKeys() { return kKeys; }
+
 PolicyFileData readPolicyFile(const std::filesystem::path& path) {
   return parsePolicyYaml(readFile(path), path.string());
 }

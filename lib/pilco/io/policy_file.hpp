@@ -40,6 +40,7 @@
 // matching the outputs, targets rows != centres rows, log_hyper rows != D + 2, log_hyper
 // columns != targets columns, no rows at all) and max_control entries that are not positive.
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -77,5 +78,8 @@ void writePolicyFile(const std::filesystem::path& path, const PolicyFileData& da
 /// parsePolicyYaml of the file's contents, with the path as source name. Throws IoError when
 /// the file cannot be read.
 [[nodiscard]] PolicyFileData readPolicyFile(const std::filesystem::path& path);
+
+/// The keys of a policy file, as the reader knows them (for documentation and its checks).
+[[nodiscard]] std::span<const std::string_view> policyFileKeys();
 
 }  // namespace pilco

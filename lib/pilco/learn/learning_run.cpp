@@ -483,6 +483,8 @@ std::unique_ptr<Policy> initialPolicy(const Scenario& scenario, std::uint64_t se
   return buildInitialPolicy(scenario, rng);
 }
 
+std::vector<std::string> trialsColumns() { return {std::begin(kTrialColumns), std::end(kTrialColumns)}; }
+
 std::uint64_t freshStartStream(Index iteration) {
   return kFreshStartStreams + 1000 * static_cast<std::uint64_t>(iteration);
 }

@@ -115,6 +115,9 @@ std::uint64_t freshStartStream(Index iteration);
 /// The seed of trial k of a run with seed `seed`.
 std::uint64_t trialSeed(std::uint64_t seed, Index trial);
 
+/// The columns of trials.csv, in order.
+std::vector<std::string> trialsColumns();
+
 /// The file names of a run folder.
 std::string trialFileName(Index trial);
 std::string stageFileName(const std::string& stage, Index iteration, const std::string& extension);
