@@ -3,11 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <functional>
-#include <map>
-#include <system_error>
 #include <unordered_set>
 
 #include "pilco/core/error.hpp"

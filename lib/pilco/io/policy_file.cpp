@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <unordered_set>
 
 #include "pilco/core/error.hpp"
@@ -24,6 +23,7 @@ constexpr std::array<std::string_view, 2> kLinearKeys = {"weights", "bias"};
 constexpr std::array<std::string_view, 3> kRbfKeys = {"centres", "targets", "log_hyper"};
 
 using strict_yaml::contains;
+using strict_yaml::count;
 using strict_yaml::entryText;
 using strict_yaml::inQuotes;
 using strict_yaml::rowText;
@@ -32,9 +32,6 @@ using strict_yaml::rowText;
 /// field's list (used for the position in a file), -1 at the field as a whole.
 using Where = std::function<std::string(std::string_view field, int entry)>;
 
-std::string count(Index n, std::string_view noun) {
-  return strict_yaml::count(n, noun, std::string(noun) + "s");
-}
 
 void checkFinite(const Mat& a, std::string_view field, const Where& at) {
   for (Index i = 0; i < a.rows(); ++i) {

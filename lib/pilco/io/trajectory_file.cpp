@@ -6,6 +6,7 @@
 
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
+#include "pilco/io/internal/strict_yaml.hpp"
 #include "pilco/io/number_text.hpp"
 
 namespace pilco {
@@ -16,12 +17,7 @@ bool isColumnNameCharacter(char c) {
          c == '(' || c == ')' || c == '[' || c == ']' || c == '-';
 }
 
-std::string inQuotes(std::string_view text) {
-  std::string result = "'";
-  result += text;
-  result += '\'';
-  return result;
-}
+using strict_yaml::inQuotes;
 
 /// Checks the names of a header; `where` prefixes the messages.
 void checkColumnNames(const std::vector<std::string_view>& names, const std::string& where) {
@@ -101,10 +97,6 @@ void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
   }
 }
 
-std::string plural(std::size_t count, std::string_view noun) {
-  return std::to_string(count) + " " + std::string(noun) + (count == 1 ? "" : "s");
-}
-
 }  // namespace
 
 bool isValidColumnName(std::string_view name) {
@@ -163,9 +155,9 @@ TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName, Mis
       continue;
     }
     if (fields.size() != table.columns.size()) {
-      throw InvalidArgument(where + plural(fields.size(), "field") + ", expected " +
+      throw InvalidArgument(where + strict_yaml::count(fields.size(), "field") + ", expected " +
                             std::to_string(table.columns.size()) + " (header has " +
-                            plural(table.columns.size(), "column") + ")");
+                            strict_yaml::count(table.columns.size(), "column") + ")");
     }
     for (std::size_t j = 0; j < fields.size(); ++j) {
       const ParsedNumber number = parseNumber(fields[j]);

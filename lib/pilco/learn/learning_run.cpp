@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 

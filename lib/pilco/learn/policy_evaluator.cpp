@@ -33,6 +33,13 @@ EvaluatorRegistry& registry() {
   return r;
 }
 
+/// The registered names; the caller holds the registry's mutex.
+std::vector<std::string> namesOf(const EvaluatorRegistry& r) {
+  std::vector<std::string> names;
+  for (const auto& entry : r.factories) names.push_back(entry.first);
+  return names;
+}
+
 }  // namespace
 
 PolicyEvaluationProblem evaluationProblem(const Scenario& scenario, const GpPredictor& dynamics,
@@ -72,10 +79,8 @@ std::unique_ptr<PolicyEvaluator> makePolicyEvaluator(const PolicyEvaluationProbl
     const std::lock_guard<std::mutex> guard(r.mutex);
     const auto found = r.factories.find(name);
     if (found == r.factories.end()) {
-      std::vector<std::string> names;
-      for (const auto& entry : r.factories) names.push_back(entry.first);
       throw InvalidArgument("unknown policy evaluator '" + std::string(name) + "' (registered: " +
-                            spec::joinNames(names) + ")");
+                            spec::joinNames(namesOf(r)) + ")");
     }
     factory = found->second;
   }
@@ -85,9 +90,7 @@ std::unique_ptr<PolicyEvaluator> makePolicyEvaluator(const PolicyEvaluationProbl
 std::vector<std::string> policyEvaluatorNames() {
   EvaluatorRegistry& r = registry();
   const std::lock_guard<std::mutex> guard(r.mutex);
-  std::vector<std::string> names;
-  for (const auto& entry : r.factories) names.push_back(entry.first);
-  return names;
+  return namesOf(r);
 }
 
 }  // namespace pilco

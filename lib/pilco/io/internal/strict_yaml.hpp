@@ -2,7 +2,8 @@
 // The strict reader of pilco's own YAML files (model and policy files): exactly one document,
 // a mapping of known keys, none twice, and every value checked as it is read, each error
 // naming the file, line, column and field ("m.yaml:4:3: field 'inputs': entry 2: ...").
-// Internal to the file formats of this module.
+// Internal to the file formats of this module; its message helpers (inQuotes, count, ...)
+// serve the CSV reader too.
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -28,6 +29,11 @@ bool contains(std::span<const std::string_view> keys, std::string_view key);
 template <std::integral I>
 std::string count(I n, std::string_view one, std::string_view many) {
   return std::to_string(n) + " " + std::string(n == 1 ? one : many);
+}
+/// "1 field", "3 fields" (a regular plural)
+template <std::integral I>
+std::string count(I n, std::string_view noun) {
+  return count(n, noun, std::string(noun) + "s");
 }
 template <std::integral I>
 std::string entryText(I i) {
