@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <system_error>
 
 namespace pilco {
@@ -80,6 +81,19 @@ void syncDirectory(const fs::path& directory, const fs::path& target) {
   if (::fsync(dir.get()) != 0 && errno != EINVAL) fail("cannot sync the directory of", target, errno);
 }
 
+std::string fileKind(mode_t mode) {
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a plain file";
+}
+
+std::string byteText(std::size_t bytes) {
+  constexpr std::size_t kMiB = std::size_t{1} << 20;
+  if (bytes % kMiB == 0) return std::to_string(bytes / kMiB) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
+
 }  // namespace
 
 void writeFileAtomically(const fs::path& path, std::string_view contents) {
@@ -116,12 +130,23 @@ void writeFileAtomically(const fs::path& path, std::string_view contents) {
   syncDirectory(directory, path);
 }
 
-std::string readFile(const fs::path& path) {
+std::string readFile(const fs::path& path, std::size_t maxBytes) {
   FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
   if (file.get() < 0) fail("cannot open", path, errno);
-  std::string contents;
   struct stat info {};
-  if (::fstat(file.get(), &info) == 0 && S_ISREG(info.st_mode)) {
+  if (::fstat(file.get(), &info) != 0) fail("cannot read", path, errno);
+  // Regular files and pipes only: a device such as /dev/zero would be read for ever.
+  if (S_ISDIR(info.st_mode)) throw IoError("cannot read '" + path.string() + "': a directory, not a file");
+  if (!S_ISREG(info.st_mode) && !S_ISFIFO(info.st_mode)) {
+    throw IoError("cannot read '" + path.string() + "': not a regular file (" + fileKind(info.st_mode) + ")");
+  }
+  const auto tooLarge = [&] {
+    throw IoError("cannot read '" + path.string() + "': larger than " + byteText(maxBytes) +
+                  ", the limit for this kind of file");
+  };
+  std::string contents;
+  if (S_ISREG(info.st_mode)) {
+    if (static_cast<std::uintmax_t>(info.st_size) > maxBytes) tooLarge();
     contents.reserve(static_cast<std::size_t>(info.st_size));
   }
   char buffer[65536];
@@ -132,6 +157,7 @@ std::string readFile(const fs::path& path) {
       fail("cannot read", path, errno);
     }
     if (count == 0) break;
+    if (contents.size() + static_cast<std::size_t>(count) > maxBytes) tooLarge();
     contents.append(buffer, static_cast<std::size_t>(count));
   }
   return contents;

@@ -10,6 +10,7 @@
 //   4. fsync the directory, so the rename itself is durable.
 // An existing target's permission bits are kept; a new file gets 0666 minus the umask. A
 // symbolic link at the target is replaced by the file, not followed.
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -25,8 +26,15 @@ namespace pilco {
 /// guaranteed; this is reported as an IoError too.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
-/// The whole contents of `path`. Throws IoError naming the path and the reason
-/// ("cannot open 'x.csv': No such file or directory", "cannot read 'runs': Is a directory").
-[[nodiscard]] std::string readFile(const std::filesystem::path& path);
+/// Upper bounds on the size of what pilco reads, by kind of file: far above any real file, low
+/// enough that an absurd one is refused at once instead of exhausting memory or time.
+inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{1} << 20;  // 1 MiB
+inline constexpr std::size_t kMaxDataFileBytes = std::size_t{1} << 28;      // 256 MiB
+
+/// The whole contents of `path`, a regular file or a pipe of at most `maxBytes`. Throws
+/// IoError naming the path and the reason ("cannot open 'x.csv': No such file or directory",
+/// "cannot read 'runs': a directory, not a file", "cannot read '/dev/zero': not a regular file
+/// (a character device)", "... larger than 1 MiB, the limit for this kind of file").
+[[nodiscard]] std::string readFile(const std::filesystem::path& path, std::size_t maxBytes = kMaxDataFileBytes);
 
 }  // namespace pilco

@@ -35,4 +35,9 @@ ParsedNumber parseNumber(std::string_view text) {
   return parsed;
 }
 
+bool hasLeadingZero(std::string_view text) {
+  if (!text.empty() && (text[0] == '-' || text[0] == '+')) text.remove_prefix(1);
+  return text.size() > 1 && text[0] == '0' && text[1] >= '0' && text[1] <= '9';
+}
+
 }  // namespace pilco

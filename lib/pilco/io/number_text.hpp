@@ -29,4 +29,8 @@ struct ParsedNumber {
 /// fixed or scientific notation, rounded correctly to the nearest double.
 [[nodiscard]] ParsedNumber parseNumber(std::string_view text);
 
+/// Whether the integer part of a number has a leading zero ("040", "-007", "00.5"): octal to
+/// YAML 1.1 readers, decimal to others, so pilco's readers refuse it rather than guess.
+[[nodiscard]] bool hasLeadingZero(std::string_view text);
+
 }  // namespace pilco

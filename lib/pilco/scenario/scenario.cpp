@@ -1,14 +1,16 @@
 #include "pilco/scenario/scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "pilco/core/error.hpp"
+#include "pilco/io/atomic_file.hpp"
 #include "pilco/io/number_text.hpp"
 #include "pilco/io/trajectory_file.hpp"
+#include "pilco/io/yaml_input.hpp"
 #include "pilco/moments/trig.hpp"
 #include "pilco/scenario/registry.hpp"
 
@@ -59,7 +61,8 @@ spec::NodePtr buildScenarioSpec() {
                            std::nullopt, std::nullopt, emptyList()))};
 
   const std::vector<spec::Property> properties{
-      optional("name", spec::string("a name for the scenario (default: the file name without extension)")),
+      optional("name", spec::safeName("a name for the scenario, part of the default run folder's name "
+                                        "(default: the file name without extension)")),
       optional("description", spec::string("free text")),
       optional("seed", spec::integer("seed of every random draw (start states, noise, random "
                                      "actions, initial policy); --seed overrides it",
@@ -346,16 +349,17 @@ std::string scenarioJsonSchema() {
 
 Scenario parseScenario(const std::string& text, const std::string& source) {
   YAML::Node raw;
+  std::vector<YAML::Node> documents;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw spec::InputError(spec::location(source, documents[1].Mark()) +
-                             ": a second YAML document; a scenario file holds exactly one");
-    }
-    if (!documents.empty()) raw = documents.front();
-  } catch (const YAML::ParserException& e) {
-    throw spec::InputError(spec::location(source, e.mark) + ": malformed YAML: " + e.msg);
+    documents = loadYamlDocuments(text, source);
+  } catch (const InvalidArgument& e) {
+    throw spec::InputError(e.what());
   }
+  if (documents.size() > 1) {
+    throw spec::InputError(spec::location(source, documents[1].Mark()) +
+                           ": a second YAML document; a scenario file holds exactly one");
+  }
+  if (!documents.empty()) raw = documents.front();
   if (!raw.IsDefined() || raw.IsNull()) {
     throw spec::InputError(source + ": the file is empty; expected a scenario (see `pilco schema`)");
   }
@@ -367,7 +371,14 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   if (eff["name"]) {
     sc.name = eff["name"].Scalar();
   } else {
+    // The file's stem, made a safe name: it becomes part of a folder name.
     sc.name = std::filesystem::path(source).stem().string();
+    for (char& c : sc.name) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')) c = '_';
+    }
+    if (sc.name.size() > spec::kMaxNameLength) sc.name.resize(spec::kMaxNameLength);
+    if (!spec::isSafeName(sc.name)) sc.name = "scenario" + sc.name;
+    if (sc.name.size() > spec::kMaxNameLength) sc.name.resize(spec::kMaxNameLength);
     YAML::Node named(YAML::NodeType::Map);
     named["name"] = sc.name;
     for (const auto& entry : eff) named[entry.first.Scalar()] = entry.second;
@@ -566,14 +577,8 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
 }
 
 Scenario loadScenario(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw spec::InputError(path.string() + ": cannot open the scenario file (" +
-                           (std::filesystem::exists(path) ? "not readable" : "no such file") + ")");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path.string());
+  // Filesystem failures (missing, unreadable, a directory, too large) are IoErrors naming the path.
+  return parseScenario(readFile(path, kMaxScenarioFileBytes), path.string());
 }
 
 std::string effectiveYaml(const Scenario& scenario) {

@@ -1,6 +1,7 @@
 #include "pilco/scenario/spec.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <variant>
 
 #include "pilco/io/number_text.hpp"
+#include "pilco/io/yaml_input.hpp"
 #include "pilco/io/yaml_writer.hpp"
 
 namespace pilco::spec {
@@ -85,10 +87,9 @@ std::string describeValue(const YAML::Node& node) {
   }
 }
 
-bool isPlain(const YAML::Node& node) { return node.Tag() != "!"; }
-
+/// The scalar's text as a decimal number, whatever its tag (callers check the form first).
 std::optional<double> parseDouble(const YAML::Node& node) {
-  if (!node.IsScalar() || !isPlain(node)) return std::nullopt;
+  if (!node.IsScalar()) return std::nullopt;
   std::string_view text = node.Scalar();
   if (!text.empty() && text[0] == '+') text.remove_prefix(1);
   if (text.empty()) return std::nullopt;
@@ -123,6 +124,13 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
     case Kind::Number:
     case Kind::Integer: {
       if (!input.IsScalar()) bad(describeValue(input));
+      const std::string form = yamlScalarFormProblem(
+          input, spec.kind == Kind::Integer ? YamlScalarType::integer : YamlScalarType::number);
+      if (!form.empty()) bad(form);
+      if (hasLeadingZero(input.Scalar())) {
+        fail(source, input.Mark(), path,
+             "'" + input.Scalar() + "' has a leading zero (octal to some YAML readers); write it without");
+      }
       const auto value = parseDouble(input);
       if (!value) bad(describeValue(input));
       if (spec.kind == Kind::Integer) {
@@ -136,11 +144,14 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
         if (!digits || std::fabs(*value) > 9007199254740991.0) bad(describeValue(input));
       }
       if (!inRange(*value, spec.range)) bad(describeValue(input));
-      if (spec.kind == Kind::Integer && input.Scalar()[0] == '+') return YAML::Node(input.Scalar().substr(1));
-      return YAML::Node(input.Scalar());
+      // The effective value in one canonical decimal form, so that every later reader (and
+      // every other YAML tool reading the effective scenario) sees the same number.
+      if (spec.kind == Kind::Integer) return YAML::Node(std::to_string(static_cast<long long>(*value)));
+      return YAML::Node(formatShortest(*value));
     }
     case Kind::Boolean: {
-      if (!input.IsScalar() || !isPlain(input)) bad(describeValue(input));
+      if (!input.IsScalar()) bad(describeValue(input));
+      if (const std::string form = yamlScalarFormProblem(input, YamlScalarType::boolean); !form.empty()) bad(form);
       const std::string& t = input.Scalar();
       if (t == "true" || t == "True") return YAML::Node("true");
       if (t == "false" || t == "False") return YAML::Node("false");
@@ -148,7 +159,9 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
       break;
     }
     case Kind::String: {
-      if (!input.IsScalar() || (isPlain(input) && parseDouble(input))) bad(describeValue(input));
+      if (!input.IsScalar()) bad(describeValue(input));
+      if (const std::string form = yamlScalarFormProblem(input, YamlScalarType::text); !form.empty()) bad(form);
+      if (input.Tag() == "?" && parseDouble(input)) bad("the number " + describeValue(input) + " (quote it for a text)");
       const std::string& t = input.Scalar();
       if (!spec.choices.empty() &&
           std::find(spec.choices.begin(), spec.choices.end(), t) == spec.choices.end()) {
@@ -156,6 +169,7 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
              "unknown value '" + t + "'" + suggestion(t, spec.choices) +
                  "; expected one of: " + join(spec.choices, ", "));
       }
+      if (spec.safeName && !isSafeName(t)) bad("'" + t + "'");
       YAML::Node out(t);
       out.SetTag("!");  // a string: written quoted where it would read as something else
       return out;
@@ -338,6 +352,10 @@ Json schemaOf(const Node& spec) {
     case Kind::String: {
       out.emplace_back("type", Json{std::string("string")});
       describe();
+      if (spec.safeName) {
+        out.emplace_back("pattern", Json{std::string("^[A-Za-z0-9][A-Za-z0-9._-]*$")});
+        out.emplace_back("maxLength", Json{Raw{std::to_string(kMaxNameLength)}});
+      }
       if (!spec.choices.empty()) {
         JsonArray e;
         for (const auto& c : spec.choices) e.push_back(Json{c});
@@ -440,6 +458,19 @@ NodePtr string(std::string description, std::vector<std::string> choices,
   return n;
 }
 
+NodePtr safeName(std::string description) {
+  auto n = make(Kind::String, std::move(description));
+  n->safeName = true;
+  return n;
+}
+
+bool isSafeName(const std::string& name) {
+  const auto alphanumeric = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; };
+  return !name.empty() && name.size() <= kMaxNameLength && alphanumeric(name[0]) &&
+         std::all_of(name.begin(), name.end(),
+                     [&](char c) { return alphanumeric(c) || c == '.' || c == '_' || c == '-'; });
+}
+
 NodePtr array(std::string description, NodePtr items, std::optional<std::size_t> minItems,
               std::optional<std::size_t> maxItems, std::optional<YAML::Node> def) {
   auto n = make(Kind::Array, std::move(description));
@@ -519,6 +550,10 @@ std::string expected(const Node& spec) {
     }
     case Kind::Boolean: return "true or false";
     case Kind::String:
+      if (spec.safeName) {
+        return "a name of at most " + std::to_string(kMaxNameLength) +
+               " letters, digits, '.', '_' and '-', starting with a letter or digit";
+      }
       return spec.choices.empty() ? "a string" : "one of: " + join(spec.choices, ", ");
     case Kind::Array: {
       std::string count;

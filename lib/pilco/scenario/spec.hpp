@@ -49,6 +49,7 @@ struct Node {
   std::optional<YAML::Node> defaultValue;  ///< filled in when the field is absent
   Range range;                             ///< numbers, integers
   std::vector<std::string> choices;        ///< strings: the allowed values (empty: any)
+  bool safeName = false;                   ///< strings: only a name that is safe as a file name
   NodePtr items;                           ///< arrays: the element
   std::optional<std::size_t> minItems, maxItems;
   std::vector<Property> properties;        ///< objects: the allowed keys, in order
@@ -62,6 +63,12 @@ NodePtr integer(std::string description, Range range = {}, std::optional<long lo
 NodePtr boolean(std::string description, std::optional<bool> def = {});
 NodePtr string(std::string description, std::vector<std::string> choices = {},
                std::optional<std::string> def = {});
+/// A name that may become part of a file or folder name: 1 to kMaxNameLength letters, digits,
+/// '.', '_' and '-', starting with a letter or digit (so never "..", "/x" or "-x").
+NodePtr safeName(std::string description);
+inline constexpr std::size_t kMaxNameLength = 64;
+/// Whether `name` is such a name.
+bool isSafeName(const std::string& name);
 NodePtr array(std::string description, NodePtr items, std::optional<std::size_t> minItems = {},
               std::optional<std::size_t> maxItems = {}, std::optional<YAML::Node> def = {});
 /// A list of numbers (a vector), optionally of fixed length.

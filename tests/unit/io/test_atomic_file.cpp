@@ -168,7 +168,14 @@ TEST_CASE("readFile reports a missing or unreadable file with its path and the r
   REQUIRE_THROWS_MATCHES(readFile(missing), IoError,
                          Message("cannot open '" + missing.string() + "': No such file or directory"));
   REQUIRE_THROWS_MATCHES(readFile(dir.path()), IoError,
-                         Message("cannot read '" + dir.path().string() + "': Is a directory"));
+                         Message("cannot read '" + dir.path().string() + "': a directory, not a file"));
+  REQUIRE_THROWS_MATCHES(readFile("/dev/zero"), IoError,
+                         Message("cannot read '/dev/zero': not a regular file (a character device)"));
+  writePlain(dir / "big.csv", std::string(2000, 'x'));
+  REQUIRE_THROWS_MATCHES(readFile(dir / "big.csv", 1999), IoError,
+                         Message("cannot read '" + (dir / "big.csv").string() +
+                                 "': larger than 1999 bytes, the limit for this kind of file"));
+  CHECK(readFile(dir / "big.csv", 2000).size() == 2000);
   if (::geteuid() != 0) {  // root reads files without read permission
     writePlain(dir / "locked.csv", "x");
     fs::permissions(dir / "locked.csv", fs::perms::none);

@@ -657,7 +657,7 @@ TEST_CASE("the model reader checks names, signs and statuses", "[io][model_file]
 
 TEST_CASE("the model reader rejects invalid YAML and documents that are not one mapping", "[io][model_file]") {
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 2, "inputs: [x, v")), InvalidArgument,
-                         MessageContains("invalid YAML: end of sequence flow not found"));
+                         MessageContains("malformed YAML: end of sequence flow not found"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 2, "inputs: [x, v")), InvalidArgument,
                          MessageContains("model.yaml:"));
   for (const std::string empty : {"", "# nothing\n", "~\n"}) {

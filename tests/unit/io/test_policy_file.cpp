@@ -315,7 +315,7 @@ TEST_CASE("the reader checks the input names and the squashing amplitudes", "[io
 
 TEST_CASE("the reader rejects invalid YAML and documents that are not one mapping", "[io]") {
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 3, "inputs: [x, v")), InvalidArgument,
-                         MessageContains("invalid YAML: end of sequence flow not found"));
+                         MessageContains("malformed YAML: end of sequence flow not found"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 3, "inputs: [x, v")), InvalidArgument,
                          MessageContains("policy.yaml:"));
   for (const std::string empty : {"", "# nothing\n", "~\n"}) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "pilco/core/error.hpp"
+#include "pilco/io/io_error.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/scenario/spec.hpp"
 #include "scenario_testing.hpp"
@@ -125,10 +126,10 @@ TEST_CASE("a value of the wrong type is rejected with what was expected", "[scen
   SECTION("a quoted number is a string, not a number") {
     const std::string m = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: \"0.1\""));
     INFO(m);
-    CHECK(m.rfind("test.yaml:5:18: field 'plant.sampling_time': expected a number > 0, got '0.1'", 0) == 0);
+    CHECK(m.rfind("test.yaml:5:18: field 'plant.sampling_time': expected a number > 0, got the quoted string '0.1'", 0) == 0);
     const std::string single = errorOf(withLine(cartPoleLines(), 14, "  mean: [0, '0', 0, 0]"));
     INFO(single);
-    CHECK(single.rfind("test.yaml:14:13: field 'start.mean[1]': expected a number, got '0'", 0) == 0);
+    CHECK(single.rfind("test.yaml:14:13: field 'start.mean[1]': expected a number, got the quoted string '0'", 0) == 0);
   }
   SECTION("a list where a number is expected, and a number where a list is") {
     const std::string list = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: [0.1]"));
@@ -161,7 +162,7 @@ TEST_CASE("a value of the wrong type is rejected with what was expected", "[scen
     CHECK(contains(boolean, "test.yaml:20:11: field 'policy.squash': expected true or false, got 'yes'"));
     const std::string name = errorOf(withLine(cartPoleLines(), 1, "name: 42"));
     INFO(name);
-    CHECK(contains(name, "test.yaml:1:7: field 'name': expected a string, got '42'"));
+    CHECK(contains(name, "test.yaml:1:7: field 'name': expected a name of at most 64 letters, digits, '.', '_' and '-', starting with a letter or digit, got the number '42' (quote it for a text)"));
     const std::string hold = errorOf(withLinesAfter(cartPoleLines(), 5, {"  control_hold: fho"}));
     INFO(hold);
     CHECK(contains(hold, "test.yaml:6:17: field 'plant.control_hold': unknown value 'fho' (did you "
@@ -224,6 +225,69 @@ TEST_CASE("a duplicate key is an error", "[scenario][loader]") {
   CHECK(top.rfind("test.yaml:3:1: field 'seed': appears twice", 0) == 0);
 }
 
+TEST_CASE("numbers are read as they look: decimal, untagged or tagged as numbers", "[scenario][loader]") {
+  SECTION("a leading zero is refused, not read as octal or decimal") {
+    const std::string m = errorOf(withLine(cartPoleLines(), 25, "  horizon: 040"));
+    CHECK(m == "test.yaml:25:12: field 'learning.horizon': '040' has a leading zero (octal to some YAML readers); "
+               "write it without");
+    CHECK(contains(errorOf(withLine(cartPoleLines(), 5, "  sampling_time: 00.1")), "'00.1' has a leading zero"));
+    CHECK(contains(errorOf(withLine(cartPoleLines(), 14, "  mean: [0, -01, 0, 0]")), "'-01' has a leading zero"));
+    CHECK(parseLines(withLine(cartPoleLines(), 5, "  sampling_time: 0.05")).simulator.dt == 0.05);
+  }
+  SECTION("a tag is respected: !!str makes a text, !!float and !!int numbers") {
+    const std::string m = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: !!str 0.1"));
+    CHECK(m == "test.yaml:5:18: field 'plant.sampling_time': expected a number > 0, got '0.1' tagged !!str");
+    CHECK(contains(errorOf(withLine(cartPoleLines(), 25, "  horizon: !!float 10")), "got '10' tagged !!float"));
+    CHECK(contains(errorOf(withLine(cartPoleLines(), 5, "  sampling_time: !custom 0.1")), "got '0.1' tagged !custom"));
+    CHECK(parseLines(withLine(cartPoleLines(), 5, "  sampling_time: !!float 0.05")).simulator.dt == 0.05);
+    CHECK(parseLines(withLine(cartPoleLines(), 25, "  horizon: !!int 12")).learning.horizon == 12);
+    CHECK(parseLines(withLine(cartPoleLines(), 1, "name: !!str 42")).name == "42");
+  }
+  SECTION("the effective scenario holds each number in one decimal form") {
+    const Scenario sc = parseLines(withLine(withLine(cartPoleLines(), 25, "  horizon: +12"), 5, "  sampling_time: 0.10"));
+    CHECK(sc.learning.horizon == 12);
+    CHECK(contains(effectiveYaml(sc), "  horizon: 12\n"));
+    CHECK(contains(effectiveYaml(sc), "  sampling_time: 0.1\n"));
+  }
+}
+
+TEST_CASE("a scenario's name is safe as part of a folder name", "[scenario][loader]") {
+  for (const std::string bad : {"../../x", "/etc", "a/b", ".hidden", "-x", "a b", "x:y", "\xc3\xa9t\xc3\xa9", ""}) {
+    INFO(bad);
+    const std::string m = errorOf(withLine(cartPoleLines(), 1, "name: \"" + bad + "\""));
+    CHECK(contains(m, "test.yaml:1:7: field 'name': expected a name of at most 64 letters, digits, '.', '_' and '-'"));
+  }
+  CHECK(contains(errorOf(withLine(cartPoleLines(), 1, "name: " + std::string(65, 'a'))), "field 'name'"));
+  CHECK(parseLines(withLine(cartPoleLines(), 1, "name: cart-pole_v2.1")).name == "cart-pole_v2.1");
+  // Without a name, the file's stem, made safe.
+  CHECK(parseLines(withoutLine(cartPoleLines(), 1), "my runs/odd name!.yaml").name == "odd_name_");
+  CHECK(parseLines(withoutLine(cartPoleLines(), 1), "dir/.yaml").name == "scenario.yaml");
+}
+
+TEST_CASE("text that yaml-cpp would misreport or take long over is refused with its cause", "[scenario][loader]") {
+  SECTION("an unterminated quote") {
+    const std::string m = errorOf(withLine(cartPoleLines(), 1, "name: \"test"));
+    CHECK(m == "test.yaml:1:7: a quoted value opened here is not closed on its line (missing \")");
+    CHECK(contains(errorOf(withLine(cartPoleLines(), 9, "  angles: ['theta]")),
+                   "test.yaml:9:12: a quoted value opened here is not closed on its line (missing ')"));
+    // Quotes inside comments and plain words are not quotes.
+    CHECK_NOTHROW(parseLines(withLine(cartPoleLines(), 2, "seed: 3  # the pole's \"seed")));
+  }
+  SECTION("nesting deeper than the limit") {
+    const std::string deep = "name: " + std::string(40, '[') + std::string(40, ']');
+    const std::string m = errorOf(withLine(cartPoleLines(), 1, deep));
+    CHECK(contains(m, "test.yaml:1:"));
+    CHECK(contains(m, "mappings and lists nested more than 32 levels deep"));
+    std::vector<std::string> block = {"plant:"};
+    for (int i = 0; i < 40; ++i) block.push_back(std::string(static_cast<std::size_t>(2 * i + 2), ' ') + "k:");
+    CHECK(contains(errorOf(block), "nested more than 32 levels deep"));
+  }
+  SECTION("a list where a text belongs") {
+    CHECK(contains(errorOf(withLine(cartPoleLines(), 1, "name: [a, b]")), "field 'name': expected a name"));
+    CHECK(contains(errorOf(withLine(cartPoleLines(), 1, "name: [a, b]")), "got a list"));
+  }
+}
+
 TEST_CASE("malformed YAML and empty files are reported", "[scenario][loader]") {
   SECTION("an unclosed flow list") {
     const std::string m = errorOf(withLine(cartPoleLines(), 14, "  mean: [0, 0, 0, 0"));
@@ -240,7 +304,7 @@ TEST_CASE("malformed YAML and empty files are reported", "[scenario][loader]") {
   SECTION("a tab in the indentation") {
     const std::string m = errorOf(withLine(cartPoleLines(), 5, "\tsampling_time: 0.1"));
     INFO(m);
-    CHECK(contains(m, "malformed YAML"));
+    CHECK(m == "test.yaml:5:1: a tab in the indentation; YAML indents with spaces only");
   }
   SECTION("empty files") {
     for (const std::string text : {"", "\n\n", "# only a comment\n", "~\n"}) {
@@ -257,7 +321,11 @@ TEST_CASE("malformed YAML and empty files are reported", "[scenario][loader]") {
   }
   SECTION("a missing file") {
     CHECK_THROWS_MATCHES(loadScenario(repositoryRoot() / "configs" / "no_such_scenario.yaml"),
-                         spec::InputError, MessageHas("cannot open the scenario file (no such file)"));
+                         IoError, MessageHas("no_such_scenario.yaml': No such file or directory"));
+    CHECK_THROWS_MATCHES(loadScenario(repositoryRoot() / "configs"), IoError,
+                         MessageHas("configs': a directory, not a file"));
+    CHECK_THROWS_MATCHES(loadScenario("/dev/zero"), IoError,
+                         MessageHas("'/dev/zero': not a regular file (a character device)"));
   }
 }
 

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <system_error>
 
+#include "pilco/io/yaml_input.hpp"
+
 namespace pilco::strict_yaml {
 
 std::string inQuotes(std::string_view text) {
@@ -25,6 +27,10 @@ bool contains(std::span<const std::string_view> keys, std::string_view key) {
   return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
+std::string leadingZeroText(std::string_view text) {
+  return inQuotes(text) + " has a leading zero (octal to some YAML readers); write it without";
+}
+
 std::string lead(std::string_view prefix, std::string_view separator) {
   return prefix.empty() ? std::string() : std::string(prefix) + std::string(separator);
 }
@@ -42,12 +48,7 @@ std::string Reader::at(std::string_view field, const YAML::Node& node) const {
 }
 
 void Reader::load(std::string_view text) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw InvalidArgument(at(e.mark) + "invalid YAML: " + e.msg);
-  }
+  const std::vector<YAML::Node> documents = loadYamlDocuments(text, source_);
   if (documents.empty() || documents[0].IsNull()) {
     throw InvalidArgument(source_ + ": empty document, expected a mapping with the keys " + keyList(keys_));
   }
@@ -97,7 +98,10 @@ std::string Reader::numberError(std::string_view field, const YAML::Node& node, 
   const std::string where = at(field, node) + lead(what, ": ");
   if (!node.IsScalar()) return where + "expected a number";
   const std::string& text = node.Scalar();
-  if (node.Tag() == "!") return where + "expected a number, got the quoted string " + inQuotes(text);
+  if (const std::string form = yamlScalarFormProblem(node, YamlScalarType::number); !form.empty()) {
+    return where + "expected a number, got " + form;
+  }
+  if (hasLeadingZero(text)) return where + leadingZeroText(text);
   const ParsedNumber parsed = parseNumber(text);
   std::string lower;
   for (char c : text) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
@@ -113,9 +117,10 @@ long Reader::wholeNumber(std::string_view field, const YAML::Node& node, const s
   const std::string where = at(field, node) + what + ": ";
   if (!node.IsScalar()) throw InvalidArgument(where + "expected a whole number");
   const std::string& text = node.Scalar();
-  if (node.Tag() == "!") {
-    throw InvalidArgument(where + "expected a whole number, got the quoted string " + inQuotes(text));
+  if (const std::string form = yamlScalarFormProblem(node, YamlScalarType::integer); !form.empty()) {
+    throw InvalidArgument(where + "expected a whole number, got " + form);
   }
+  if (hasLeadingZero(text)) throw InvalidArgument(where + leadingZeroText(text));
   long value = 0;
   const char* end = text.data() + text.size();
   const auto result = std::from_chars(text.data(), end, value);
@@ -128,6 +133,9 @@ long Reader::wholeNumber(std::string_view field, const YAML::Node& node, const s
 
 std::string Reader::text(std::string_view field, const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) throw InvalidArgument(at(field, node) + lead(what, ": ") + "expected a text");
+  if (const std::string form = yamlScalarFormProblem(node, YamlScalarType::text); !form.empty()) {
+    throw InvalidArgument(at(field, node) + lead(what, ": ") + "expected a text, got " + form);
+  }
   return node.Scalar();
 }
 

@@ -17,6 +17,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/core/types.hpp"
 #include "pilco/io/number_text.hpp"
+#include "pilco/io/yaml_input.hpp"
 
 namespace pilco::strict_yaml {
 
@@ -43,6 +44,8 @@ template <std::integral I>
 std::string rowText(I i) {
   return "row " + std::to_string(i + 1);
 }
+/// "'040' has a leading zero (octal to some YAML readers); write it without"
+std::string leadingZeroText(std::string_view text);
 /// `prefix` followed by `separator`, or nothing for an empty prefix ("set 2" + ", " + "row 1").
 std::string lead(std::string_view prefix, std::string_view separator);
 
@@ -77,7 +80,8 @@ class Reader {
   /// field itself); it is called only to build an error message, so reading costs no strings.
   template <std::invocable Label>
   double number(std::string_view field, const YAML::Node& node, const Label& label) const {
-    if (node.IsScalar() && node.Tag() != "!") {
+    if (node.IsScalar() && yamlScalarFormProblem(node, YamlScalarType::number).empty() &&
+        !hasLeadingZero(node.Scalar())) {
       const ParsedNumber parsed = parseNumber(node.Scalar());
       if (parsed.status == NumberStatus::ok) return parsed.value;
     }

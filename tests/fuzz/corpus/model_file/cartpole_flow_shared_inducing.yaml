@@ -1,0 +1,11 @@
+{inputs: [x, v, dtheta, "sin(theta)", "cos(theta)", u], outputs: [x, v, dtheta, theta],
+ hyper_parameters: [[0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0], [0.5, 0.5, 0.5, 0.5], [-4, -4, -4, -4]],
+ training_inputs: [[0, 0, 0, 0, 1, 1.5], [0.1, -0.2, 0.3, 0.1, 0.99, -2e-3]],
+ training_targets: [[0.01, 0.2, -0.5, 0.03], [-0.0, 1e-300, 2.5e+2, 3]],
+ inducing_inputs: [[[0, 0, 0, 0, 1, 0]]],
+ training_seconds: 0.5,
+ inducing_training: {objective_before: -3.5, objective_after: -4, iterations: 3, evaluations: 5, status: Stalled},
+ diagnostics: [{output: x, noise_std: 0.01, signal_std: 1, signal_to_noise: 100, objective_before: 1, objective_after: 0, iterations: 2, status: Solve_Succeeded, seconds: 0.1},
+   {output: v, noise_std: 0.01, signal_std: 1, signal_to_noise: 100, objective_before: 1, objective_after: 0, iterations: 2, status: Solve_Succeeded, seconds: 0.1},
+   {output: dtheta, noise_std: 0.01, signal_std: 1, signal_to_noise: 100, objective_before: 1, objective_after: 0, iterations: 2, status: Solve_Succeeded, seconds: 0.1},
+   {output: theta, noise_std: 0.01, signal_std: 1, signal_to_noise: 100, objective_before: 1, objective_after: 0, iterations: 2, status: Solve_Succeeded, seconds: 0.1}]}

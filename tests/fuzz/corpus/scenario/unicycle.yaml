@@ -1,0 +1,64 @@
+# yaml-language-server: $schema=../schemas/scenario.schema.json
+#
+# Unicycling: a robotic unicycle (wheel, frame, turntable) balances upright and stays at the
+# origin, using the wheel motor and the turntable motor. A rollout ends when the roll or pitch
+# exceeds 90 degrees (it has fallen over). Settings of the original package's
+# settings_unicycle.m (linear policy, 10 random rollouts).
+name: unicycle
+seed: 1
+
+plant:
+  type: unicycle
+  equations: physical                 # "original" reproduces dynamics_unicycle.m exactly
+  sampling_time: 0.15
+  control_hold: zoh
+  # dtheta dphi dpsiw dpsif dpsit: 0.01; x y theta phi psiw psif psit: 0.003
+  measurement_noise_std: [0.01, 0.01, 0.01, 0.01, 0.01,
+                          0.003, 0.003, 0.003, 0.003, 0.003, 0.003, 0.003]
+  constraints:
+    - {state: theta, min: -1.5707963267948966, max: 1.5707963267948966}   # roll
+    - {state: psif, min: -1.5707963267948966, max: 1.5707963267948966}    # pitch
+
+indices:
+  # roll, yaw, wheel, pitch and turntable rates, the origin in the unicycle's frame, roll,
+  # yaw and pitch (the original's dyno)
+  state: [dtheta, dphi, dpsiw, dpsif, dpsit, xc, yc, theta, phi, psif]
+  angles: []
+  dynamics_inputs: [dtheta, dphi, dpsiw, dpsif, dpsit, xc, yc, theta, psif]
+  policy_inputs: [dtheta, dphi, dpsiw, dpsif, dpsit, xc, yc, theta, phi, psif]
+  difference_targets: [dtheta, dphi, dpsiw, dpsif, dpsit, xc, yc, theta, phi, psif]
+
+start:
+  # in the plant's ODE state order: dtheta dphi dpsiw dpsif dpsit x y theta phi psiw psif psit
+  mean: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+  std: [0.02, 0.02, 0.02, 0.02, 0.02, 0.1, 0.1, 0.02, 0.02, 0.02, 0.02, 0.02]
+
+policy:
+  type: linear                        # conCat(conlin, gSat)
+  max_control: [10, 50]               # turntable, wheel [N m]
+  initial_weight_std: 0.01
+
+cost:
+  type: unicycle_distance             # loss_unicycle
+  wheel_radius: 0.22
+  rod_length: 0.81
+  width: 1
+
+dynmodel:
+  type: gp
+  inducing_points: 300
+  full_iterations: 300
+  sparse_iterations: 300
+
+learning:
+  horizon: 67                         # T = 10 s
+  random_rollouts: 10
+  random_action_scale: 0.2            # the original's random actions within u_max / 5
+  iterations: 40
+  success:                            # solved: upright near the origin at the end, and it
+    cost_below: 0.2                   #   never fell over (a fall ends the rollout: a failure)
+    over_last: 1.0                    # the last second of the 10 s horizon
+  optimiser:
+    max_iterations: 150
+    max_evaluations: 150              # the original's opt.length = -150: 150 evaluations
+    evaluations_per_iteration: 20     # the original's MFEPLS for this scenario

@@ -1,0 +1,53 @@
+// libFuzzer harness of the policy file reader: the fuzz bytes are the text of a policy file,
+// parsed (parsePolicyYaml, what readPolicyFile does after reading the file) and built against
+// the context scenario as `pilco rollout/learn/evaluate --policy` do (policyFromFile). See
+// fuzz_common.hpp for what is caught and what is a finding.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "fuzz_common.hpp"
+#include "pilco/io/policy_file.hpp"
+#include "pilco/scenario/policy_io.hpp"
+
+namespace {
+
+constexpr const char* kSource = "fuzz-policy.yaml";
+
+bool same(const pilco::PolicyFileData& a, const pilco::PolicyFileData& b) {
+  using pilco::fuzz::sameBits;
+  return a.type == b.type && a.inputs == b.inputs && sameBits(a.max_control, b.max_control) &&
+         sameBits(a.weights, b.weights) && sameBits(a.bias, b.bias) && sameBits(a.centres, b.centres) &&
+         sameBits(a.targets, b.targets) && sameBits(a.log_hyper, b.log_hyper);
+}
+
+void checkRoundTrip(const pilco::PolicyFileData& data) {
+  std::string text;
+  pilco::PolicyFileData back;
+  try {
+    text = pilco::formatPolicyYaml(data);
+    back = pilco::parsePolicyYaml(text, "round-trip.yaml");
+  } catch (const std::exception& e) {
+    pilco::fuzz::fail(std::string("an accepted policy file does not round-trip: ") + e.what() + "\n" + text);
+  }
+  if (!same(data, back)) pilco::fuzz::fail("the policy file reads back different:\n" + text);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  (void)pilco::fuzz::contextScenario();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace pilco;
+  const std::string_view text = fuzz::asText(data, size);
+  fuzz::expectAnyOutcome([&] {
+    const PolicyFileData policy = parsePolicyYaml(text, kSource);
+    if (fuzz::roundTrip()) checkRoundTrip(policy);
+    const auto built = policyFromFile(fuzz::contextScenario(), policy, kSource);
+    (void)built;
+  });
+  return 0;
+}
