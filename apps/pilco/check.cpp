@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "pilco/core/counted.hpp"
 #include "pilco/scenario/scenario.hpp"
 
 namespace pilco::app {
@@ -21,10 +22,11 @@ struct CheckOptions {
 
 int runCheck(const CheckOptions& options) {
   const Scenario scenario = loadScenario(options.scenario);
-  logger("check")->info("{}: valid scenario '{}' ({} plant, {} ODE states, {} controls)",
-                        options.scenario, scenario.name, scenario.plantType,
-                        scenario.odeStates.size(), scenario.controls.size());
-  if (!options.quiet) std::cout << effectiveYaml(scenario);
+  if (options.quiet) return kSuccess;
+  logger("check")->info("{}: valid scenario '{}' ({} plant, {}, {})", options.scenario, scenario.name,
+                        scenario.plantType, counted(scenario.odeStates.size(), "ODE state"),
+                        counted(scenario.controls.size(), "control"));
+  std::cout << effectiveYaml(scenario);
   return kSuccess;
 }
 
@@ -38,7 +40,7 @@ Command setupCheck(CLI::App& parent) {
       "Unknown or missing keys, wrong types, out-of-range values, wrong dimensions and unknown\n"
       "variable names are errors naming the file, line, column and field (exit code 2).");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
-  sub->add_flag("-q,--quiet", options->quiet, "Only validate; print nothing on success");
+  sub->add_flag("-q,--quiet", options->quiet, "Only validate: print and log nothing on success");
   return {sub, [options] { return runCheck(*options); }};
 }
 

@@ -20,6 +20,7 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "options.hpp"
 #include "pilco/core/gradient_check.hpp"
 #include "pilco/core/random.hpp"
 #include "pilco/cost/distance_cost.hpp"
@@ -280,23 +281,23 @@ Command setupCheckGradients(CLI::App& parent) {
       "propagation step (d/dm, d/ds, d/dp) and dJ/dp of the value over the horizon.\n"
       "Exit code 0 when every block is within the tolerance, 1 otherwise.");
   sub->add_option("--seed", opt->seed, "Seed of the random problem")
-      ->check(CLI::NonNegativeNumber)
+      ->check(seedNumber())
       ->capture_default_str();
   sub->add_option("--train-points,-n", opt->trainPoints, "GP training points")
-      ->check(CLI::Range(2, 5000))
+      ->check(wholeNumberFrom(2, 5000))
       ->capture_default_str();
   sub->add_option("--basis-functions,--nc", opt->basisFunctions, "RBF policy centres")
-      ->check(CLI::Range(1, 1000))
+      ->check(wholeNumberFrom(1, 1000))
       ->capture_default_str();
   sub->add_option("--horizon,-H", opt->horizon, "Prediction horizon of the value check")
-      ->check(CLI::Range(1, 1000))
+      ->check(wholeNumberFrom(1, 1000))
       ->capture_default_str();
   sub->add_option("--step", opt->step, "Central-difference step")
-      ->check(CLI::Range(1e-12, 1e-1))
+      ->check(numberFrom(1e-12, 1e-1))
       ->capture_default_str();
   sub->add_option("--tolerance", opt->tolerance,
                   "Largest max scaled error |a - f| / max(|a|, |f|, 1e-3 max(1, max |a| of the block)) that passes")
-      ->check(CLI::PositiveNumber)
+      ->check(numberFrom(0, 1e300, true))
       ->capture_default_str();
   return {sub, [opt] { return runCheckGradients(*opt); }};
 }

@@ -6,16 +6,21 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "options.hpp"
+#include "output_paths.hpp"
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
+#include "pilco/io/folder_lock.hpp"
 #include "pilco/io/io_error.hpp"
-#include "pilco/io/number_text.hpp"
 #include "pilco/io/model_file.hpp"
+#include "pilco/io/number_text.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/io/yaml_writer.hpp"
@@ -24,6 +29,7 @@
 #include "pilco/learn/prediction_table.hpp"
 #include "pilco/learn/stages.hpp"
 #include "pilco/learn/trial_outcome.hpp"
+#include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/scenario/trajectory.hpp"
@@ -38,6 +44,12 @@ namespace fs = std::filesystem;
 constexpr const char* kDescription =
     "Predict a policy's state and cost distribution, its expected cost (and gradient), and compare with real rollouts";
 
+/// The files pilco evaluate writes into its folder: fixed names and trial_<k>.csv.
+bool isEvaluateOutput(const std::string& name) {
+  static const std::set<std::string> kFixed{"prediction.csv", "costs.csv", "summary.yaml", "gradient.yaml"};
+  return kFixed.contains(name) || isTrialFileName(name);
+}
+
 struct EvaluateOptions {
   std::string scenario;
   std::string model;
@@ -50,6 +62,14 @@ struct EvaluateOptions {
 
 int runEvaluate(const EvaluateOptions& options) {
   auto log = logger("evaluate");
+  const NamedPath out{"--out", options.out};
+  refuseInputsInOutputFolder(out, {{"SCENARIO", options.scenario}, {"--model", options.model}, {"--policy", options.policy}},
+                             isEvaluateOutput);
+  requireWritableFolder(out);
+  if (fs::exists(fs::path(options.out) / "run.yaml")) {
+    throw InvalidArgument("--out " + options.out + " is a run folder; its trial files would be replaced by "
+                          "the evaluation's rollouts: choose another folder");
+  }
   Scenario scenario = loadScenario(options.scenario);
   if (options.seed) scenario.seed = *options.seed;
   const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
@@ -59,24 +79,28 @@ int runEvaluate(const EvaluateOptions& options) {
   const PolicyEvaluationProblem problem = evaluationProblem(scenario, dynamics, *cost);
 
   // Everything is computed (real rollouts included) before anything is written.
-  const PolicyAssessment assessment =
-      evaluatePolicyStage(scenario, problem, *policy, options.gradient, options.rollouts, options.policy);
+  const PolicyAssessment assessment = [&] {
+    try {
+      return evaluatePolicyStage(scenario, problem, *policy, options.gradient, options.rollouts, options.policy);
+    } catch (const NumericalError& e) {
+      throw NumericalError("the policy " + options.policy + " cannot be evaluated on the model " + options.model +
+                           ": " + e.what());
+    }
+  }();
   const ValueResult& value = assessment.value;
   const Trajectory& prediction = assessment.prediction;
   const std::vector<ScenarioRollout>& rollouts = assessment.rollouts;
   const std::vector<TrialOutcome>& outcomes = assessment.outcomes;
   const std::vector<Vec>& realCosts = assessment.realCosts;
   const Index H = scenario.learning.horizon;
-  log->info("expected cumulative cost J = {:.10g} over {} steps ({} start mean{})", value.J, problem.horizon,
-            problem.startMeans.cols(), problem.startMeans.cols() == 1 ? "" : "s");
+  log->info("expected cumulative cost J = {:.10g} over {} ({})", value.J, counted(problem.horizon, "step"),
+            counted(problem.startMeans.cols(), "start mean"));
   for (std::size_t k = 0; k < outcomes.size(); ++k)
-    log->info("rollout {}: real cost {:.6g} over {} steps{}", k + 1, outcomes[k].realCost, outcomes[k].steps,
+    log->info("rollout {}: real cost {:.6g} over {}{}", k + 1, outcomes[k].realCost, counted(outcomes[k].steps, "step"),
               outcomes[k].solved ? ", solved" : "");
 
   const fs::path dir = options.out;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw IoError("cannot create the output folder " + dir.string() + ": " + ec.message());
+  const FolderLock lock(dir);  // one evaluation at a time writes here
 
   writeCsv(dir / "prediction.csv", predictionTable(scenario, prediction));
 
@@ -124,6 +148,14 @@ int runEvaluate(const EvaluateOptions& options) {
                        ", in its layout (max_control is the policy's, not a gradient)\n";
     text += formatPolicyYaml(data);
     writeFileAtomically(dir / "gradient.yaml", text);
+  }
+
+  // What an earlier evaluation into this folder left that this one does not replace: its
+  // gradient and its rollouts beyond this one's count.
+  if (!options.gradient) fs::remove(dir / "gradient.yaml");
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (isTrialFileName(name) && trialNumber(name) >= static_cast<Index>(rollouts.size())) fs::remove(entry.path());
   }
 
   YamlWriter summary;
@@ -174,8 +206,8 @@ Command setupEvaluate(CLI::App& parent) {
   sub->add_option("-o,--out", options->out, "Folder to write the results to (created if needed)")->required();
   sub->add_flag("--gradient", options->gradient, "Also write dJ/dp (gradient.yaml)");
   sub->add_option("--rollouts", options->rollouts, "Real rollouts of the policy on the plant (default 0)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--seed", options->seed, "Seed of the rollouts (default: the scenario's)");
+      ->check(wholeNumberFrom(0, limits::kMaxRollouts));
+  sub->add_option("--seed", options->seed, "Seed of the rollouts (default: the scenario's)")->check(seedNumber());
   return {sub, [options] { return runEvaluate(*options); }};
 }
 

@@ -8,12 +8,16 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "options.hpp"
+#include "output_paths.hpp"
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/learn/stages.hpp"
+#include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/train/model_io.hpp"
@@ -37,6 +41,9 @@ struct LearnOptions {
 
 int runLearn(const LearnOptions& options) {
   auto log = logger("learn");
+  const NamedPath out{"--out", options.out};
+  refuseOutputThatIsAnInput(out, {{"SCENARIO", options.scenario}, {"--model", options.model}, {"--policy", options.policy}});
+  requireWritableFile(out);
   Scenario scenario = loadScenario(options.scenario);
   if (options.seed) scenario.seed = *options.seed;
   const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
@@ -57,9 +64,9 @@ int runLearn(const LearnOptions& options) {
   settings.onFailure = [&](const std::string& m) { progress.failure(m); };
   const StopOnInterrupt stop;
   settings.stop = stop.flag();
-  log->info("{} parameters, {} model points, horizon {}, {} start mean{}; at most {} iterations, {} evaluations",
-            start->numParams(), model.inputs.rows(), problem.horizon, problem.startMeans.cols(),
-            problem.startMeans.cols() == 1 ? "" : "s", settings.maxIterations, settings.maxEvaluations);
+  log->info("{}, {}, horizon {}, {}; at most {}, {}", counted(start->numParams(), "parameter"),
+            counted(model.inputs.rows(), "model point"), problem.horizon, counted(problem.startMeans.cols(), "start mean"),
+            counted(settings.maxIterations, "iteration"), counted(settings.maxEvaluations, "evaluation"));
 
   // The search of iteration `iteration` of a run with this seed: the same fresh starts, and the
   // run's initial policy as the fallback for a start the model cannot evaluate.
@@ -111,15 +118,16 @@ Command setupLearn(CLI::App& parent) {
                   "Start policy file (default: the scenario's initial policy, drawn from --seed)")
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--out", options->out, "Policy file to write (YAML)")->required();
-  sub->add_option("--seed", options->seed, "Seed of the initial policy (default: the scenario's)");
+  sub->add_option("--seed", options->seed, "Seed of the initial policy (default: the scenario's)")
+      ->check(seedNumber());
   sub->add_option("--iteration", options->iteration,
                   "The iteration of a run (with --seed) whose search to repeat: its fresh random starts "
                   "(learning.optimiser.fresh_starts, restart_when_stuck) come from this iteration's "
                   "random streams (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumberFrom(1, limits::kMaxIterations));
   sub->add_option("--max-iterations", options->maxIterations,
                   "Optimiser iterations (default: learning.optimiser.max_iterations)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumberFrom(1, limits::kMaxOptimiserIterations));
   return {sub, [options] { return runLearn(*options); }};
 }
 

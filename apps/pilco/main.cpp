@@ -1,6 +1,9 @@
 // The pilco program: parses the command line, sets up logging, runs the one subcommand given
 // and maps failures to exit codes (see ExitCode in command.hpp). The library never prints;
 // every message the user sees is written here or by a subcommand.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -49,6 +52,19 @@ int runGuarded(const Command& command) {
   }
 }
 
+/// Flushes standard output and turns a failed write (a full disk, a closed pipe, /dev/full)
+/// into an error: a command whose output was lost has not succeeded.
+int finishStandardOutput(const std::string& command, int code) {
+  std::cout.flush();
+  errno = 0;
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  if (!failed) return code;
+  const int error = errno;
+  std::cerr << "pilco" << (command.empty() ? "" : " " + command) << ": cannot write standard output"
+            << (error != 0 ? std::string(": ") + std::strerror(error) : std::string()) << "\n";
+  return code == kSuccess ? kFailure : code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,12 +95,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // --help and --version end here with code 0; every usage error becomes kUsage, whatever
     // CLI11's own code for it (105 validation, 106 required, 109 extras, ...).
-    return app.exit(e) == 0 ? kSuccess : kUsage;
+    return finishStandardOutput("", app.exit(e) == 0 ? kSuccess : kUsage);
   }
 
   initLogging(logLevel);
   for (const auto& command : commands) {
-    if (command.app->parsed()) return runGuarded(command);
+    if (command.app->parsed()) return finishStandardOutput(command.app->get_name(), runGuarded(command));
   }
   std::cerr << "pilco: a subcommand is required\nRun with --help for more information.\n";
   return kUsage;

@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "output_paths.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
@@ -49,6 +50,13 @@ void emit(const TrajectoryTable& table, const std::string& out) {
 int runPredict(const PredictOptions& options) {
   if (options.data.empty() == options.inputs.empty()) {
     throw InvalidArgument("give either --data (held-out trajectories) or --inputs (a table of inputs)");
+  }
+  if (!options.out.empty() && options.out != "-") {
+    std::vector<NamedPath> inputs{{"SCENARIO", options.scenario}, {"--model", options.model}, {"--inputs", options.inputs}};
+    for (const auto& file : options.data) inputs.push_back({"--data", file});
+    const NamedPath out{"--out", options.out};
+    refuseOutputThatIsAnInput(out, inputs);
+    requireWritableFile(out);
   }
   const Scenario sc = loadScenario(options.scenario);
   const GpModel model = gpModelFromFile(sc, readModelFile(options.model), options.model);

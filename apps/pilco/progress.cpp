@@ -2,6 +2,8 @@
 
 #include <csignal>
 
+#include "pilco/core/counted.hpp"
+
 namespace pilco::app {
 
 namespace {
@@ -17,8 +19,8 @@ extern "C" void onInterrupt(int signal) {
 void OptimisationProgressLog::report(const PolicyLearningProgress& p) {
   if (p.iteration > 0 && p.seconds < next_) return;
   next_ = p.seconds + every_;
-  log_->info("  optimiser iteration {:4}: J {:.6g} (best {:.6g}), {} evaluations, {:.1f} s", p.iteration,
-             p.value, p.bestValue, p.evaluations, p.seconds);
+  log_->info("  optimiser iteration {:4}: J {:.6g} (best {:.6g}), {}, {:.1f} s", p.iteration, p.value,
+             p.bestValue, counted(p.evaluations, "evaluation"), p.seconds);
 }
 
 void OptimisationProgressLog::failure(const std::string& message) {
@@ -27,10 +29,10 @@ void OptimisationProgressLog::failure(const std::string& message) {
 }
 
 void logLearningResult(spdlog::logger& log, const PolicyLearningResult& r) {
-  log.info("J {:.8g} -> {:.8g} in {} iterations, {} evaluations{}{} ({}), {:.2f} s", r.initialValue, r.value,
-           r.iterations, r.evaluations,
+  log.info("J {:.8g} -> {:.8g} in {}, {}{}{} ({}), {:.2f} s", r.initialValue, r.value,
+           counted(r.iterations, "iteration"), counted(r.evaluations, "evaluation"),
            r.failedEvaluations > 0 ? " of which " + std::to_string(r.failedEvaluations) + " failed" : std::string(),
-           r.limitedSteps > 0 ? ", " + std::to_string(r.limitedSteps) + " steps cut back to max_step" : std::string(),
+           r.limitedSteps > 0 ? ", " + counted(r.limitedSteps, "step") + " cut back to max_step" : std::string(),
            statusName(r.status), r.seconds);
   if (r.status == OptimiserStatus::StartPointFailed)
     log.error("the start policy cannot be evaluated on this model; it is kept unchanged");

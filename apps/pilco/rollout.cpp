@@ -9,11 +9,15 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "options.hpp"
+#include "output_paths.hpp"
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/plant/rollout.hpp"
+#include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/scenario/trajectory.hpp"
@@ -37,6 +41,11 @@ struct RolloutOptions {
 };
 
 int runRollout(const RolloutOptions& options) {
+  if (options.out != "-") {
+    const NamedPath out{"--out", options.out};
+    refuseOutputThatIsAnInput(out, {{"SCENARIO", options.scenario}, {"--actions", options.actions}, {"--policy", options.policy}});
+    requireWritableFile(out);
+  }
   const Scenario scenario = loadScenario(options.scenario);
   const std::uint64_t seed = options.seed.value_or(scenario.seed);
   const Index horizon = options.horizon.value_or(scenario.learning.horizon);
@@ -69,8 +78,9 @@ int runRollout(const RolloutOptions& options) {
   if (!result.rollout.failure.empty())
     log->warn("the rollout stopped early on a numerical failure at {}; the steps before it are kept",
                  result.rollout.failure);
-  log->info("{} steps of {}{}, total cost {:.6g}{}", result.rollout.steps, horizon,
-            result.rollout.stoppedByConstraint ? " (stopped: a state constraint was violated)" : "",
+  log->info("{} of {}{}, total cost {:.6g}{}", counted(result.rollout.steps, "step"), horizon,
+            result.rollout.stoppedByConstraint ? " (stopped by a state constraint: " + result.rollout.constraintViolation + ")"
+                                              : std::string(),
             result.rollout.cost.sum(), options.out == "-" ? "" : ", written to " + options.out);
   return kSuccess;
 }
@@ -87,7 +97,8 @@ Command setupRollout(CLI::App& parent) {
       "a policy file (--policy), and write the observed states, actions, latent (noise-free)\n"
       "states and costs as CSV.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
-  sub->add_option("--seed", options->seed, "Seed of the start state, noise and random actions (default: the scenario's seed)");
+  sub->add_option("--seed", options->seed, "Seed of the start state, noise and random actions (default: the scenario's seed)")
+      ->check(seedNumber());
   sub->add_option("-o,--out", options->out, "Trajectory file to write (atomically); - for stdout")
       ->capture_default_str();
   sub->add_option("--start", options->start, "Start state (the plant's ODE states, in order) instead of a draw from the start distribution")
@@ -98,7 +109,7 @@ Command setupRollout(CLI::App& parent) {
       ->check(CLI::ExistingFile);
   sub->add_flag("--no-noise", options->noNoise, "Observe the states without measurement noise");
   sub->add_option("--horizon", options->horizon, "Number of steps (default: the scenario's learning.horizon)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumberFrom(1, limits::kMaxHorizon));
   return {sub, [options] { return runRollout(*options); }};
 }
 

@@ -10,8 +10,12 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "options.hpp"
+#include "output_paths.hpp"
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/learn/learning_run.hpp"
+#include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "progress.hpp"
 
@@ -76,7 +80,7 @@ class ConsoleObserver final : public RunObserver {
 int runRun(const RunCliOptions& options) {
   auto log = logger("run");
   if (options.resume.empty() == options.scenario.empty())
-    throw InvalidArgument("pilco run: give either a SCENARIO file or --resume DIR");
+    throw InvalidArgument("give either a SCENARIO file or --resume DIR");
   ConsoleObserver observer;
   const StopOnInterrupt stop;
   RunOptions run;
@@ -85,7 +89,7 @@ int runRun(const RunCliOptions& options) {
   run.stopWhenSolved = options.stopWhenSolved;
   RunSummary summary;
   if (!options.resume.empty()) {
-    if (options.seed) throw InvalidArgument("pilco run --resume: the seed is the run's; --seed cannot change it");
+    if (options.seed) throw InvalidArgument("--seed cannot be given with --resume: a run keeps its seed");
     run.directory = options.resume;
     run.iterations = options.iterations.value_or(0);
     log->info("resuming the run in {}", run.directory.string());
@@ -95,25 +99,28 @@ int runRun(const RunCliOptions& options) {
     run.seed = options.seed.value_or(scenario.seed);
     run.iterations = options.iterations.value_or(scenario.learning.iterations);
     run.directory = options.out.empty() ? "runs/" + scenario.name + "-seed" + std::to_string(run.seed) : options.out;
-    log->info("{}: {} random rollout{}, then {} iterations; seed {}; run folder {}", scenario.name,
-              scenario.learning.randomRollouts, scenario.learning.randomRollouts == 1 ? "" : "s", run.iterations,
+    const NamedPath folder{"--out", run.directory};
+    refuseInputsInOutputFolder(folder, {{"SCENARIO", options.scenario}}, isRunFolderFile);
+    requireWritableFolder(folder);
+    log->info("{}: {}, then {}; seed {}; run folder {}", scenario.name,
+              counted(scenario.learning.randomRollouts, "random rollout"), counted(run.iterations, "iteration"),
               run.seed, run.directory.string());
     summary = startRun(scenario, options.scenario, run);
   }
   switch (summary.status) {
     case RunStatus::Interrupted:
-      log->warn("interrupted after {} trials, everything finished is saved; continue with `pilco run --resume {}`",
-                summary.trials.size(), run.directory.string());
+      log->warn("interrupted after {}, everything finished is saved; continue with `pilco run --resume {}`",
+                counted(summary.trials.size(), "trial"), run.directory.string());
       return kInterrupted;
     case RunStatus::Solved:
     case RunStatus::Completed:
       break;
   }
   if (summary.firstSolved)
-    log->info("first solved at trial {}; {} trials in {}, {:.1f} s", *summary.firstSolved, summary.trials.size(),
+    log->info("first solved at trial {}; {} in {}, {:.1f} s", *summary.firstSolved, counted(summary.trials.size(), "trial"),
               run.directory.string(), summary.seconds);
   else
-    log->info("not solved in {} trials; results in {}, {:.1f} s", summary.trials.size(), run.directory.string(),
+    log->info("not solved in {}; results in {}, {:.1f} s", counted(summary.trials.size(), "trial"), run.directory.string(),
               summary.seconds);
   return kSuccess;
 }
@@ -140,10 +147,10 @@ Command setupRun(CLI::App& parent) {
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
   sub->add_option("-o,--out", options->out, "Run folder (default: runs/<name>-seed<seed>)");
   sub->add_option("--resume", options->resume, "Continue the run in this folder")->check(CLI::ExistingDirectory);
-  sub->add_option("--seed", options->seed, "Seed of the run (default: the scenario's)");
+  sub->add_option("--seed", options->seed, "Seed of the run (default: the scenario's)")->check(seedNumber());
   sub->add_option("--iterations", options->iterations,
                   "Learning iterations N (default: learning.iterations; with --resume: extend the run)")
-      ->check(CLI::PositiveNumber);
+      ->check(wholeNumberFrom(1, limits::kMaxIterations));
   sub->add_flag("--stop-when-solved", options->stopWhenSolved, "End the run after the first solved trial");
   return {sub, [options] { return runRun(*options); }};
 }

@@ -8,6 +8,9 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "options.hpp"
+#include "output_paths.hpp"
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
@@ -34,6 +37,11 @@ struct TrainOptions {
 
 int runTrain(const TrainOptions& options) {
   auto log = logger("train");
+  std::vector<NamedPath> inputs{{"SCENARIO", options.scenario}, {"--init", options.init}};
+  for (const auto& file : options.data) inputs.push_back({"--data", file});
+  const NamedPath out{"--out", options.out};
+  refuseOutputThatIsAnInput(out, inputs);
+  requireWritableFile(out);
   const Scenario scenario = loadScenario(options.scenario);
   // Read everything before training, so that a bad file fails fast and nothing is written.
   std::vector<TrajectoryTable> tables;
@@ -46,9 +54,8 @@ int runTrain(const TrainOptions& options) {
   if (options.seed) settings.seed = *options.seed;
   const StopOnInterrupt stop;
   settings.stop = stop.flag();
-  log->info("{} transitions from {} file{}; {} inputs, {} outputs", data.inputs.rows(),
-            options.data.size(), options.data.size() == 1 ? "" : "s", data.inputs.cols(),
-            data.targets.cols());
+  log->info("{} from {}; {}, {}", counted(data.inputs.rows(), "transition"), counted(options.data.size(), "file"),
+            counted(data.inputs.cols(), "input"), counted(data.targets.cols(), "output"));
   const StageReport report{[&](const std::string& m) { log->info("{}", m); },
                            [&](const std::string& m) { log->warn("{}", m); },
                            {}};
@@ -60,10 +67,10 @@ int runTrain(const TrainOptions& options) {
   }
   for (const auto& o : result.outputs) {
     log->info("{}: noise std {:.4g}, signal std {:.4g}, signal-to-noise {:.4g}; objective {:.8g} -> {:.8g}; "
-              "{} iterations ({}), {:.2f} s{}",
+              "{} ({}), {:.2f} s{}",
               o.name, o.noiseStd, o.signalStd, o.signalToNoise, o.objectiveBefore, o.objectiveAfter,
-              o.iterations, statusName(o.status), o.seconds,
-              o.restarts > 0 ? ", " + std::to_string(o.restarts) + " restarts with more noise" : "");
+              counted(o.iterations, "iteration"), statusName(o.status), o.seconds,
+              o.restarts > 0 ? ", " + counted(o.restarts, "restart") + " with more noise" : "");
   }
   writeModelFile(options.out, modelFileData(scenario, result));
   log->info("model written to {}", options.out);
@@ -90,7 +97,8 @@ Command setupTrain(CLI::App& parent) {
   sub->add_option("--init", options->init,
                   "Start from this model's hyper-parameters (and inducing inputs) instead of train.m's start")
       ->check(CLI::ExistingFile);
-  sub->add_option("--seed", options->seed, "Seed of the k-means start of the inducing inputs (default: the scenario's)");
+  sub->add_option("--seed", options->seed, "Seed of the k-means start of the inducing inputs (default: the scenario's)")
+      ->check(seedNumber());
   return {sub, [options] { return runTrain(*options); }};
 }
 

@@ -16,7 +16,31 @@
 //
 // PILCO_FUZZ_SCENARIO overrides the scenario (default: configs/cartpole.yaml, at build time)
 // that the model, policy and trajectory files are checked against.
+//
+// Two things keep a run going for its whole time:
+// * The known hang of yaml-cpp 0.7 (Debian's libyaml-cpp0.7): YAML::LoadAll on a stream that
+//   starts with a stray ',' (e.g. the one-byte file ",") loops for ever, appending null
+//   documents until memory runs out (jbeder/yaml-cpp#1040, fixed upstream by #1318/#1319).
+//   Every pilco YAML reader goes through LoadAll, so the fuzzer finds it within seconds and
+//   then again and again. Inputs that hit it are skipped (noted once on stderr), unless
+//   PILCO_FUZZ_SKIP_KNOWN=0.
+// * A watchdog: libFuzzer's -timeout handler runs in a signal handler and allocates; when the
+//   timer fires inside malloc (a hang that allocates, like the one above) it deadlocks on the
+//   allocator's lock and the run never ends. If an input has run PILCO_FUZZ_WATCHDOG_SECONDS
+//   (default 20, beyond -timeout=5), a thread writes it to PILCO_FUZZ_ARTIFACT_PREFIX (default
+//   the working directory) as timeout-watchdog-<pid> with system calls only and exits with
+//   libFuzzer's timeout exit code (70).
 #include <cxxabi.h>
+#include <fcntl.h>
+#include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/parser.h>
+
+#include <atomic>
+#include <chrono>
+#include <sstream>
+#include <thread>
 
 #include <bit>
 #include <cstdint>
@@ -59,19 +83,33 @@ inline std::string typeName(const std::type_info& type) {
   return status == 0 && name ? std::string(name.get()) : std::string(type.name());
 }
 
+/// A note on stderr, also appended to the file PILCO_FUZZ_NOTES names (if set): in libFuzzer's
+/// fork mode the inner processes' stderr is not kept.
+inline void note(const std::string& text) {
+  std::fprintf(stderr, "[pilco-fuzz] %s\n", text.c_str());
+  if (const char* file = std::getenv("PILCO_FUZZ_NOTES"); file != nullptr && file[0] != '\0') {
+    const std::string line = text + "\n";
+    const int fd = open(file, O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd >= 0) {
+      (void)!write(fd, line.data(), line.size());
+      close(fd);
+    }
+  }
+}
+
 /// An exception outside the readers' documented ones: reported once per type (aborts when strict).
 inline void foreignException(const std::exception& e) {
   static std::set<std::string> seen;
   const std::string type = typeName(typeid(e));
   if (seen.insert(type).second || strict()) {
-    std::fprintf(stderr, "[pilco-fuzz] a reader threw %s (not a pilco::Error): %.300s\n", type.c_str(), e.what());
+    note("a reader threw " + type + " (not a pilco::Error): " + std::string(e.what()).substr(0, 300));
   }
   if (strict()) std::abort();
 }
 
 /// A broken invariant of the harness's own checks (round trips): a finding.
 [[noreturn]] inline void fail(const std::string& what) {
-  std::fprintf(stderr, "[pilco-fuzz] FAILED: %s\n", what.c_str());
+  note("FAILED: " + what.substr(0, 2000));
   std::abort();
 }
 
@@ -101,6 +139,120 @@ inline const Scenario& contextScenario() {
   }();
   return scenario;
 }
+
+/// Whether yaml-cpp's LoadAll would loop for ever on `text` (see above): its parser keeps
+/// reporting documents without consuming the input (more documents than bytes).
+inline bool hitsYamlLoadAllLoop(std::string_view text) {
+  struct Ignore : YAML::EventHandler {
+    void OnDocumentStart(const YAML::Mark&) override {}
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  };
+  std::istringstream in{std::string(text)};
+  Ignore ignore;
+  try {
+    YAML::Parser parser(in);
+    for (std::size_t documents = 0; parser.HandleNextDocument(ignore);) {
+      if (++documents > text.size() + 1) return true;
+    }
+  } catch (const YAML::Exception&) {
+    // The reader reports it as malformed YAML.
+  }
+  return false;
+}
+
+/// Whether to skip this YAML input: it hits the known yaml-cpp loop and PILCO_FUZZ_SKIP_KNOWN
+/// is not 0.
+inline bool skipKnownYamlHang(std::string_view text) {
+  static const bool skip = [] {
+    const char* value = std::getenv("PILCO_FUZZ_SKIP_KNOWN");
+    return value == nullptr || std::strcmp(value, "0") != 0;
+  }();
+  if (!skip || !hitsYamlLoadAllLoop(text)) return false;
+  static bool noted = false;
+  if (!noted) {
+    noted = true;
+    note("skipped inputs on which yaml-cpp's LoadAll loops for ever (jbeder/yaml-cpp#1040; "
+         "PILCO_FUZZ_SKIP_KNOWN=0 to report them)");
+  }
+  return true;
+}
+
+/// The watchdog (see above). Only system calls once it has started.
+class Watchdog {
+ public:
+  static Watchdog& instance() {
+    static Watchdog* watchdog = new Watchdog;  // never destroyed: its thread runs to the end
+    return *watchdog;
+  }
+  void begin(const std::uint8_t* data, std::size_t size) {
+    data_.store(data, std::memory_order_relaxed);
+    size_.store(size, std::memory_order_relaxed);
+    start_.store(nowNs(), std::memory_order_release);
+  }
+  void end() { start_.store(0, std::memory_order_release); }
+
+ private:
+  Watchdog() {
+    const char* seconds = std::getenv("PILCO_FUZZ_WATCHDOG_SECONDS");
+    limitNs_ = static_cast<std::int64_t>((seconds != nullptr ? std::atof(seconds) : 0.0) * 1e9);
+    if (limitNs_ <= 0) limitNs_ = 20'000'000'000;
+    const char* prefix = std::getenv("PILCO_FUZZ_ARTIFACT_PREFIX");
+    path_ = std::string(prefix != nullptr ? prefix : "./") + "timeout-watchdog-" + std::to_string(getpid());
+    std::thread([this] { watch(); }).detach();
+  }
+  static std::int64_t nowNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+  static void say(const char* text) { (void)!write(2, text, std::strlen(text)); }
+  [[noreturn]] void fire() {
+    say("\n[pilco-fuzz] WATCHDOG: an input ran past PILCO_FUZZ_WATCHDOG_SECONDS (libFuzzer's -timeout "
+        "did not end it); writing it to ");
+    say(path_.c_str());
+    say("\n");
+    const int fd = open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      const auto* p = data_.load(std::memory_order_relaxed);
+      std::size_t left = size_.load(std::memory_order_relaxed);
+      while (left > 0) {
+        const ssize_t n = write(fd, p, left);
+        if (n <= 0) break;
+        p += n;
+        left -= static_cast<std::size_t>(n);
+      }
+      close(fd);
+    }
+    _exit(70);
+  }
+  void watch() {
+    for (;;) {
+      usleep(500'000);
+      const std::int64_t start = start_.load(std::memory_order_acquire);
+      if (start != 0 && nowNs() - start > limitNs_) fire();
+    }
+  }
+  std::atomic<const std::uint8_t*> data_{nullptr};
+  std::atomic<std::size_t> size_{0};
+  std::atomic<std::int64_t> start_{0};
+  std::int64_t limitNs_ = 0;
+  std::string path_;
+};
+
+/// Marks the run of one input for the watchdog.
+class InputScope {
+ public:
+  InputScope(const std::uint8_t* data, std::size_t size) { Watchdog::instance().begin(data, size); }
+  ~InputScope() { Watchdog::instance().end(); }
+  InputScope(const InputScope&) = delete;
+  InputScope& operator=(const InputScope&) = delete;
+};
 
 inline std::string_view asText(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};

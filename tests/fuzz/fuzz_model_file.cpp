@@ -68,6 +68,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const pilco::fuzz::InputScope scope(data, size);
+  if (pilco::fuzz::skipKnownYamlHang(pilco::fuzz::asText(data, size))) return 0;
   using namespace pilco;
   const std::string_view text = fuzz::asText(data, size);
   fuzz::expectAnyOutcome([&] {

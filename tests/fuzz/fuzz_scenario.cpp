@@ -16,6 +16,8 @@ constexpr const char* kSource = "fuzz.yaml";
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const pilco::fuzz::InputScope scope(data, size);
+  if (pilco::fuzz::skipKnownYamlHang(pilco::fuzz::asText(data, size))) return 0;
   using namespace pilco;
   const std::string text(fuzz::asText(data, size));
   fuzz::expectAnyOutcome([&] {

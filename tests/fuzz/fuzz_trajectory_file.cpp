@@ -40,6 +40,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const pilco::fuzz::InputScope scope(data, size);
   using namespace pilco;
   const std::string_view text = fuzz::asText(data, size);
   const Scenario& scenario = fuzz::contextScenario();

@@ -11,16 +11,25 @@
 # Corpus: tests/fuzz/corpus/<reader>/ are the seeds (never written); the inputs the fuzzer adds
 # go to build/fuzz/corpus/<reader>/ and are reused by the next run. Crashes, timeouts (-timeout=5:
 # a hang), out-of-memory (-rss_limit_mb=2048) and leaks go to build/fuzz/artifacts/<reader>/,
-# the full log to build/fuzz/logs/<reader>.log. Reproduce one with
+# each with the stack trace of a run of it in <artifact>.txt; the log is
+# build/fuzz/logs/<reader>.log. The fuzzer runs in fork mode (-fork=1 -ignore_crashes=1
+# -ignore_timeouts=1 -ignore_ooms=1), so it keeps going after a finding and collects them all;
+# PILCO_FUZZ_FORK=0 runs it in one process, which stops at the first. Reproduce one with
 #   build/fuzz/fuzz_<reader> build/fuzz/artifacts/<reader>/crash-...
 #
 # Prints per reader: executions, executions per second, coverage (cov: edges, ft: features),
 # corpus size and any crash/timeout/oom found. Exits 1 when anything was found (or a fuzzer
 # failed without leaving an artifact), 2 when the build failed.
 #
-# Environment: PILCO_FUZZ_STRICT=1 makes exceptions that are not pilco::Error findings,
-# PILCO_FUZZ_ROUNDTRIP=1 adds the writers' round trip (see tests/fuzz/fuzz_common.hpp);
-# PILCO_FUZZ_FLAGS adds libFuzzer flags (e.g. "-jobs=2 -workers=2").
+# The harnesses' notes (exceptions that are not pilco::Error, skipped inputs) are collected in
+# build/fuzz/logs/<reader>.notes and listed.
+#
+# Environment (see tests/fuzz/fuzz_common.hpp): PILCO_FUZZ_STRICT=1 makes exceptions that are
+# not pilco::Error findings; PILCO_FUZZ_ROUNDTRIP=1 adds the writers' round trip;
+# PILCO_FUZZ_SKIP_KNOWN=0 stops skipping the inputs that hit yaml-cpp 0.7's known LoadAll loop
+# (jbeder/yaml-cpp#1040: a stream starting with ','); PILCO_FUZZ_WATCHDOG_SECONDS (default 20)
+# ends an input that libFuzzer's -timeout failed to end (its handler can deadlock in malloc);
+# PILCO_FUZZ_FLAGS adds libFuzzer flags.
 set -u -o pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -67,11 +76,27 @@ for r in "${readers[@]}"; do targets+=("fuzz_$r"); done
 nice -n 5 cmake --build "$build" -j "$jobs" --target "${targets[@]}" || exit 2
 
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export PILCO_THREADS=${PILCO_THREADS:-1}
 
-# The last value of "key: value" in libFuzzer's status lines, or a final-stats figure.
-last_field() { grep -o "$1: [^ ]*" "$2" | tail -1 | cut -d' ' -f2; }
+fork=${PILCO_FUZZ_FORK:-1}
+if [[ $fork == 1 ]]; then
+  # One child process at a time that is restarted after a crash, timeout or oom, so the run
+  # lasts SECONDS and collects every finding rather than stopping at the first.
+  mode=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+else
+  mode=()
+fi
+
+# A finding's top frame (outside the sanitizer and libFuzzer runtimes) and its first three frames
+# in lib/pilco, from the stack trace in file $1.
+frames() {
+  local shorten='s/^ +(#[0-9]+) 0x[0-9a-f]+ in /\1 /; s/\(anonymous namespace\)/{anon}/g; s/\(.*\) ([/(])/(...) \1/; s/ \(BuildId: [0-9a-f]*\)//'
+  grep -E "^ +#[0-9]+ " "$1" | grep -vE "__sanitizer|fuzzer::|__asan|sysdeps/|__interceptor|__ubsan|libc\.so|operator new|[^a-z_]malloc|abort|raise" \
+    | head -1 | sed -E "$shorten"
+  grep -E "^ +#[0-9]+ .* in .*/lib/pilco/" "$1" | head -3 | sed -E "$shorten"
+}
+# The last value of a libFuzzer final-stats figure (one-process mode).
 final_stat() { grep -o "^stat::$1: *[0-9]*" "$2" | tail -1 | awk '{print $2}'; }
 
 summary=()
@@ -80,44 +105,70 @@ for r in "${readers[@]}"; do
   corpus=$build/corpus/$r
   artifacts=$build/artifacts/$r
   log=$build/logs/$r.log
+  notes=$build/logs/$r.notes
   mkdir -p "$corpus" "$artifacts" "$(dirname "$log")"
+  rm -f "$notes"
+  export PILCO_FUZZ_ARTIFACT_PREFIX=$artifacts/ PILCO_FUZZ_NOTES=$notes
   stamp=$(mktemp)
   echo "== fuzz_$r: $duration s, -max_len=$(max_len_of "$r"), log $log"
   # shellcheck disable=SC2086  # PILCO_FUZZ_FLAGS is a list of flags
-  nice -n 5 "$build/fuzz_$r" -max_total_time="$duration" -max_len="$(max_len_of "$r")" -timeout=5 \
-    -rss_limit_mb=2048 -dict="$(dict_of "$r")" -artifact_prefix="$artifacts/" -print_final_stats=1 \
-    ${PILCO_FUZZ_FLAGS:-} "$corpus" "$src/corpus/$r" >"$log" 2>&1
+  # timeout: a last resort should a stuck inner process hold the run up.
+  timeout -k 30 $((duration + 300)) nice -n 5 "$build/fuzz_$r" "${mode[@]}" -max_total_time="$duration" -max_len="$(max_len_of "$r")" \
+    -timeout=5 -rss_limit_mb=2048 -dict="$(dict_of "$r")" -artifact_prefix="$artifacts/" \
+    -print_final_stats=1 -print_funcs=0 ${PILCO_FUZZ_FLAGS:-} "$corpus" "$src/corpus/$r" >"$log" 2>&1
   rc=$?
 
+  # Status lines: "#N  NEW  cov: C ft: F corp: U/B exec/s: E ..." (one process) or
+  # "#N: cov: C ft: F corp: U exec/s E oom/timeout/crash: a/b/c time: Ts ..." (fork mode).
+  status=$(grep -E "^#[0-9]+:? .*cov: " "$log" | tail -1)
   execs=$(final_stat number_of_executed_units "$log")
   rate=$(final_stat average_exec_per_sec "$log")
-  cov=$(last_field cov "$log")
-  ft=$(last_field ft "$log")
-  corp=$(last_field corp "$log")
+  if [[ -z $execs ]]; then
+    execs=$(sed -E 's/^#([0-9]+).*/\1/' <<<"$status")
+    secs=$(grep -o "time: [0-9]*s" <<<"$status" | grep -o "[0-9]*")
+    [[ -n $execs && -n $secs && $secs -gt 0 ]] && rate=$((execs / secs))
+  fi
+  cov=$(grep -o "cov: [0-9]*" <<<"$status" | cut -d' ' -f2)
+  ft=$(grep -o "ft: [0-9]*" <<<"$status" | cut -d' ' -f2)
+  corp=$(grep -o "corp: [^ ]*" <<<"$status" | cut -d' ' -f2)
   mapfile -t new < <(find "$artifacts" -type f -newer "$stamp" \
     \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' -o -name 'leak-*' \) | sort)
   rm -f "$stamp"
-  kinds=""
-  for f in "${new[@]}"; do kinds+=" $(basename "$f" | cut -d- -f1)"; done
+
+  declare -A kinds=()
+  for f in "${new[@]}"; do
+    kind=$(basename "$f" | cut -d- -f1)
+    kinds[$kind]=$((${kinds[$kind]:-0} + 1))
+    # The stack trace next to the reproducer, as a single run of it gives it.
+    PILCO_FUZZ_NOTES= timeout -k 10 120 nice -n 5 "$build/fuzz_$r" -timeout=5 -rss_limit_mb=2048 "$f" >"$f.txt" 2>&1
+    echo "   $kind: $f"
+    frames "$f.txt" | awk '!seen[$0]++' | sed 's/^/      /'
+  done
   if ((${#new[@]} > 0)); then
-    result="FOUND:$kinds (${new[*]})"
+    result="FOUND:"
+    for k in "${!kinds[@]}"; do result+=" ${kinds[$k]} $k"; done
     found_any=1
-    grep -m1 -E "^==[0-9]+==ERROR|runtime error|^==[0-9]+== ERROR: libFuzzer|SUMMARY:" "$log" | sed 's/^/   /'
   elif ((rc != 0)); then
     result="FAILED: fuzzer exit code $rc without an artifact (see the log)"
     found_any=1
   else
     result="nothing found"
   fi
-  foreign=$(grep -c "^\[pilco-fuzz\] a reader threw" "$log")
-  ((foreign > 0)) && result+="; $foreign non-pilco exception type(s), see the log"
-  line=$(printf '%-16s execs %10s  execs/s %7s  cov %6s  ft %7s  corpus %-12s %s' "$r" "${execs:-?}" \
+  unset kinds
+  if [[ -s $notes ]]; then
+    sort -u -o "$notes" "$notes"
+    sed 's/^/   note: /' "$notes" | cut -c1-300
+    foreign=$(grep -c "^a reader threw" "$notes")
+    ((foreign > 0)) && result+="; $foreign non-pilco exception type(s) (see $notes)"
+  fi
+  line=$(printf '%-16s execs %9s  execs/s %6s  cov %5s  ft %6s  corpus %-10s %s' "$r" "${execs:-?}" \
     "${rate:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "$result")
   echo "$line"
   summary+=("$line")
 done
 
 echo
-echo "== summary ($duration s per reader; corpus: units/bytes in the fuzzer's corpus at the end)"
+echo "== summary ($duration s per reader; cov/ft/corpus: libFuzzer's last status line; artifacts and"
+echo "   their stack traces (.txt) under $build/artifacts/<reader>/)"
 printf '%s\n' "${summary[@]}"
 exit "$found_any"

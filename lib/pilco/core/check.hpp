@@ -8,6 +8,11 @@
 
 namespace pilco {
 
+/// The largest magnitude of a measured value pilco trains on: beyond any state or control of a
+/// physical plant in SI units, and where double precision no longer resolves the differences
+/// between data points that a GP model is made of.
+inline constexpr double kMaxDataMagnitude = 1e15;
+
 void requireFinite(const Mat& a, std::string_view what);
 void requireSize(const Mat& a, Index rows, Index cols, std::string_view what);
 void requireVectorSize(const Vec& v, Index n, std::string_view what);

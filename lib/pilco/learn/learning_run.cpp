@@ -1,6 +1,7 @@
 #include "pilco/learn/learning_run.hpp"
 
 #include <algorithm>
+#include <string_view>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,8 +10,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
+#include "pilco/io/folder_lock.hpp"
 #include "pilco/io/io_error.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/number_text.hpp"
@@ -247,7 +250,7 @@ class Run {
     const std::string trialText = "trial " + std::to_string(k);
     if (!result.rollout.failure.empty())
       obs_.warning(trialText + ": the rollout stopped on a numerical failure at " + result.rollout.failure +
-                   "; its first " + std::to_string(result.rollout.steps) + " steps are kept");
+                   "; the " + counted(result.rollout.steps, "step") + " before it are kept");
     TrajectoryTable table = trajectoryTable(sc_, result);
     table.comments.push_back(trialText + " of a pilco run");
     writeCsv(file(trialFileName(k)), table);
@@ -307,6 +310,14 @@ class Run {
     for (Index t = 0; t < k; ++t) {
       const std::string source = file(trialFileName(t)).string();
       TrajectoryTable table = readCsv(source);
+      // A trial file must be the trial trials.csv records: a file cut short or replaced by
+      // hand would silently change what the resumed run learns from.
+      if (t < static_cast<Index>(records_.size()) && table.values.rows() != records_[static_cast<std::size_t>(t)].steps + 1) {
+        throw IoError(source + ": " + counted(table.values.rows(), "row") + ", but trials.csv records " +
+                      counted(records_[static_cast<std::size_t>(t)].steps, "step") + " for trial " + std::to_string(t) +
+                      " (" + std::to_string(records_[static_cast<std::size_t>(t)].steps + 1) +
+                      " rows); the run folder was changed");
+      }
       if (table.values.rows() < 2) {
         // A rollout that failed at its first step holds no transition.
         obs_.info(iterationText(i) + ": trial " + std::to_string(t) + " has no transition to train on");
@@ -498,6 +509,25 @@ std::string trialFileName(Index trial) {
   return name;
 }
 
+bool isTrialFileName(const std::string& name) {
+  constexpr std::string_view kPrefix = "trial_", kSuffix = ".csv";
+  if (name.size() < kPrefix.size() + 3 + kSuffix.size() || !name.starts_with(kPrefix) || !name.ends_with(kSuffix)) {
+    return false;
+  }
+  const std::string_view digits = std::string_view(name).substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+  return digits.size() <= 9 && std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool isRunFolderFile(const std::string& name) {
+  if (name == "scenario.yaml" || name == "run.yaml" || name == "trials.csv") return true;
+  for (std::string_view stage : {"trial_", "model_", "policy_", "learning_", "prediction_"}) {
+    if (name.starts_with(stage)) return true;
+  }
+  return false;
+}
+
+Index trialNumber(const std::string& name) { return std::stoll(name.substr(6, name.size() - 10)); }
+
 std::string stageFileName(const std::string& stage, Index iteration, const std::string& extension) {
   char number[16];
   std::snprintf(number, sizeof number, "%03lld", static_cast<long long>(iteration));
@@ -507,16 +537,20 @@ std::string stageFileName(const std::string& stage, Index iteration, const std::
 RunSummary startRun(const Scenario& scenario, const std::string& scenarioSource,
                     const RunOptions& options) {
   const fs::path& dir = options.directory;
-  if (fs::exists(dir / "run.yaml"))
-    throw InvalidArgument(dir.string() + " already holds a run; continue it with `pilco run --resume " +
-                          dir.string() + "` or choose another --out");
   RunOptions opt = options;
   if (opt.iterations == 0) opt.iterations = scenario.learning.iterations;
   if (opt.iterations < 1) throw InvalidArgument("a run needs at least one iteration");
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw IoError("cannot create the run folder " + dir.string() + ": " + ec.message());
-  writeFileAtomically(dir / "scenario.yaml", effectiveYaml(scenario));
+  // Held for the whole run, taken before anything is read or written in the folder.
+  const FolderLock lock(dir);
+  if (fs::exists(dir / "run.yaml"))
+    throw InvalidArgument(dir.string() + " already holds a run; continue it with `pilco run --resume " +
+                          dir.string() + "` or choose another --out");
+  // The folder's scenario is what the run used, its seed included.
+  Scenario used = scenario;
+  used.seed = opt.seed;
+  used.effective = YAML::Clone(scenario.effective);  // a YAML::Node copy would share the original
+  used.effective["seed"] = std::to_string(opt.seed);
+  writeFileAtomically(dir / "scenario.yaml", effectiveYaml(used));
   // Written last: a folder with run.yaml is a run that can be resumed.
   writeFileAtomically(dir / "run.yaml",
                       formatRunFile({scenarioSource, opt.seed, opt.iterations, opt.stopWhenSolved}));
@@ -529,6 +563,7 @@ RunSummary resumeRun(RunOptions options) {
   const fs::path& dir = options.directory;
   if (!fs::exists(dir / "run.yaml"))
     throw IoError(dir.string() + " is not a pilco run folder (it has no run.yaml)");
+  const FolderLock lock(dir);
   RunFile run = readRunFile(dir / "run.yaml");
   if (options.iterations > 0 && options.iterations != run.iterations) {
     run.iterations = options.iterations;

@@ -120,6 +120,12 @@ std::vector<std::string> trialsColumns();
 
 /// The file names of a run folder.
 std::string trialFileName(Index trial);
+/// Whether `name` is a trial file's name (trial_ and three or more digits, .csv).
+bool isTrialFileName(const std::string& name);
+/// The trial number of such a name.
+Index trialNumber(const std::string& name);
+/// Whether a run writes a file of this name into its folder (so no input may have it there).
+bool isRunFolderFile(const std::string& name);
 std::string stageFileName(const std::string& stage, Index iteration, const std::string& extension);
 
 }  // namespace pilco

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pilco/core/counted.hpp"
 #include "pilco/io/number_text.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/scenario/trajectory.hpp"
@@ -36,7 +37,7 @@ GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSetti
                                  const std::string& label,
                                  const std::function<void()>& beforeTraining) {
   const Index n = data.inputs.rows();
-  report.say(label + "training the dynamics model on " + std::to_string(n) + " transitions" +
+  report.say(label + "training the dynamics model on " + counted(n, "transition") +
              (n > settings.inducingPoints
                   ? " (FITC, " + std::to_string(settings.inducingPoints) + " inducing inputs)"
                   : std::string()));
@@ -46,7 +47,7 @@ GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSetti
   if (result.sparse)
     report.say(label + "inducing inputs: FITC objective " + formatShortest(result.sparseObjectiveBefore) +
                " -> " + formatShortest(result.sparseObjectiveAfter) + ", " +
-               std::to_string(result.sparseIterations) + " iterations (" + statusText(result.sparseStatus) + ")");
+               counted(result.sparseIterations, "iteration") + " (" + statusText(result.sparseStatus) + ")");
   report.say(label + "model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");
   for (const auto& o : result.outputs)
     if (o.signalToNoise > kSignalToNoiseWarning)
@@ -143,7 +144,8 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
   if (startFailed(r))
     report.warn(label + "the start policy cannot be evaluated on the new model; it is kept");
   else if (r.failedEvaluations > 0)
-    report.warn(label + std::to_string(r.failedEvaluations) + " evaluations failed and were cut back");
+    report.warn(label + counted(r.failedEvaluations, "evaluation") + " failed and " +
+                (r.failedEvaluations == 1 ? "was" : "were") + " cut back");
   out.result = std::move(r);
   return out;
 }

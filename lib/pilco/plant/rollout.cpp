@@ -1,6 +1,7 @@
 #include "pilco/plant/rollout.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -42,11 +43,12 @@ void validateConstraints(const std::vector<StateBound>& constraints, Index n) {
   }
 }
 
-bool violates(const std::vector<StateBound>& constraints, const Vec& z) {
+/// The first bound `z` is outside of, if any.
+const StateBound* violatedBound(const std::vector<StateBound>& constraints, const Vec& z) {
   for (const StateBound& b : constraints) {
-    if (z(b.state) < b.lower || z(b.state) > b.upper) return true;
+    if (!(z(b.state) >= b.lower && z(b.state) <= b.upper)) return &b;
   }
-  return false;
+  return nullptr;
 }
 
 }  // namespace
@@ -111,8 +113,12 @@ Rollout rollout(const Simulator& simulator, const Vec& start, const Controller& 
     }
     r.actions.row(t) = u.transpose();
     // As in the original, the step that leaves the constraints is not recorded.
-    if (violates(settings.constraints, next)) {
+    if (const StateBound* bound = violatedBound(settings.constraints, next)) {
       r.stoppedByConstraint = true;
+      std::ostringstream o;
+      o << dyn.stateNames()[static_cast<std::size_t>(bound->state)] << " = " << std::setprecision(6)
+        << next(bound->state) << " left [" << bound->lower << ", " << bound->upper << "] at step " << t + 1;
+      r.constraintViolation = o.str();
       break;
     }
     state = std::move(next);

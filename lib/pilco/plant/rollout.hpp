@@ -39,6 +39,9 @@ struct Rollout {
   Vec cost;       ///< T: the cost of latent state t+1 (empty without a StateCost)
   Index steps = 0;               ///< T, <= horizon; smaller when a constraint stopped the run
   bool stoppedByConstraint = false;
+  /// When a constraint stopped it: which state left which bound, and when ("theta = 1.62 left
+  /// [-1.5, 1.5] at step 12").
+  std::string constraintViolation;
   /// Non-empty when a numerical failure of the controller or the simulator ended the rollout
   /// at step `steps` (what went wrong); the steps before it are kept.
   std::string failure;

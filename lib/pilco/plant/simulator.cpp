@@ -1,6 +1,10 @@
 #include "pilco/plant/simulator.hpp"
 
 #include <boost/numeric/odeint.hpp>
+
+#include <iomanip>
+#include <sstream>
+#include <string>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -39,6 +43,12 @@ bool allFinite(const OdeState& x) {
 // Integrates dz/dt = f(z, u(t)) from t0 to t1 in place with the adaptive Dormand-Prince 5(4)
 // pair; `control(t, u)` writes the control acting at time t. The last step is shortened to end
 // exactly at t1, which is then the time of the returned state.
+std::string formatTime(double t) {
+  std::ostringstream o;
+  o << std::setprecision(6) << t;
+  return o.str();
+}
+
 template <class Control>
 void integrate(const Dynamics& dynamics, const Control& control, OdeState& x, double t0,
                double t1, const SimulatorSettings& s) {
@@ -60,17 +70,26 @@ void integrate(const Dynamics& dynamics, const Control& control, OdeState& x, do
   double h = span / 100.0;  // the controller adapts it within a few trials
   for (long trial = 0;; ++trial) {
     if (trial == kMaxTrials) {
-      throw NumericalError("simulator: too many integration steps (the ODE may be stiff)");
+      throw NumericalError("the ODE integrator needed more than " + std::to_string(kMaxTrials) +
+                           " steps for one sampling interval at t = " + formatTime(t) +
+                           " s: the plant is stiff for its ode_relative_tolerance and "
+                           "ode_absolute_tolerance, or its sampling_time is too long");
     }
     const bool last = t + h >= t1;
     if (last) h = t1 - t;
-    if (h < minStep) throw NumericalError("simulator: integration step size underflow");
+    if (h < minStep) {
+      throw NumericalError("the ODE integrator's step fell below the time resolution at t = " + formatTime(t) +
+                           " s: the state grows too fast to integrate to the plant's "
+                           "ode_relative_tolerance and ode_absolute_tolerance");
+    }
     double tTry = t;
     double hTry = h;
     const auto result = stepper.try_step(system, x, tTry, hTry);
     if (result == odeint::success) {
       // A NaN error estimate passes the controller's test, so check the state itself.
-      if (!allFinite(x)) throw NumericalError("simulator: the state became non-finite");
+      if (!allFinite(x)) {
+        throw NumericalError("the plant's state became non-finite at t = " + formatTime(tTry) + " s");
+      }
       // A remainder below the time resolution is not worth a step of its own.
       if (last || t1 - tTry <= minStep) return;
       t = tTry;

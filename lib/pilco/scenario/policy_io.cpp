@@ -1,8 +1,20 @@
 #include "pilco/scenario/policy_io.hpp"
 
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/io/number_text.hpp"
 
 namespace pilco {
+
+namespace {
+
+std::string joinNumbers(const Vec& v) {
+  std::string text;
+  for (Index j = 0; j < v.size(); ++j) text += (j > 0 ? ", " : "") + formatShortest(v(j));
+  return text;
+}
+
+}  // namespace
 
 std::unique_ptr<Policy> policyFromFile(const Scenario& scenario, const PolicyFileData& data,
                                        const std::string& source) {
@@ -25,7 +37,29 @@ std::unique_ptr<Policy> policyFromFile(const Scenario& scenario, const PolicyFil
                           std::to_string(scenario.controlDim()) + " control input" +
                           (scenario.controlDim() == 1 ? "" : "s"));
   }
-  if (data.max_control.size() == 0) return inner;
+  // The scenario's control limits bound every policy applied to its plant.
+  const bool scenarioSquashes = scenario.policyBlock["squash"] && scenario.policyBlock["squash"].as<bool>();
+  if (data.max_control.size() == 0) {
+    if (scenarioSquashes) {
+      throw InvalidArgument(source + ": the policy has no max_control, so its controls are unbounded, but the "
+                            "scenario's controls are limited to policy.max_control [" +
+                            joinNumbers(scenario.maxControl) + "]");
+    }
+    return inner;
+  }
+  if (data.max_control.size() != scenario.maxControl.size()) {
+    throw InvalidArgument(source + ": max_control has " + counted(data.max_control.size(), "entry", "entries") +
+                          ", the scenario's policy.max_control " +
+                          counted(scenario.maxControl.size(), "entry", "entries"));
+  }
+  for (Index j = 0; j < data.max_control.size(); ++j) {
+    if (data.max_control(j) > scenario.maxControl(j)) {
+      throw InvalidArgument(source + ": max_control entry " + std::to_string(j + 1) + " is " +
+                            formatShortest(data.max_control(j)) + ", above the scenario's limit " +
+                            formatShortest(scenario.maxControl(j)) + " (policy.max_control); the policy would "
+                            "drive the plant beyond it");
+    }
+  }
   return std::make_unique<SquashedPolicy>(std::move(inner), data.max_control);
 }
 

@@ -16,6 +16,7 @@
 #include "pilco/plant/cart_pole.hpp"
 #include "pilco/plant/double_pendulum.hpp"
 #include "pilco/plant/linear_system.hpp"
+#include "pilco/scenario/limits.hpp"
 #include "pilco/plant/pendulum.hpp"
 #include "pilco/plant/unicycle.hpp"
 #include "pilco/scenario/cost_geometry.hpp"
@@ -208,7 +209,7 @@ void registerPolicies(PolicyRegistry& r) {
     std::vector<spec::Property> keys{
         spec::optional("basis_functions",
                        spec::integer("number of Gaussian basis functions (the original's nc)",
-                                     Range{1.0, std::nullopt}, 10)),
+                                     Range{1.0, limits::kMaxBasisFunctions}, 10)),
         spec::optional("initial_length_scales",
                        spec::numbers("initial length-scales, one per policy input (default: 1 for "
                                      "plain variables, 0.7 for sin/cos ones, as the original)",
@@ -455,17 +456,17 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
              {spec::optional("inducing_points",
                              spec::integer("number of FITC inducing inputs; the full GP is used "
                                            "while the training set is at most this large",
-                                           Range{1.0, std::nullopt}, 300)),
+                                           Range{1.0, limits::kMaxInducingPoints}, 300)),
               spec::optional("shared_inducing",
                              spec::boolean("one set of inducing inputs shared by all outputs "
                                            "(false: one set per output)",
                                            true)),
               spec::optional("full_iterations",
                              spec::integer("maximum optimiser iterations when training the full GP",
-                                           Range{1.0, std::nullopt}, 300)),
+                                           Range{1.0, limits::kMaxTrainingIterations}, 300)),
               spec::optional("sparse_iterations",
                              spec::integer("maximum optimiser iterations when training the sparse GP",
-                                           Range{1.0, std::nullopt}, 500)),
+                                           Range{1.0, limits::kMaxTrainingIterations}, 500)),
               spec::optional("signal_to_noise",
                              spec::number("signal-to-noise ratio above which the hyper-parameter "
                                           "penalty sets in (hypCurb's snr)",

@@ -12,6 +12,7 @@
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/io/yaml_input.hpp"
 #include "pilco/moments/trig.hpp"
+#include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/registry.hpp"
 
 namespace pilco {
@@ -34,7 +35,8 @@ spec::NodePtr buildScenarioSpec() {
   using spec::optional;
   using spec::required;
   const std::vector<spec::Property> plantKeys{
-      required("sampling_time", spec::number("sampling time dt [s]: the control is chosen every dt", kPositive)),
+      required("sampling_time", spec::number("sampling time dt [s]: the control is chosen every dt",
+                                                Range{0.0, limits::kMaxSamplingTime, true, false})),
       optional("control_hold",
                spec::string("how the control acts between samples: zoh (held constant), foh "
                             "(ramps from the previous control over hold_time), lag (first-order "
@@ -43,11 +45,13 @@ spec::NodePtr buildScenarioSpec() {
       optional("hold_time",
                spec::number("foh rise time (<= sampling_time) or lag time constant [s]; "
                             "default: the sampling time",
-                            kPositive)),
+                            Range{0.0, limits::kMaxSamplingTime, true, false})),
       optional("ode_relative_tolerance",
-               spec::number("relative tolerance of the Dormand-Prince integrator", kPositive, 1e-12)),
+               spec::number("relative tolerance of the Dormand-Prince integrator",
+                            Range{limits::kMinOdeRelativeTolerance, 1.0}, 1e-12)),
       optional("ode_absolute_tolerance",
-               spec::number("absolute tolerance of the Dormand-Prince integrator", kPositive, 1e-12)),
+               spec::number("absolute tolerance of the Dormand-Prince integrator",
+                            Range{limits::kMinOdeAbsoluteTolerance, 1.0}, 1e-12)),
       required("measurement_noise_std",
                spec::numbers("standard deviation of the Gaussian noise on each observed ODE "
                              "state, in the plant's state order",
@@ -103,33 +107,33 @@ spec::NodePtr buildScenarioSpec() {
               "the learning loop",
               {required("horizon", spec::integer("prediction and rollout horizon H in steps "
                                                  "(the original's T / dt)",
-                                                 Range{1.0, std::nullopt})),
+                                                 Range{1.0, limits::kMaxHorizon})),
                optional("random_rollouts",
                         spec::integer("rollouts with random actions before learning (J)",
-                                      Range{1.0, std::nullopt}, 1)),
+                                      Range{1.0, limits::kMaxRandomRollouts}, 1)),
                optional("random_action_scale",
                         spec::number("random actions are drawn uniformly within this fraction "
                                      "of policy.max_control (the unicycle's original: 0.2, so "
                                      "that its random rollouts do not fall at once)",
                                      Range{0.0, 1.0, true, false}, 1.0)),
-               required("iterations", spec::integer("learning iterations (N)", Range{1.0, std::nullopt})),
+               required("iterations", spec::integer("learning iterations (N)", Range{1.0, limits::kMaxIterations})),
                optional("optimiser",
                         spec::defaultedObject(
                             "policy optimisation (Ipopt, limited-memory quasi-Newton)",
                             {optional("max_iterations",
                                       spec::integer("maximum iterations per policy optimisation",
-                                                    Range{1.0, std::nullopt}, 150)),
+                                                    Range{1.0, limits::kMaxOptimiserIterations}, 150)),
                              optional("max_evaluations",
                                       spec::integer("evaluations of the expected cost allowed per "
                                                     "policy optimisation (the original's negative "
                                                     "opt.length); 0: max_iterations x "
                                                     "evaluations_per_iteration",
-                                                    Range{0.0, std::nullopt}, 0)),
+                                                    Range{0.0, limits::kMaxOptimiserEvaluations}, 0)),
                              optional("tolerance",
                                       spec::number("convergence tolerance", kPositive, 1e-6)),
                              optional("memory",
                                       spec::integer("number of quasi-Newton updates kept",
-                                                    Range{1.0, std::nullopt}, 100)),
+                                                    Range{1.0, limits::kMaxMemory}, 100)),
                              optional("quasi_newton_scaling",
                                       spec::string("scale sigma of the quasi-Newton start matrix "
                                                    "sigma I from the last step s and gradient "
@@ -143,12 +147,12 @@ spec::NodePtr buildScenarioSpec() {
                                                     "search that needs more ends the optimisation "
                                                     "(status Line_Search_Stalled), and it stops "
                                                     "after max_iterations x this many in all",
-                                                    Range{1.0, std::nullopt}, 30)),
+                                                    Range{1.0, limits::kMaxEvaluationsPerIteration}, 30)),
                              optional("stall_iterations",
                                       spec::integer("stop when the best J improved by less than "
                                                     "stall_tolerance (relative) over this many "
                                                     "iterations (0: never)",
-                                                    Range{0.0, std::nullopt}, 20)),
+                                                    Range{0.0, limits::kMaxOptimiserIterations}, 20)),
                              optional("stall_tolerance",
                                       spec::number("relative improvement of the best J over "
                                                    "stall_iterations below which the "
@@ -179,7 +183,7 @@ spec::NodePtr buildScenarioSpec() {
                                                     "policy is, from the run's seed), beside the "
                                                     "one from the previous policy; they run in "
                                                     "parallel and the lowest J on the model wins",
-                                                    Range{0.0, std::nullopt}, 0))})),
+                                                    Range{0.0, limits::kMaxFreshStarts}, 0))})),
                optional("parameter_bounds",
                         spec::object("box bounds on every policy parameter during policy "
                                      "optimisation (default: none)",

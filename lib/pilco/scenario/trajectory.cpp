@@ -95,7 +95,7 @@ TrajectoryTable trajectoryTable(const Scenario& sc, const ScenarioRollout& resul
   table.comments = {
       "pilco rollout of scenario '" + sc.name + "' (" + sc.source + ")",
       "seed " + std::to_string(result.seed) + ", actions: " + result.actionSource + ", steps: " +
-          std::to_string(steps) + (r.stoppedByConstraint ? " (stopped by a state constraint)" : "") +
+          std::to_string(steps) + (r.stoppedByConstraint ? " (stopped by a state constraint: " + r.constraintViolation + ")" : "") +
           (r.failure.empty() ? "" : " (stopped by a numerical failure at " + r.failure + ")"),
       "row t: observed and latent state at time t, the action applied from t to t+1 (0 in the "
       "last row), the cost of the latent state"};

@@ -1,6 +1,9 @@
 #include "pilco/train/model_io.hpp"
 
+#include <cmath>
+
 #include "pilco/core/error.hpp"
+#include "pilco/io/number_text.hpp"
 #include "pilco/scenario/spec.hpp"
 #include "pilco/train/training_data.hpp"
 
@@ -61,6 +64,23 @@ GpModel gpModelFromFile(const Scenario& sc, const ModelFileData& f, const std::s
   if (f.outputs != sc.predicted) {
     throw InvalidArgument(source + ": the model's outputs [" + spec::joinNames(f.outputs) + "]" +
                           " are not the scenario's indices.state [" + spec::joinNames(sc.predicted) + "]");
+  }
+  // Log hyper-parameters whose squares exp(2 h) are no normal doubles make a length-scale or a
+  // standard deviation 0 or infinite to the arithmetic: refused here, naming the entry, rather
+  // than failing later in a factorisation that cannot say which file was to blame.
+  constexpr double kMaxLogHyperParameter = 350;
+  const Index D = static_cast<Index>(f.inputs.size());
+  for (Index i = 0; i < f.hyper_parameters.rows(); ++i) {
+    for (Index j = 0; j < f.hyper_parameters.cols(); ++j) {
+      const double h = f.hyper_parameters(i, j);
+      if (std::abs(h) <= kMaxLogHyperParameter) continue;
+      const std::string what = i < D ? "log length-scale of " + f.inputs[static_cast<std::size_t>(i)]
+                                     : (i == D ? "log signal std" : "log noise std");
+      throw InvalidArgument(source + ": hyper_parameters row " + std::to_string(i + 1) + " (" + what +
+                            "), output " + f.outputs[static_cast<std::size_t>(j)] + ": " + formatShortest(h) +
+                            " is outside [-350, 350], where its square " +
+                            (h < 0 ? "underflows to 0" : "overflows"));
+    }
   }
   GpModel model;
   model.hyp = f.hyper_parameters;

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pilco/core/check.hpp"
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/io/number_text.hpp"
 
 namespace pilco {
 
@@ -18,6 +21,42 @@ Index column(const TrajectoryTable& table, const std::string& name, const std::s
   return static_cast<Index>(it - table.columns.begin());
 }
 
+/// Refuses a table with a column the scenario does not know: a trajectory of another scenario
+/// whose columns happen to include this one's would otherwise train a model of the wrong plant.
+void requireColumnsOfScenario(const Scenario& sc, const TrajectoryTable& table, const std::string& source) {
+  const auto known = [&](const std::string& name) {
+    const auto in = [&](const std::vector<std::string>& names, const std::string& n) {
+      return std::find(names.begin(), names.end(), n) != names.end();
+    };
+    if (name == "step" || name == "time" || name == "cost") return true;
+    if (in(sc.fullStates, name) || in(sc.controls, name)) return true;
+    return name.starts_with("latent.") && in(sc.fullStates, name.substr(7));
+  };
+  for (const std::string& name : table.columns) {
+    if (!known(name)) {
+      throw InvalidArgument(source + ": column '" + name + "' is not a variable of scenario '" + sc.name +
+                            "' (its states: " + spec::joinNames(sc.fullStates) + "; controls: " +
+                            spec::joinNames(sc.controls) + "); is this a trajectory of another scenario?");
+    }
+  }
+}
+
+/// Refuses values no measurement of a plant can have, before they reach the GP's arithmetic
+/// (where 1e300 squared overflows and training "succeeds" in 0 iterations).
+void requireMeasurableValues(const TrajectoryTable& table, const std::vector<Index>& columns,
+                             const std::string& source) {
+  for (const Index c : columns) {
+    for (Index t = 0; t < table.values.rows(); ++t) {
+      const double v = table.values(t, c);
+      if (!std::isfinite(v) || std::abs(v) > kMaxDataMagnitude) {
+        throw InvalidArgument(source + ": data row " + std::to_string(t + 1) + ", column '" +
+                              table.columns[static_cast<std::size_t>(c)] + "': " + formatShortest(v) +
+                              " is beyond +-1e15, no measurement of a plant; a model cannot be trained on it");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> modelInputNames(const Scenario& sc) {
@@ -30,13 +69,15 @@ TrainingData trainingData(const Scenario& sc, const TrajectoryTable& table,
                           const std::string& source) {
   const Index rows = table.values.rows();
   if (rows < 2) {
-    throw InvalidArgument(source + ": " + std::to_string(rows) +
-                          " rows; a trajectory needs at least 2 (one transition)");
+    throw InvalidArgument(source + ": " + counted(rows, "row") + "; a trajectory needs at least 2 (one transition)");
   }
   // The observed predicted variables, then the controls.
+  requireColumnsOfScenario(sc, table, source);
   std::vector<Index> stateCols, controlCols;
   for (const auto& name : sc.predicted) stateCols.push_back(column(table, name, source));
   for (const auto& name : sc.controls) controlCols.push_back(column(table, name, source));
+  requireMeasurableValues(table, stateCols, source);
+  requireMeasurableValues(table, controlCols, source);
 
   const Index d = static_cast<Index>(sc.predicted.size());
   const Index nIn = static_cast<Index>(sc.layout.dynamicsInputs.size());

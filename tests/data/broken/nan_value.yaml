@@ -1,4 +1,4 @@
-# expect: field 'plant.sampling_time': expected a number > 0, got '.nan'
+# expect: field 'plant.sampling_time': expected a number > 0 and <= 3600, got '.nan'
 # schema: loader only (NaN passes JSON Schema's numeric bounds (every comparison with NaN is false))
 plant:
   type: cart_pole

@@ -1,4 +1,4 @@
-# expect: field 'plant.sampling_time': expected a number > 0, got '-0.1'
+# expect: field 'plant.sampling_time': expected a number > 0 and <= 3600, got '-0.1'
 # schema: rejects
 plant:
   type: cart_pole

@@ -121,12 +121,12 @@ TEST_CASE("a value of the wrong type is rejected with what was expected", "[scen
   SECTION("a word where a number is expected") {
     const std::string m = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: fast"));
     INFO(m);
-    CHECK(m.rfind("test.yaml:5:18: field 'plant.sampling_time': expected a number > 0, got 'fast'", 0) == 0);
+    CHECK(m.rfind("test.yaml:5:18: field 'plant.sampling_time': expected a number > 0 and <= 3600, got 'fast'", 0) == 0);
   }
   SECTION("a quoted number is a string, not a number") {
     const std::string m = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: \"0.1\""));
     INFO(m);
-    CHECK(m.rfind("test.yaml:5:18: field 'plant.sampling_time': expected a number > 0, got the quoted string '0.1'", 0) == 0);
+    CHECK(m.rfind("test.yaml:5:18: field 'plant.sampling_time': expected a number > 0 and <= 3600, got the quoted string '0.1'", 0) == 0);
     const std::string single = errorOf(withLine(cartPoleLines(), 14, "  mean: [0, '0', 0, 0]"));
     INFO(single);
     CHECK(single.rfind("test.yaml:14:13: field 'start.mean[1]': expected a number, got the quoted string '0'", 0) == 0);
@@ -134,7 +134,7 @@ TEST_CASE("a value of the wrong type is rejected with what was expected", "[scen
   SECTION("a list where a number is expected, and a number where a list is") {
     const std::string list = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: [0.1]"));
     INFO(list);
-    CHECK(contains(list, "field 'plant.sampling_time': expected a number > 0, got a list"));
+    CHECK(contains(list, "field 'plant.sampling_time': expected a number > 0 and <= 3600, got a list"));
     const std::string scalar = errorOf(withLine(cartPoleLines(), 19, "  max_control: 10"));
     INFO(scalar);
     CHECK(scalar.rfind("test.yaml:19:16: field 'policy.max_control': expected a list of at least 1 "
@@ -144,19 +144,19 @@ TEST_CASE("a value of the wrong type is rejected with what was expected", "[scen
   SECTION("an empty value") {
     const std::string m = errorOf(withLine(cartPoleLines(), 5, "  sampling_time:"));
     INFO(m);
-    CHECK(contains(m, "field 'plant.sampling_time': expected a number > 0, got an empty value"));
+    CHECK(contains(m, "field 'plant.sampling_time': expected a number > 0 and <= 3600, got an empty value"));
   }
   SECTION("non-finite and overflowing numbers") {
     for (const std::string value : {".nan", ".inf", "-.inf", "inf", "1e999"}) {
       INFO(value);
       const std::string m = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: " + value));
-      CHECK(contains(m, "field 'plant.sampling_time': expected a number > 0, got '" + value + "'"));
+      CHECK(contains(m, "field 'plant.sampling_time': expected a number > 0 and <= 3600, got '" + value + "'"));
     }
   }
   SECTION("integers, booleans, strings and choices") {
     const std::string integer = errorOf(withLine(cartPoleLines(), 18, "  basis_functions: 2.5"));
     INFO(integer);
-    CHECK(integer.rfind("test.yaml:18:20: field 'policy.basis_functions': expected an integer >= 1, got '2.5'", 0) == 0);
+    CHECK(integer.rfind("test.yaml:18:20: field 'policy.basis_functions': expected an integer >= 1 and <= 10000, got '2.5'", 0) == 0);
     const std::string boolean = errorOf(withLinesAfter(cartPoleLines(), 19, {"  squash: yes"}));
     INFO(boolean);
     CHECK(contains(boolean, "test.yaml:20:11: field 'policy.squash': expected true or false, got 'yes'"));
@@ -173,10 +173,10 @@ TEST_CASE("a value of the wrong type is rejected with what was expected", "[scen
 TEST_CASE("a value out of range is rejected with the range", "[scenario][loader]") {
   const std::string dt = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: -1"));
   INFO(dt);
-  CHECK(dt.rfind("test.yaml:5:18: field 'plant.sampling_time': expected a number > 0, got '-1'", 0) == 0);
+  CHECK(dt.rfind("test.yaml:5:18: field 'plant.sampling_time': expected a number > 0 and <= 3600, got '-1'", 0) == 0);
   // The bound is exclusive: 0 is out of range as well.
   CHECK(contains(errorOf(withLine(cartPoleLines(), 5, "  sampling_time: 0")),
-                 "expected a number > 0, got '0'"));
+                 "expected a number > 0 and <= 3600, got '0'"));
   const std::string noise = errorOf(withLine(cartPoleLines(), 6, "  measurement_noise_std: [0.01, -0.01, 0.01, 0.01]"));
   INFO(noise);
   CHECK(noise.rfind("test.yaml:6:33: field 'plant.measurement_noise_std[1]': expected a number >= 0, got '-0.01'", 0) == 0);
@@ -185,7 +185,7 @@ TEST_CASE("a value out of range is rejected with the range", "[scenario][loader]
   CHECK(contains(seed, "field 'seed': expected an integer >= 0 and <= 9007199254740991, got '-1'"));
   const std::string horizon = errorOf(withLine(cartPoleLines(), 25, "  horizon: 0"));
   INFO(horizon);
-  CHECK(contains(horizon, "field 'learning.horizon': expected an integer >= 1, got '0'"));
+  CHECK(contains(horizon, "field 'learning.horizon': expected an integer >= 1 and <= 10000, got '0'"));
   const std::string discount = errorOf(withLinesAfter(cartPoleLines(), 21, {"  discount: 0"}));
   INFO(discount);
   CHECK(contains(discount, "field 'cost.discount': expected a number > 0 and <= 1, got '0'"));
@@ -236,7 +236,7 @@ TEST_CASE("numbers are read as they look: decimal, untagged or tagged as numbers
   }
   SECTION("a tag is respected: !!str makes a text, !!float and !!int numbers") {
     const std::string m = errorOf(withLine(cartPoleLines(), 5, "  sampling_time: !!str 0.1"));
-    CHECK(m == "test.yaml:5:18: field 'plant.sampling_time': expected a number > 0, got '0.1' tagged !!str");
+    CHECK(m == "test.yaml:5:18: field 'plant.sampling_time': expected a number > 0 and <= 3600, got '0.1' tagged !!str");
     CHECK(contains(errorOf(withLine(cartPoleLines(), 25, "  horizon: !!float 10")), "got '10' tagged !!float"));
     CHECK(contains(errorOf(withLine(cartPoleLines(), 5, "  sampling_time: !custom 0.1")), "got '0.1' tagged !custom"));
     CHECK(parseLines(withLine(cartPoleLines(), 5, "  sampling_time: !!float 0.05")).simulator.dt == 0.05);

@@ -100,8 +100,9 @@ TEST_CASE("the initial policy is reproducible from its generator", "[scenario][p
 
 TEST_CASE("RBF centres start at samples of the start distribution", "[scenario][policy]") {
   // theta ~ N(1, 0.1^2): E[sin theta] = sin(1) exp(-0.005), E[cos theta] = cos(1) exp(-0.005),
-  // which differ from sin(1), cos(1) by 0.004, about ten standard errors of the centres' mean.
-  auto lines = withLine(cartPoleLines(), 18, "  basis_functions: 20000");
+  // which differ from sin(1), cos(1) by 0.004, about seven standard errors of the centres' mean
+  // (10000 centres, the most a policy may have).
+  auto lines = withLine(cartPoleLines(), 18, "  basis_functions: 10000");
   lines = withLine(lines, 14, "  mean: [0.5, 0, 0, 1]");
   lines = withLinesAfter(lines, 19, {"  initial_target_std: 0.2"});
   const Scenario sc = parseLines(lines);
@@ -109,7 +110,7 @@ TEST_CASE("RBF centres start at samples of the start distribution", "[scenario][
   const auto policy = buildInitialPolicy(sc, rng);
   const RbfPolicy& rbf = innerRbf(*policy);
   const Mat& c = rbf.centres();
-  REQUIRE(c.rows() == 20000);
+  REQUIRE(c.rows() == 10000);
   const double n = static_cast<double>(c.rows());
   const double decay = std::exp(-0.005);
   const Vec expectedMean = (Vec(5) << 0.5, 0.0, 0.0, std::sin(1.0) * decay, std::cos(1.0) * decay).finished();
@@ -119,7 +120,7 @@ TEST_CASE("RBF centres start at samples of the start distribution", "[scenario][
     const double se = sampleStd(col) / std::sqrt(n);
     CHECK(std::abs(col.mean() - expectedMean(j)) < 4.0 * se);
   }
-  // The plain variables have the start's standard deviation 0.1 (standard error 0.1 / 200).
+  // The plain variables have the start's standard deviation 0.1 (standard error 0.1 / 141).
   for (Index j = 0; j < 3; ++j) CHECK(sampleStd(c.col(j)) == Approx(0.1).epsilon(0.03));
   // sin(theta) has std cos(1) 0.1 to first order.
   CHECK(sampleStd(c.col(3)) == Approx(std::cos(1.0) * 0.1).epsilon(0.05));

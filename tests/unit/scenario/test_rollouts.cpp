@@ -295,7 +295,11 @@ TEST_CASE("the unicycle rollout ends when it falls over", "[scenario][rollout][u
   CHECK(r.rollout.latent.col(7).cwiseAbs().maxCoeff() <= halfPi);
   CHECK(r.rollout.latent.col(10).cwiseAbs().maxCoeff() <= halfPi);
   const TrajectoryTable table = trajectoryTable(sc, r);
-  CHECK_THAT(table.comments[1], Catch::Contains("(stopped by a state constraint)"));
+  CHECK_THAT(table.comments[1], Catch::Contains("(stopped by a state constraint: "));
+  // The message names the state, its value, its bounds and the step that left them.
+  CHECK_THAT(r.rollout.constraintViolation,
+             Catch::Matches("(theta|psif) = -?[0-9.e+-]+ left \\[-1.5708, 1.5708\\] at step " +
+                            std::to_string(r.rollout.steps + 1)));
   CHECK(table.values.rows() == steps + 1);
 
   // Without the constraints, the same seed gives the same rollout up to the stop, and the

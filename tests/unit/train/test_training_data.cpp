@@ -63,7 +63,7 @@ TEST_CASE("training data: absolute targets where a variable is not learned as a 
   Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
   sc.layout.differenceTargets = {0, 1};  // x and v as differences, dtheta and theta absolute
   TrajectoryTable t;
-  t.columns = {"x", "v", "dtheta", "theta", "u", "extra"};
+  t.columns = {"x", "v", "dtheta", "theta", "u", "cost"};  // the cost is not a model input
   t.values.resize(3, 6);
   t.values << 1, 2, 3, 4, 0.5, 9,  //
       2, 4, 6, 8, -0.5, 9,         //
@@ -91,6 +91,26 @@ TEST_CASE("training data: missing columns and too short trajectories are errors"
   CHECK_THROWS_WITH(trainingData(sc, t, "b.csv"), Catch::Contains("b.csv: no column 'u'"));
   t.columns = {"x", "v", "dtheta", "theta", "u"};
   t.values = Mat::Zero(1, 5);
-  CHECK_THROWS_WITH(trainingData(sc, t, "c.csv"), Catch::Contains("c.csv: 1 rows"));
+  CHECK_THROWS_WITH(trainingData(sc, t, "c.csv"), Catch::Contains("c.csv: 1 row; a trajectory needs at least 2"));
   CHECK_THROWS_AS(trainingData(sc, std::vector<TrajectoryTable>{}, {}), InvalidArgument);
+}
+
+TEST_CASE("training data: a trajectory of another plant, or values no plant has, are refused before training",
+          "[training_data]") {
+  const Scenario pendulum = loadScenario(kRoot + "/configs/pendulum.yaml");
+  TrajectoryTable cartPole;  // a cart-pole trajectory: it holds the pendulum's dtheta, theta and u too
+  cartPole.columns = {"step", "time", "x", "v", "dtheta", "theta", "u", "cost"};
+  cartPole.values = Mat::Zero(3, 8);
+  CHECK_THROWS_WITH(trainingData(pendulum, cartPole, "cp.csv"), Catch::Contains("cp.csv: column 'x' is not a variable of scenario 'pendulum'"));
+
+  TrajectoryTable huge;
+  huge.columns = {"dtheta", "theta", "u"};
+  huge.values = Mat::Zero(3, 3);
+  huge.values(1, 1) = 1e300;
+  CHECK_THROWS_WITH(trainingData(pendulum, huge, "h.csv"), Catch::Contains("h.csv: data row 2, column 'theta': 1e+300 is beyond +-1e15"));
+  huge.values(1, 1) = 0;
+  huge.values(2, 2) = -2e15;
+  CHECK_THROWS_WITH(trainingData(pendulum, huge, "h.csv"), Catch::Contains("data row 3, column 'u'"));
+  huge.values(2, 2) = 1e14;  // large, but a number a plant could report
+  CHECK(trainingData(pendulum, huge, "h.csv").inputs.rows() == 2);
 }

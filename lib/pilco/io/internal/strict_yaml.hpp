@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/core/types.hpp"
 #include "pilco/io/number_text.hpp"
@@ -29,12 +30,12 @@ bool contains(std::span<const std::string_view> keys, std::string_view key);
 /// "1 number", "3 numbers"
 template <std::integral I>
 std::string count(I n, std::string_view one, std::string_view many) {
-  return std::to_string(n) + " " + std::string(n == 1 ? one : many);
+  return counted(n, one, many);
 }
 /// "1 field", "3 fields" (a regular plural)
 template <std::integral I>
 std::string count(I n, std::string_view noun) {
-  return count(n, noun, std::string(noun) + "s");
+  return counted(n, noun);
 }
 template <std::integral I>
 std::string entryText(I i) {

@@ -1,4 +1,4 @@
-# expect: field 'learning.horizon': expected an integer >= 1, got '40.5'
+# expect: field 'learning.horizon': expected an integer >= 1 and <= 10000, got '40.5'
 # schema: rejects
 plant:
   type: cart_pole
