@@ -67,6 +67,11 @@ pilco_cli_test("learn and evaluate from hand-written model and policy files; bad
 pilco_cli_test("a run gives the same bytes whatever the BLAS and OpenMP thread variables say" environment-independent)
 pilco_cli_test("run: the run folder, one line per trial, --resume, Ctrl-C" run-resume)
 pilco_cli_test("train and learn reproduce a run's model and policy (fresh starts included)" stages-reproduce-run)
+pilco_cli_test("two runs into one folder: one runs, the other is refused; a running run cannot be resumed" concurrent-runs)
+pilco_cli_test("no subcommand writes over one of its inputs, and outputs are checked before computing" outputs-are-not-inputs)
+pilco_cli_test("evaluate leaves nothing stale of an earlier evaluation in its folder" evaluate-folder)
+pilco_cli_test("failed writes to stdout, numeric options, devices and huge files" streams-and-options)
+pilco_cli_test("data of another plant, absurd values, bad hyper-parameters and limits, cut trial files" bad-data)
 
 # ------------------------------------------------------------------------------------------------
 # Scenario files against the JSON Schema, with a real validator (python3-jsonschema). Label: schema.

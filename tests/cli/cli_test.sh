@@ -448,6 +448,193 @@ YAML
       done
     done
     ;;
+  concurrent-runs)
+    # Two runs into one folder, started together: one runs, the other is refused before it
+    # writes anything; a --resume of the running one is refused too. The lock dies with its
+    # holder, so the folder resumes after a kill.
+    sed -e 's/^  horizon: 40 .*/  horizon: 15/' -e 's/^  iterations: 20/  iterations: 3/' \
+      -e 's/^    max_iterations: 75/    max_iterations: 10/' configs/pendulum.yaml >"$work/small.yaml"
+    "$pilco" run "$work/small.yaml" --seed 1 --out "$work/run" >"$work/a.out" 2>"$work/a.err" &
+    a=$!
+    "$pilco" run "$work/small.yaml" --seed 2 --out "$work/run" >"$work/b.out" 2>"$work/b.err" &
+    b=$!
+    wait $a
+    code_a=$?
+    wait $b
+    code_b=$?
+    if [[ $code_a -eq 0 ]]; then winner=1 loser=b; else winner=2 loser=a; fi
+    [[ $((code_a + code_b)) -eq 2 ]] || fail "expected one run to succeed and one to exit 2, got $code_a and $code_b"
+    grep -Eq "in use by another pilco process|already holds a run" "$work/$loser.err" \
+      || fail "the refused run does not say why: $(cat "$work/$loser.err")"
+    grep -q "^seed: $winner$" "$work/run/run.yaml" || fail "run.yaml is not the winner's (seed $winner)"
+    grep -q "^seed: $winner$" "$work/run/scenario.yaml" || fail "the folder's scenario.yaml does not show the run's seed"
+    # A run that is still running cannot be resumed, nor written by evaluate.
+    "$pilco" run --resume "$work/run" --iterations 30 >"$work/c.out" 2>"$work/c.err" &
+    c=$!
+    for _ in $(seq 1 600); do
+      grep -q "optimising\|training" "$work/c.err" && break
+      sleep 0.05
+    done
+    run run --resume "$work/run"
+    expect_code 2
+    grep -q "in use by another pilco process" "$err" || fail "a resume of a running run is not refused"
+    kill -KILL $c
+    wait $c
+    run run --resume "$work/run" --iterations 4
+    expect_code 0
+    ;;
+  outputs-are-not-inputs)
+    # Every subcommand refuses an output that is one of its inputs, whatever path names it,
+    # and leaves the input as it was.
+    cp configs/pendulum.yaml "$work/s.yaml"
+    cp "$work/s.yaml" "$work/s.orig"
+    run rollout "$work/s.yaml" --out "$work/s.yaml"
+    expect_code 2
+    grep -q "is the SCENARIO input" "$err" || fail "rollout --out SCENARIO is not refused"
+    cmp -s "$work/s.yaml" "$work/s.orig" || fail "the scenario was changed"
+    run rollout "$work/s.yaml" --horizon 5 --out "$work/t.csv"
+    expect_code 0
+    cp "$work/t.csv" "$work/t.orig"
+    ln -s "$work/t.csv" "$work/link.csv"
+    for target in "$work/t.csv" "$work/./t.csv" "$work/link.csv"; do
+      run train "$work/s.yaml" --data "$work/t.csv" --out "$target"
+      expect_code 2
+      grep -q "is the --data input" "$err" || fail "train --out $target is not refused"
+    done
+    cmp -s "$work/t.csv" "$work/t.orig" || fail "the data was changed"
+    run train "$work/s.yaml" --data "$work/t.csv" --out "$work/m.yaml"
+    expect_code 0
+    run learn "$work/s.yaml" --model "$work/m.yaml" --out "$work/m.yaml" --max-iterations 2
+    expect_code 2
+    grep -q "is the --model input" "$err" || fail "learn --out MODEL is not refused"
+    run predict "$work/s.yaml" --model "$work/m.yaml" --data "$work/t.csv" --out "$work/t.csv"
+    expect_code 2
+    run rollout "$work/s.yaml" --horizon 3 --actions "$work/t.csv" --out "$work/t.csv"
+    expect_code 2
+    cmp -s "$work/t.csv" "$work/t.orig" || fail "the data was changed"
+    # Folders: evaluate refuses a run folder and a folder whose summary.yaml is its input;
+    # run refuses a new run into the folder that holds its scenario as scenario.yaml.
+    mkdir -p "$work/ev"
+    cp "$work/m.yaml" "$work/ev/summary.yaml"
+    run learn "$work/s.yaml" --model "$work/m.yaml" --out "$work/p.yaml" --max-iterations 2
+    expect_code 0
+    run evaluate "$work/s.yaml" --model "$work/ev/summary.yaml" --policy "$work/p.yaml" --out "$work/ev"
+    expect_code 2
+    grep -q "is in the output folder" "$err" || fail "evaluate into the folder of its input is not refused"
+    mkdir -p "$work/r"
+    cp "$work/s.yaml" "$work/r/scenario.yaml"
+    run run "$work/r/scenario.yaml" --out "$work/r"
+    expect_code 2
+    grep -q "is in the output folder" "$err" || fail "run into the folder of its scenario is not refused"
+    # An output that cannot be written is refused before any work.
+    run train "$work/s.yaml" --data "$work/t.csv" --out "$work/missing/m.yaml"
+    expect_code 2
+    grep -q "no folder" "$err" || fail "a missing output folder is not reported"
+    grep -q "training the dynamics model" "$err" && fail "train computed before checking its output"
+    run learn "$work/s.yaml" --model "$work/m.yaml" --out "$work" --max-iterations 2
+    expect_code 2
+    grep -q "it is a folder, not a file" "$err" || fail "an output that is a folder is not reported"
+    ;;
+  evaluate-folder)
+    # A second evaluation into the same folder leaves nothing of the first that it did not
+    # write again: fewer rollouts remove the extra trial files, no --gradient the gradient.
+    sed -e 's/^  horizon: 40 .*/  horizon: 10/' configs/pendulum.yaml >"$work/s.yaml"
+    run rollout "$work/s.yaml" --out "$work/t.csv"
+    run train "$work/s.yaml" --data "$work/t.csv" --out "$work/m.yaml"
+    run learn "$work/s.yaml" --model "$work/m.yaml" --out "$work/p.yaml" --max-iterations 2
+    run evaluate "$work/s.yaml" --model "$work/m.yaml" --policy "$work/p.yaml" --out "$work/ev" --rollouts 3 --gradient
+    expect_code 0
+    [[ -f $work/ev/trial_002.csv && -f $work/ev/gradient.yaml ]] || fail "the first evaluation's files are missing"
+    run evaluate "$work/s.yaml" --model "$work/m.yaml" --policy "$work/p.yaml" --out "$work/ev" --rollouts 1
+    expect_code 0
+    [[ -f $work/ev/trial_000.csv ]] || fail "the second evaluation wrote no rollout"
+    [[ ! -e $work/ev/trial_001.csv && ! -e $work/ev/trial_002.csv ]] || fail "stale trial files are left"
+    [[ ! -e $work/ev/gradient.yaml ]] || fail "a stale gradient.yaml is left"
+    ;;
+  streams-and-options)
+    # A failed write to standard output is an error, for every command that writes there.
+    for args in "check configs/pendulum.yaml" "schema" "list" "rollout configs/pendulum.yaml --horizon 3" "--help"; do
+      # shellcheck disable=SC2086
+      "$pilco" $args >/dev/full 2>"$err"
+      code=$?
+      [[ $code -ne 0 ]] || fail "'$args' > /dev/full exits 0"
+      grep -q "cannot write standard output" "$err" || fail "'$args' > /dev/full does not say so"
+    done
+    # Numeric options: a negative seed is not wrapped around, bounds are stated plainly.
+    run rollout configs/pendulum.yaml --seed -1
+    expect_code 2
+    grep -q "'-1' is not a whole number from 0 to 18446744073709551615" "$err" || fail "a negative seed is not refused"
+    run rollout configs/pendulum.yaml --horizon 1000000000
+    expect_code 2
+    grep -q "is not a whole number from 1 to 10000" "$err" || fail "an absurd horizon is not refused plainly"
+    [[ $(wc -c <"$err") -lt 200 ]] || fail "the range message is too long: $(cat "$err")"
+    run evaluate configs/pendulum.yaml --model configs/pendulum.yaml --policy configs/pendulum.yaml --out "$work/e" \
+      --rollouts 100000
+    expect_code 2
+    # Messages carry the command's name once; check -q is silent on success.
+    run run
+    expect_code 2
+    [[ $(grep -o "pilco run" "$err" | wc -l) -eq 1 ]] || fail "the prefix is doubled: $(cat "$err")"
+    run check -q configs/pendulum.yaml
+    expect_code 0
+    [[ ! -s $out && ! -s $err ]] || fail "check -q printed something"
+    # Inputs that are not regular files, or far too large, are refused at once.
+    run check /dev/zero
+    expect_code 2
+    grep -q "not a regular file (a character device)" "$err" || fail "a device is read"
+    run check configs
+    expect_code 2
+    grep -q "a directory, not a file" "$err" || fail "a directory is not reported as one"
+    head -c 2000000 /dev/zero | tr '\0' '#' >"$work/big.yaml"
+    run check "$work/big.yaml"
+    expect_code 2
+    grep -q "larger than 1 MiB" "$err" || fail "a huge scenario file is read"
+    ;;
+  bad-data)
+    # Data that cannot belong to the scenario, or cannot give a model, is refused before any
+    # training, naming the file and the row.
+    run rollout configs/cartpole.yaml --horizon 5 --out "$work/cartpole.csv"
+    run train configs/pendulum.yaml --data "$work/cartpole.csv" --out "$work/m.yaml"
+    expect_code 2
+    grep -q "cartpole.csv: column 'x' is not a variable of scenario 'pendulum'" "$err" \
+      || fail "a cart-pole trajectory trains a pendulum model"
+    run rollout configs/pendulum.yaml --horizon 5 --out "$work/t.csv"
+    awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && ++n == 3 { $4 = "1e300" } { print }' "$work/t.csv" >"$work/huge.csv"
+    run train configs/pendulum.yaml --data "$work/huge.csv" --out "$work/m.yaml"
+    expect_code 2
+    grep -q "huge.csv: data row 3, column 'theta': 1e+300 is beyond" "$err" || fail "an absurd value is trained on"
+    [[ ! -e $work/m.yaml ]] || fail "a model was written"
+    # A model whose log length-scale underflows names the file and the entry.
+    run train configs/pendulum.yaml --data "$work/t.csv" --out "$work/m.yaml"
+    expect_code 0
+    awk '/^hyper_parameters:/ { print; getline; sub(/\[[^,]*,/, "[-800,") } { print }' "$work/m.yaml" >"$work/m800.yaml"
+    run learn configs/pendulum.yaml --model "$work/m.yaml" --out "$work/p.yaml" --max-iterations 2
+    run evaluate configs/pendulum.yaml --model "$work/m800.yaml" --policy "$work/p.yaml" --out "$work/ev"
+    expect_code 2
+    grep -q "m800.yaml: hyper_parameters row 1 (log length-scale of dtheta), output dtheta: -800 is outside" "$err" \
+      || fail "the bad hyper-parameter is not named"
+    # A policy whose limit is above the scenario's is not applied.
+    sed 's/^max_control: .*/max_control: [100]/' "$work/p.yaml" >"$work/p100.yaml"
+    run rollout configs/pendulum.yaml --policy "$work/p100.yaml" --horizon 3
+    expect_code 2
+    grep -q "p100.yaml: max_control entry 1 is 100, above the scenario's limit 2.5" "$err" \
+      || fail "a policy beyond the control limit is applied"
+    # A trial file cut short is not resumed from.
+    sed -e 's/^  horizon: 40 .*/  horizon: 10/' -e 's/^  iterations: 20/  iterations: 1/' \
+      -e 's/^    max_iterations: 75/    max_iterations: 5/' configs/pendulum.yaml >"$work/small.yaml"
+    run run "$work/small.yaml" --out "$work/run"
+    expect_code 0
+    head -n -2 "$work/run/trial_000.csv" >"$work/cut.csv"
+    mv "$work/cut.csv" "$work/run/trial_000.csv"
+    run run --resume "$work/run" --iterations 2
+    expect_code 2
+    grep -q "trial_000.csv: 9 rows, but trials.csv records 10 steps for trial 0" "$err" \
+      || fail "a shortened trial file is resumed from"
+    # A state constraint that ends a rollout is named.
+    run rollout configs/unicycle.yaml --seed 1 --out "$work/u.csv"
+    expect_code 0
+    grep -Eq "stopped by a state constraint: (theta|psif) = " "$err" || fail "the violated constraint is not named"
+    ;;
   *)
     echo "unknown test case '$case_name'" >&2
     exit 2

@@ -1,5 +1,6 @@
 #include "pilco/io/yaml_input.hpp"
 
+#include <cstdio>
 #include <initializer_list>
 
 #include "pilco/core/error.hpp"
@@ -38,6 +39,17 @@ class TextChecker {
   }
 
   void checkLine(std::string_view line) {
+    // YAML text is printable: a control character means a binary or damaged file (and yaml-cpp
+    // loops for ever on some NUL bytes).
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const auto byte = static_cast<unsigned char>(line[i]);
+      if ((byte < 0x20 && byte != '\t') || byte == 0x7f) {
+        char code[8];
+        std::snprintf(code, sizeof code, "0x%02x", byte);
+        fail(i, std::string("a control character (byte ") + code + ") is not allowed in YAML text; is this a binary "
+                "or damaged file?");
+      }
+    }
     std::size_t indent = 0;
     while (indent < line.size() && (line[indent] == ' ' || line[indent] == '\t')) {
       if (line[indent] == '\t') {

@@ -282,6 +282,16 @@ TEST_CASE("text that yaml-cpp would misreport or take long over is refused with 
     for (int i = 0; i < 40; ++i) block.push_back(std::string(static_cast<std::size_t>(2 * i + 2), ' ') + "k:");
     CHECK(contains(errorOf(block), "nested more than 32 levels deep"));
   }
+  SECTION("a control character, as in a binary or damaged file") {
+    std::string text = joinLines(cartPoleLines());
+    text.insert(text.find("seed: 3") + 6, std::string(1, '\0'));
+    CHECK_THROWS_WITH(parseScenario(text, "test.yaml"),
+                      "test.yaml:2:7: a control character (byte 0x00) is not allowed in YAML text; is this a "
+                      "binary or damaged file?");
+    // The input on which yaml-cpp itself never returns.
+    const std::string loops = std::string(",type:t)(tha, sin, (a), cocos0") + std::string(3, '\0') + "\x05\xa3$";
+    CHECK_THROWS_WITH(parseScenario(loops, "test.yaml"), Catch::Contains("a control character (byte 0x00)"));
+  }
   SECTION("a list where a text belongs") {
     CHECK(contains(errorOf(withLine(cartPoleLines(), 1, "name: [a, b]")), "field 'name': expected a name"));
     CHECK(contains(errorOf(withLine(cartPoleLines(), 1, "name: [a, b]")), "got a list"));
