@@ -58,8 +58,16 @@ int runLearn(const LearnOptions& options) {
   const GpPredictor dynamics(model, GpKind::Sparse);
   const auto cost = buildCost(scenario);
   const PolicyEvaluationProblem problem = evaluationProblem(scenario, dynamics, *cost);
+  // --max-iterations replaces the scenario's, and so the evaluation cap derived from it; an
+  // explicit learning.optimiser.max_evaluations still applies.
+  if (options.maxIterations) {
+    scenario.learning.optimiser.maxIterations = *options.maxIterations;
+    if (scenario.learning.optimiser.maxEvaluations > 0) {
+      log->info("learning.optimiser.max_evaluations ({}) still caps the evaluations",
+                scenario.learning.optimiser.maxEvaluations);
+    }
+  }
   PolicyLearningSettings settings = policyLearningSettings(scenario);
-  if (options.maxIterations) settings.maxIterations = *options.maxIterations;
   OptimisationProgressLog progress(log);
   settings.onFailure = [&](const std::string& m) { progress.failure(m); };
   const StopOnInterrupt stop;

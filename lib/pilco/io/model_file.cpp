@@ -457,6 +457,6 @@ std::span<const std::string_view> modelFileKeys() { return kKeys; }
 std::span<const std::string_view> modelDiagnosticsKeys() { return kDiagnosticsKeys; }
 std::span<const std::string_view> modelInducingTrainingKeys() { return kInducingTrainingKeys; }
 
-ModelFileData readModelFile(const std::filesystem::path& path) { return parseModelYaml(readFile(path), path.string()); }
+ModelFileData readModelFile(const std::filesystem::path& path) { return parseModelYaml(readFile(path, kMaxModelFileBytes), path.string()); }
 
 }  // namespace pilco

@@ -261,7 +261,7 @@ PolicyFileData parsePolicyYaml(std::string_view text, std::string_view sourceNam
 std::span<const std::string_view> policyFileKeys() { return kKeys; }
 
 PolicyFileData readPolicyFile(const std::filesystem::path& path) {
-  return parsePolicyYaml(readFile(path), path.string());
+  return parsePolicyYaml(readFile(path, kMaxModelFileBytes), path.string());
 }
 
 }  // namespace pilco
