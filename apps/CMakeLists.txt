@@ -6,5 +6,5 @@ target_compile_definitions(pilco PRIVATE PILCO_VERSION="${PROJECT_VERSION}")
 if(PILCO_BUILD_BENCH)
   # Timing figures of the moment-matching core (see README, "Performance").
   add_executable(pilco_bench pilco_bench/main.cpp)
-  target_link_libraries(pilco_bench PRIVATE pilco_lib pilco_options)
+  target_link_libraries(pilco_bench PRIVATE pilco_lib CLI11::CLI11 pilco_options)
 endif()

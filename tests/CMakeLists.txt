@@ -72,6 +72,11 @@ pilco_cli_test("no subcommand writes over one of its inputs, and outputs are che
 pilco_cli_test("evaluate leaves nothing stale of an earlier evaluation in its folder" evaluate-folder)
 pilco_cli_test("failed writes to stdout, numeric options, devices and huge files" streams-and-options)
 pilco_cli_test("data of another plant, absurd values, bad hyper-parameters and limits, cut trial files" bad-data)
+if(TARGET pilco_bench)
+  add_test(NAME "cli: pilco_bench --help explains its options and exits 0"
+           COMMAND bash -c "set -o pipefail; \"$1\" --help | grep -q -- '--call'" _ $<TARGET_FILE:pilco_bench>)
+  set_tests_properties("cli: pilco_bench --help explains its options and exits 0" PROPERTIES LABELS cli)
+endif()
 
 # ------------------------------------------------------------------------------------------------
 # Scenario files against the JSON Schema, with a real validator (python3-jsonschema). Label: schema.

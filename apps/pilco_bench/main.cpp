@@ -25,6 +25,8 @@
 #include <thread>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "pilco/core/allocator.hpp"
 #include "pilco/core/parallel.hpp"
 #include "pilco/core/random.hpp"
@@ -311,26 +313,25 @@ int main(int argc, char** argv) {
   long onlyN = 0, onlyBasis = 0;
   std::string onlyCall;  // gp, step, value or plain (value without gradient)
   std::string csvPath, configDir = "configs";
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--quick") == 0) {
-      quick = true;
-    } else if (std::strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
-      threads = std::atoi(argv[++i]);
-    } else if (std::strcmp(argv[i], "--n") == 0 && i + 1 < argc) {
-      onlyN = std::atol(argv[++i]);
-    } else if (std::strcmp(argv[i], "--call") == 0 && i + 1 < argc) {
-      onlyCall = argv[++i];
-    } else if (std::strcmp(argv[i], "--basis") == 0 && i + 1 < argc) {
-      onlyBasis = std::atol(argv[++i]);
-    } else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
-      csvPath = argv[++i];
-    } else if (std::strcmp(argv[i], "--configs") == 0 && i + 1 < argc) {
-      configDir = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: pilco_bench [--quick] [--threads N] [--n N] [--basis B] [--call gp|step|value|plain|train|learn|scenarios]\n"
-                           "                   [--csv FILE] [--configs DIR]\n");
-      return 2;
-    }
+  CLI::App app{"pilco_bench: timing figures of pilco's moment matching, GP training and policy search "
+               "(median wall-clock time per call; see README, \"Performance\")",
+               "pilco_bench"};
+  app.add_flag("--quick", quick, "Fewer repetitions and sizes (a smoke run)");
+  app.add_option("--threads", threads, "Size of pilco's thread pool (default: PILCO_THREADS, else the cores)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("--n", onlyN, "Only this number of GP training points")->check(CLI::Range(1L, 100000L));
+  app.add_option("--basis", onlyBasis, "Only this number of RBF basis functions")->check(CLI::Range(1L, 10000L));
+  app.add_option("--call", onlyCall,
+                 "What to time: gp (GP prediction with derivatives), step (one propagation step), value "
+                 "(J with dJ/dp), plain (J alone), train (GP training), learn (one policy optimisation), "
+                 "scenarios (each config at its own sizes); default: gp, step, value and plain")
+      ->check(CLI::IsMember({"gp", "step", "value", "plain", "train", "learn", "scenarios"}));
+  app.add_option("--csv", csvPath, "With --call scenarios: also write the table as CSV to this file");
+  app.add_option("--configs", configDir, "Folder of the six configs (--call scenarios)")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
   }
   // The thread pool reads PILCO_THREADS when it starts, on first use.
   if (threads > 0) setenv("PILCO_THREADS", std::to_string(threads).c_str(), 1);
