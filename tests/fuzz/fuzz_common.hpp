@@ -88,7 +88,7 @@ inline std::string typeName(const std::type_info& type) {
 inline void note(const std::string& text) {
   std::fprintf(stderr, "[pilco-fuzz] %s\n", text.c_str());
   if (const char* file = std::getenv("PILCO_FUZZ_NOTES"); file != nullptr && file[0] != '\0') {
-    const std::string line = text + "\n";
+    const std::string line = text.substr(0, text.find('\n')) + "\n";  // one line per note
     const int fd = open(file, O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
       (void)!write(fd, line.data(), line.size());

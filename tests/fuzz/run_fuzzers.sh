@@ -91,8 +91,8 @@ fi
 # A finding's top frame (outside the sanitizer and libFuzzer runtimes) and its first three frames
 # in lib/pilco, from the stack trace in file $1.
 frames() {
-  local shorten='s/^ +(#[0-9]+) 0x[0-9a-f]+ in /\1 /; s/\(anonymous namespace\)/{anon}/g; s/\(.*\) ([/(])/(...) \1/; s/ \(BuildId: [0-9a-f]*\)//'
-  grep -E "^ +#[0-9]+ " "$1" | grep -vE "__sanitizer|fuzzer::|__asan|sysdeps/|__interceptor|__ubsan|libc\.so|operator new|[^a-z_]malloc|abort|raise" \
+  local shorten='s/^ +(#[0-9]+) 0x[0-9a-f]+ (in )?/\1 /; s/\(anonymous namespace\)/{anon}/g; s/([A-Za-z0-9_>]\]?)\(.*\) ([/(])/\1(...) \2/; s/ \(BuildId: [0-9a-f]*\)//'
+  grep -E "^ +#[0-9]+ " "$1" | grep -vE "__sanitizer|fuzzer::|__asan|sysdeps/|__interceptor|__ubsan|libc\.so|pthread_kill|operator new|operator delete|[^a-z_]malloc|[^a-z_]free|abort|raise" \
     | head -1 | sed -E "$shorten"
   grep -E "^ +#[0-9]+ .* in .*/lib/pilco/" "$1" | head -3 | sed -E "$shorten"
 }
@@ -120,7 +120,7 @@ for r in "${readers[@]}"; do
 
   # Status lines: "#N  NEW  cov: C ft: F corp: U/B exec/s: E ..." (one process) or
   # "#N: cov: C ft: F corp: U exec/s E oom/timeout/crash: a/b/c time: Ts ..." (fork mode).
-  status=$(grep -E "^#[0-9]+:? .*cov: " "$log" | tail -1)
+  status=$(grep -E "^#[0-9]+:?[[:space:]].*cov: " "$log" | tail -1)
   execs=$(final_stat number_of_executed_units "$log")
   rate=$(final_stat average_exec_per_sec "$log")
   if [[ -z $execs ]]; then

@@ -29,7 +29,9 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
 /// Upper bounds on the size of what pilco reads, by kind of file: far above any real file, low
 /// enough that an absurd one is refused at once instead of exhausting memory or time.
 inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{1} << 20;  // 1 MiB
-inline constexpr std::size_t kMaxModelFileBytes = std::size_t{1} << 25;     // 32 MiB (YAML)
+// A model or policy file of a 40-iteration cart-double-pendulum run is under 3 MiB; the
+// YAML parser takes about a second per MiB, so the limit also bounds the time to refuse one.
+inline constexpr std::size_t kMaxModelFileBytes = std::size_t{1} << 23;     // 8 MiB (YAML)
 inline constexpr std::size_t kMaxDataFileBytes = std::size_t{1} << 28;      // 256 MiB (CSV)
 
 /// The whole contents of `path`, a regular file or a pipe of at most `maxBytes`. Throws

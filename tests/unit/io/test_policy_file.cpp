@@ -287,6 +287,17 @@ TEST_CASE("the reader rejects values of the wrong kind", "[io]") {
                                  "double"));
 }
 
+TEST_CASE("the reader reads numbers as they look: no leading zeros, tags respected", "[io]") {
+  REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control: [010]")), InvalidArgument,
+                         Message("policy.yaml:4:15: field 'max_control': entry 1: '010' has a leading zero (octal "
+                                 "to some YAML readers); write it without"));
+  REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control: [!!str 10]")), InvalidArgument,
+                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number, got '10' "
+                                 "tagged !!str"));
+  CHECK(parse(withLine(rbfLines(), 4, "max_control: [!!float 10]")).max_control(0) == 10.0);
+  CHECK(parse(withLine(rbfLines(), 4, "max_control: [0.5]")).max_control(0) == 0.5);
+}
+
 TEST_CASE("the reader rejects non-finite numbers", "[io]") {
   for (const std::string bad : {".nan", ".NaN", ".inf", "-.Inf", "+.INF", "nan", "inf", "-infinity"}) {
     INFO(bad);
