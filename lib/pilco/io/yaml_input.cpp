@@ -61,10 +61,15 @@ class TextChecker {
       ++indent;
     }
     if (indent == line.size() || line[indent] == '#') return;  // blank or comment only
-    if (line.substr(indent).starts_with("---") || line.substr(indent).starts_with("...")) {
+    const bool marker = (line.starts_with("---") || line.starts_with("...")) &&
+                        (line.size() == 3 || line[3] == ' ');
+    if (marker) {
+      // A document start after content begins a second document.
+      if (line.starts_with("---") && contentSeen_ && secondDocumentLine_ == 0) secondDocumentLine_ = lineNumber_;
       blockIndents_.clear();
-      return;
+      if (line.size() == 3) return;
     }
+    if (!marker) contentSeen_ = true;
 
     std::size_t i = indent;
     if (flowDepth_ == 0) {
@@ -104,8 +109,10 @@ class TextChecker {
         valueStart = false;
         continue;
       }
-      if (flowDepth_ > 0 && c == ',') {
-        valueStart = true;
+      if (c == ',') {
+        // No value begins with ',' (yaml-cpp reads a stream that starts so as empty, or loops).
+        if (flowDepth_ == 0 && valueStart) fail(i, "a ',' outside a [...] list or {...} mapping");
+        if (flowDepth_ > 0) valueStart = true;
         continue;
       }
       valueStart = false;
@@ -134,14 +141,26 @@ class TextChecker {
   std::size_t lineNumber_ = 1;
   std::size_t flowDepth_ = 0;
   std::vector<std::size_t> blockIndents_;
+  bool contentSeen_ = false;
+  std::size_t secondDocumentLine_ = 0;
+
+ public:
+  /// The line where a second document starts, 0 if there is none.
+  [[nodiscard]] std::size_t secondDocumentLine() const { return secondDocumentLine_; }
 };
 
 }  // namespace
 
-std::vector<YAML::Node> loadYamlDocuments(std::string_view text, const std::string& source) {
-  TextChecker(text, source).run();
+YAML::Node loadYamlDocument(std::string_view text, const std::string& source) {
+  TextChecker checker(text, source);
+  checker.run();
+  if (const std::size_t line = checker.secondDocumentLine(); line > 0) {
+    throw InvalidArgument(source + ":" + std::to_string(line) + ":1: a second YAML document; the file holds exactly one");
+  }
   try {
-    return YAML::LoadAll(std::string(text));
+    // Load, not LoadAll: yaml-cpp 0.7's LoadAll never returns on some malformed streams (one
+    // starting with ','), and a second document has been refused above.
+    return YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
     std::string where = source;
     if (!e.mark.is_null()) where += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);

@@ -9,18 +9,18 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace pilco {
 
 /// Deepest nesting of mappings and lists accepted; pilco's own files nest at most 5 deep.
 inline constexpr std::size_t kMaxYamlNesting = 32;
 
-/// The YAML documents of `text`, read from `source` (a file name, for messages). Throws
-/// InvalidArgument "source:line:column: ..." for a tab in a line's indentation, a quoted value
-/// not closed on its line (none of pilco's values spans lines), nesting deeper than
-/// kMaxYamlNesting, and malformed YAML ("malformed YAML: <the parser's reason>").
-std::vector<YAML::Node> loadYamlDocuments(std::string_view text, const std::string& source);
+/// The one YAML document of `text`, read from `source` (a file name, for messages); a null node
+/// for an empty text. Throws InvalidArgument "source:line:column: ..." for a second document, a
+/// tab in a line's indentation, a quoted value not closed on its line (none of pilco's values
+/// spans lines), a control character, nesting deeper than kMaxYamlNesting, and malformed YAML
+/// ("malformed YAML: <the parser's reason>").
+YAML::Node loadYamlDocument(std::string_view text, const std::string& source);
 
 /// What a scalar is to be read as.
 enum class YamlScalarType { number, integer, boolean, text };

@@ -353,17 +353,11 @@ std::string scenarioJsonSchema() {
 
 Scenario parseScenario(const std::string& text, const std::string& source) {
   YAML::Node raw;
-  std::vector<YAML::Node> documents;
   try {
-    documents = loadYamlDocuments(text, source);
+    raw = loadYamlDocument(text, source);
   } catch (const InvalidArgument& e) {
     throw spec::InputError(e.what());
   }
-  if (documents.size() > 1) {
-    throw spec::InputError(spec::location(source, documents[1].Mark()) +
-                           ": a second YAML document; a scenario file holds exactly one");
-  }
-  if (!documents.empty()) raw = documents.front();
   if (!raw.IsDefined() || raw.IsNull()) {
     throw spec::InputError(source + ": the file is empty; expected a scenario (see `pilco schema`)");
   }

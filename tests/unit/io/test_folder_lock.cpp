@@ -40,23 +40,29 @@ TEST_CASE("a folder lock is exclusive while held and free once released", "[io]"
 }
 
 TEST_CASE("YAML text checks report their position and cause", "[io]") {
-  CHECK_THROWS_WITH(loadYamlDocuments("a: 1\n\tb: 2\n", "f.yaml"),
+  CHECK_THROWS_WITH(loadYamlDocument("a: 1\n\tb: 2\n", "f.yaml"),
                     "f.yaml:2:1: a tab in the indentation; YAML indents with spaces only");
-  CHECK_THROWS_WITH(loadYamlDocuments("a: 'x\nb: 2\n", "f.yaml"),
+  CHECK_THROWS_WITH(loadYamlDocument("a: 'x\nb: 2\n", "f.yaml"),
                     "f.yaml:1:4: a quoted value opened here is not closed on its line (missing ')");
-  CHECK_THROWS_WITH(loadYamlDocuments(std::string("a: [1, ") + std::string(1, '\0') + "]\n", "f.yaml"),
+  CHECK_THROWS_WITH(loadYamlDocument(std::string("a: [1, ") + std::string(1, '\0') + "]\n", "f.yaml"),
                     Contains("f.yaml:1:8: a control character (byte 0x00)"));
-  CHECK_THROWS_WITH(loadYamlDocuments("a: [1, 2\n", "f.yaml"), Contains("f.yaml:2:1: malformed YAML: "));
+  CHECK_THROWS_WITH(loadYamlDocument("a: [1, 2\n", "f.yaml"), Contains("f.yaml:2:1: malformed YAML: "));
   std::string deep = "a:\n";
   for (int i = 1; i <= 40; ++i) deep += std::string(static_cast<std::size_t>(2 * i), ' ') + "b:\n";
-  CHECK_THROWS_WITH(loadYamlDocuments(deep, "f.yaml"), Contains("nested more than 32 levels deep"));
+  CHECK_THROWS_WITH(loadYamlDocument(deep, "f.yaml"), Contains("nested more than 32 levels deep"));
   // What is fine: quotes in comments and inside words, escaped quotes.
-  const auto documents = loadYamlDocuments("a: \"x \\\" y\"  # it's\nb: it's\nc: 'it''s'\nd: 1\n", "f.yaml");
-  REQUIRE(documents.size() == 1);
-  CHECK(documents[0]["a"].as<std::string>() == "x \" y");
-  CHECK(documents[0]["b"].as<std::string>() == "it's");
-  CHECK(documents[0]["c"].as<std::string>() == "it's");
-  CHECK(documents[0]["d"].as<int>() == 1);
+  const YAML::Node document = loadYamlDocument("a: \"x \\\" y\"  # it's\nb: it's\nc: 'it''s'\nd: 1\n", "f.yaml");
+  CHECK(document["a"].as<std::string>() == "x \" y");
+  CHECK(document["b"].as<std::string>() == "it's");
+  CHECK(document["c"].as<std::string>() == "it's");
+  CHECK(document["d"].as<int>() == 1);
+  // Streams on which yaml-cpp's LoadAll never returns.
+  CHECK_THROWS_WITH(loadYamlDocument(",a\n", "f.yaml"), "f.yaml:1:1: a ',' outside a [...] list or {...} mapping");
+  CHECK_THROWS_WITH(loadYamlDocument("a: 1\nb: , 2\n", "f.yaml"), Contains("f.yaml:2:4: a ','"));
+  CHECK(loadYamlDocument("a: x, y\n", "f.yaml")["a"].as<std::string>() == "x, y");
+  CHECK_THROWS_WITH(loadYamlDocument("]\n", "f.yaml"), Contains("malformed YAML"));
+  CHECK_THROWS_WITH(loadYamlDocument("a: 1\n---\nb: 2\n", "f.yaml"),
+                    "f.yaml:2:1: a second YAML document; the file holds exactly one");
 }
 
 TEST_CASE("a scalar's form decides what it can be read as", "[io]") {

@@ -669,7 +669,7 @@ TEST_CASE("the model reader rejects invalid YAML and documents that are not one 
   REQUIRE_THROWS_MATCHES(parse("- inputs\n- outputs\n"), InvalidArgument,
                          MessageContains("model.yaml:1:1: expected a mapping with the keys inputs, outputs"));
   REQUIRE_THROWS_MATCHES(parse(join(fullLines()) + "---\n" + join(fullLines())), InvalidArgument,
-                         MessageContains("more than one YAML document"));
+                         MessageContains("a second YAML document; the file holds exactly one"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(fullLines(), "[a]: 1")), InvalidArgument,
                          Message("model.yaml:23:1: expected a key name"));
 }

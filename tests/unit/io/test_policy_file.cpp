@@ -337,7 +337,7 @@ TEST_CASE("the reader rejects invalid YAML and documents that are not one mappin
   REQUIRE_THROWS_MATCHES(parse("- type\n- rbf\n"), InvalidArgument,
                          MessageContains("policy.yaml:1:1: expected a mapping with the keys"));
   REQUIRE_THROWS_MATCHES(parse(join(rbfLines()) + "---\n" + join(rbfLines())), InvalidArgument,
-                         MessageContains("more than one YAML document"));
+                         MessageContains("a second YAML document; the file holds exactly one"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(rbfLines(), "[a]: 1")), InvalidArgument,
                          Message("policy.yaml:16:1: expected a key name"));
 }

@@ -547,7 +547,12 @@ TEST_CASE("a second YAML document is not silently ignored", "[scenario][loader]"
   auto lines = cartPoleLines();
   lines.push_back("---");
   lines.push_back("seed: 4");
-  CHECK_THROWS_AS(parseLines(lines), spec::InputError);
+  CHECK_THROWS_MATCHES(parseLines(lines), spec::InputError,
+                       Catch::Matchers::Message("test.yaml:27:1: a second YAML document; the file holds exactly one"));
+  // A document start before any content is not a second document.
+  auto first = cartPoleLines();
+  first.insert(first.begin(), {"# a comment", "---"});
+  CHECK(parseLines(first).name == "test");
 }
 
 TEST_CASE("a duplicate key in a flow mapping is an error", "[scenario][loader]") {

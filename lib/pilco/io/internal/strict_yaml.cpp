@@ -48,12 +48,10 @@ std::string Reader::at(std::string_view field, const YAML::Node& node) const {
 }
 
 void Reader::load(std::string_view text) {
-  const std::vector<YAML::Node> documents = loadYamlDocuments(text, source_);
-  if (documents.empty() || documents[0].IsNull()) {
+  const YAML::Node root = loadYamlDocument(text, source_);
+  if (!root.IsDefined() || root.IsNull()) {
     throw InvalidArgument(source_ + ": empty document, expected a mapping with the keys " + keyList(keys_));
   }
-  if (documents.size() > 1) throw InvalidArgument(at(documents[1].Mark()) + "more than one YAML document");
-  const YAML::Node& root = documents[0];
   if (!root.IsMap()) throw InvalidArgument(at(root.Mark()) + "expected a mapping with the keys " + keyList(keys_));
   for (auto it = root.begin(); it != root.end(); ++it) {
     if (!it->first.IsScalar()) throw InvalidArgument(at(it->first.Mark()) + "expected a key name");
