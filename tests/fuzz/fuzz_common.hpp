@@ -21,9 +21,9 @@
 // * The known hang of yaml-cpp 0.7 (Debian's libyaml-cpp0.7): YAML::LoadAll on a stream that
 //   starts with a stray ',' (e.g. the one-byte file ",") loops for ever, appending null
 //   documents until memory runs out (jbeder/yaml-cpp#1040, fixed upstream by #1318/#1319).
-//   Every pilco YAML reader goes through LoadAll, so the fuzzer finds it within seconds and
-//   then again and again. Inputs that hit it are skipped (noted once on stderr), unless
-//   PILCO_FUZZ_SKIP_KNOWN=0.
+//   The readers went through LoadAll until commit b4249cd (now YAML::Load, and a value starting
+//   with ',' is refused first); on a tree before it the fuzzer finds this within seconds, again
+//   and again. PILCO_FUZZ_SKIP_KNOWN=1 skips the inputs that hit it (noted once).
 // * A watchdog: libFuzzer's -timeout handler runs in a signal handler and allocates; when the
 //   timer fires inside malloc (a hang that allocates, like the one above) it deadlocks on the
 //   allocator's lock and the run never ends. If an input has run PILCO_FUZZ_WATCHDOG_SECONDS
@@ -167,19 +167,15 @@ inline bool hitsYamlLoadAllLoop(std::string_view text) {
   return false;
 }
 
-/// Whether to skip this YAML input: it hits the known yaml-cpp loop and PILCO_FUZZ_SKIP_KNOWN
-/// is not 0.
+/// Whether to skip this YAML input: PILCO_FUZZ_SKIP_KNOWN=1 and it hits the known yaml-cpp loop.
 inline bool skipKnownYamlHang(std::string_view text) {
-  static const bool skip = [] {
-    const char* value = std::getenv("PILCO_FUZZ_SKIP_KNOWN");
-    return value == nullptr || std::strcmp(value, "0") != 0;
-  }();
+  static const bool skip = envFlag("PILCO_FUZZ_SKIP_KNOWN");
   if (!skip || !hitsYamlLoadAllLoop(text)) return false;
   static bool noted = false;
   if (!noted) {
     noted = true;
     note("skipped inputs on which yaml-cpp's LoadAll loops for ever (jbeder/yaml-cpp#1040; "
-         "PILCO_FUZZ_SKIP_KNOWN=0 to report them)");
+         "PILCO_FUZZ_SKIP_KNOWN=1)");
   }
   return true;
 }
@@ -274,5 +270,21 @@ bool sameBits(const A& a, const B& b) {
 }
 
 inline bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+
+/// Fails unless `data`, which a reader accepted, is written by `format` and read back by
+/// `parse` as the same (`same`); `what` names the format in the message ("model file").
+template <class Data, class Format, class Parse, class Same>
+void checkRoundTrip(const Data& data, Format format, Parse parse, Same same, const std::string& what) {
+  std::string text;
+  Data back;
+  try {
+    text = format(data);
+    back = parse(text);
+  } catch (const std::exception& e) {
+    fail("an accepted " + what + " does not round-trip: " + e.what() + "\n" + text);
+  }
+  if (!same(data, back)) fail("the " + what + " reads back different:\n" + text);
+}
 
 }  // namespace pilco::fuzz

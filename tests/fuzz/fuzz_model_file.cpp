@@ -48,18 +48,6 @@ bool same(const pilco::ModelFileData& a, const pilco::ModelFileData& b) {
   return true;
 }
 
-void checkRoundTrip(const pilco::ModelFileData& data) {
-  std::string text;
-  pilco::ModelFileData back;
-  try {
-    text = pilco::formatModelYaml(data);
-    back = pilco::parseModelYaml(text, "round-trip.yaml");
-  } catch (const std::exception& e) {
-    pilco::fuzz::fail(std::string("an accepted model file does not round-trip: ") + e.what() + "\n" + text);
-  }
-  if (!same(data, back)) pilco::fuzz::fail("the model file reads back different:\n" + text);
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -74,7 +62,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text = fuzz::asText(data, size);
   fuzz::expectAnyOutcome([&] {
     const ModelFileData model = parseModelYaml(text, kSource);
-    if (fuzz::roundTrip()) checkRoundTrip(model);
+    if (fuzz::roundTrip()) {
+      fuzz::checkRoundTrip(
+          model, [](const ModelFileData& d) { return formatModelYaml(d); },
+          [](const std::string& t) { return parseModelYaml(t, "round-trip.yaml"); },
+          [](const ModelFileData& a, const ModelFileData& b) { return same(a, b); }, "model file");
+    }
     const GpModel gp = gpModelFromFile(fuzz::contextScenario(), model, kSource);
     (void)gp;
   });

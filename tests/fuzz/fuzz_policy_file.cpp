@@ -21,18 +21,6 @@ bool same(const pilco::PolicyFileData& a, const pilco::PolicyFileData& b) {
          sameBits(a.targets, b.targets) && sameBits(a.log_hyper, b.log_hyper);
 }
 
-void checkRoundTrip(const pilco::PolicyFileData& data) {
-  std::string text;
-  pilco::PolicyFileData back;
-  try {
-    text = pilco::formatPolicyYaml(data);
-    back = pilco::parsePolicyYaml(text, "round-trip.yaml");
-  } catch (const std::exception& e) {
-    pilco::fuzz::fail(std::string("an accepted policy file does not round-trip: ") + e.what() + "\n" + text);
-  }
-  if (!same(data, back)) pilco::fuzz::fail("the policy file reads back different:\n" + text);
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -47,7 +35,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text = fuzz::asText(data, size);
   fuzz::expectAnyOutcome([&] {
     const PolicyFileData policy = parsePolicyYaml(text, kSource);
-    if (fuzz::roundTrip()) checkRoundTrip(policy);
+    if (fuzz::roundTrip()) {
+      fuzz::checkRoundTrip(
+          policy, [](const PolicyFileData& d) { return formatPolicyYaml(d); },
+          [](const std::string& t) { return parsePolicyYaml(t, "round-trip.yaml"); },
+          [](const PolicyFileData& a, const PolicyFileData& b) { return same(a, b); }, "policy file");
+    }
     const auto built = policyFromFile(fuzz::contextScenario(), policy, kSource);
     (void)built;
   });

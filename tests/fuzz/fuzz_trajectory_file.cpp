@@ -18,18 +18,13 @@ namespace {
 constexpr const char* kSource = "fuzz.csv";
 
 void checkRoundTrip(const pilco::TrajectoryTable& table, pilco::MissingValues missing) {
-  std::string text;
-  pilco::TrajectoryTable back;
-  try {
-    text = pilco::formatCsv(table, missing);
-    back = pilco::parseCsv(text, "round-trip.csv", missing);
-  } catch (const std::exception& e) {
-    pilco::fuzz::fail(std::string("an accepted CSV file does not round-trip: ") + e.what() + "\n" + text);
-  }
-  if (back.columns != table.columns || back.comments != table.comments ||
-      !pilco::fuzz::sameBits(back.values, table.values)) {
-    pilco::fuzz::fail("the CSV file reads back different:\n" + text);
-  }
+  pilco::fuzz::checkRoundTrip(
+      table, [&](const pilco::TrajectoryTable& t) { return pilco::formatCsv(t, missing); },
+      [&](const std::string& text) { return pilco::parseCsv(text, "round-trip.csv", missing); },
+      [](const pilco::TrajectoryTable& a, const pilco::TrajectoryTable& b) {
+        return a.columns == b.columns && a.comments == b.comments && pilco::fuzz::sameBits(a.values, b.values);
+      },
+      "CSV file");
 }
 
 }  // namespace

@@ -17,7 +17,8 @@
 # PILCO_FUZZ_FORK=0 runs it in one process, which stops at the first. Reproduce one with
 #   build/fuzz/fuzz_<reader> build/fuzz/artifacts/<reader>/crash-...
 #
-# Prints per reader: executions, executions per second, coverage (cov: edges, ft: features),
+# Prints per reader: executions, executions per second, coverage (cov and ft as libFuzzer's last
+# status line gives them; fork mode counts cov differently from a single process),
 # corpus size and any crash/timeout/oom found. Exits 1 when anything was found (or a fuzzer
 # failed without leaving an artifact), 2 when the build failed.
 #
@@ -26,8 +27,8 @@
 #
 # Environment (see tests/fuzz/fuzz_common.hpp): PILCO_FUZZ_STRICT=1 makes exceptions that are
 # not pilco::Error findings; PILCO_FUZZ_ROUNDTRIP=1 adds the writers' round trip;
-# PILCO_FUZZ_SKIP_KNOWN=0 stops skipping the inputs that hit yaml-cpp 0.7's known LoadAll loop
-# (jbeder/yaml-cpp#1040: a stream starting with ','); PILCO_FUZZ_WATCHDOG_SECONDS (default 20)
+# PILCO_FUZZ_SKIP_KNOWN=1 skips the inputs that hit yaml-cpp 0.7's known LoadAll loop
+# (jbeder/yaml-cpp#1040: a stream starting with ','; the readers avoid it since b4249cd); PILCO_FUZZ_WATCHDOG_SECONDS (default 20)
 # ends an input that libFuzzer's -timeout failed to end (its handler can deadlock in malloc);
 # PILCO_FUZZ_FLAGS adds libFuzzer flags.
 set -u -o pipefail

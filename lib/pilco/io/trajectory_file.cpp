@@ -139,6 +139,10 @@ TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName, Mis
       if (haveHeader) throw InvalidArgument(where + "comment lines are only allowed before the header");
       line.remove_prefix(1);
       if (!line.empty() && line.front() == ' ') line.remove_prefix(1);
+      // What the writer cannot write back (a comment is one line) is not read either.
+      if (line.find('\r') != std::string_view::npos) {
+        throw InvalidArgument(where + "a carriage return inside a comment line");
+      }
       table.comments.emplace_back(line);
       continue;
     }

@@ -237,3 +237,9 @@ TEST_CASE("tables with missing values write NaN as an empty field and read it ba
   REQUIRE_THROWS_AS(formatCsv(table, MissingValues::Empty), InvalidArgument);
   REQUIRE_THROWS_AS(parseCsv("trial,cost\n0,inf\n", "r.csv", MissingValues::Empty), InvalidArgument);
 }
+
+TEST_CASE("a comment the writer could not write back is not read", "[io]") {
+  CHECK_THROWS_WITH(parseCsv("#a\rb\nx\n1\n", "t.csv"), "t.csv:1: a carriage return inside a comment line");
+  // Windows line ends are fine.
+  CHECK(parseCsv("# a\r\nx\r\n1\r\n", "t.csv").comments == std::vector<std::string>{"a"});
+}
