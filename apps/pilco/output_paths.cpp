@@ -57,6 +57,17 @@ void requireWritableFile(const NamedPath& output) {
   if (fs::is_directory(output.path, ec)) {
     throw IoError("cannot write " + output.what + " " + output.path.string() + ": it is a folder, not a file");
   }
+  // Written atomically, by renaming a new file over it: a symbolic link there (/dev/stdout)
+  // would be replaced, not the file it points to, and a device or pipe replaced, not written.
+  if (fs::is_symlink(output.path, ec)) {
+    throw IoError("cannot write " + output.what + " " + output.path.string() +
+                  ": a symbolic link, which the atomic write would replace; give the file it points to (for "
+                  "standard output, give -)");
+  }
+  if (fs::exists(output.path, ec) && !fs::is_regular_file(output.path, ec)) {
+    throw IoError("cannot write " + output.what + " " + output.path.string() +
+                  ": not a regular file (for standard output, give -)");
+  }
   const fs::path folder = output.path.has_parent_path() ? output.path.parent_path() : fs::path(".");
   if (!fs::is_directory(folder, ec)) {
     throw IoError("cannot write " + output.what + " " + output.path.string() + ": no folder " + folderOf(output.path));

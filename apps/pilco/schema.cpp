@@ -5,6 +5,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "output_paths.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/scenario/scenario.hpp"
 
@@ -23,6 +24,7 @@ int runSchema(const SchemaOptions& options) {
   if (options.out.empty() || options.out == "-") {
     std::cout << schema;
   } else {
+    requireWritableFile({"--out", options.out});
     writeFileAtomically(options.out, schema);
   }
   return kSuccess;

@@ -534,6 +534,16 @@ YAML
     run learn "$work/s.yaml" --model "$work/m.yaml" --out "$work" --max-iterations 2
     expect_code 2
     grep -q "it is a folder, not a file" "$err" || fail "an output that is a folder is not reported"
+    # An output that is a pipe (or a device such as /dev/stdout) would be replaced, not written.
+    mkfifo "$work/pipe"
+    run rollout "$work/s.yaml" --horizon 3 --out "$work/pipe"
+    expect_code 2
+    grep -q "not a regular file (for standard output, give -)" "$err" || fail "a pipe is replaced by an output"
+    [[ -p $work/pipe ]] || fail "the pipe was replaced"
+    ln -s "$work/m.yaml" "$work/latest.yaml"
+    run learn "$work/s.yaml" --model "$work/m.yaml" --out "$work/latest.yaml" --max-iterations 2
+    expect_code 2
+    [[ -L $work/latest.yaml ]] || fail "a symbolic link was replaced"
     ;;
   evaluate-folder)
     # A second evaluation into the same folder leaves nothing of the first that it did not
