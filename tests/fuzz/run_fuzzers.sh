@@ -4,7 +4,8 @@
 #   tests/fuzz/run_fuzzers.sh [SECONDS] [READER...]
 #
 # SECONDS per reader (default 600); READER: scenario, model_file, policy_file, trajectory_file
-# (default: all four). Needs clang and libFuzzer (Debian: clang, libclang-rt-14-dev).
+# (default: all four). Needs clang and libFuzzer (Debian: clang, libclang-rt-14-dev), which
+# `.ci/install-deps --fuzz` installs with the rest.
 #
 # Build: build/fuzz (tests/fuzz/CMakeLists.txt, a project of its own), configured on first use
 # and brought up to date every time (nice -n 5, PILCO_FUZZ_JOBS parallel jobs, default 2).

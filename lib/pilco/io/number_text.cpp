@@ -40,4 +40,8 @@ bool hasLeadingZero(std::string_view text) {
   return text.size() > 1 && text[0] == '0' && text[1] >= '0' && text[1] <= '9';
 }
 
+std::string leadingZeroText(std::string_view text) {
+  return "'" + std::string(text) + "' has a leading zero (octal to some YAML readers); write it without";
+}
+
 }  // namespace pilco

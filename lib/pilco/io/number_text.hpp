@@ -32,5 +32,7 @@ struct ParsedNumber {
 /// Whether the integer part of a number has a leading zero ("040", "-007", "00.5"): octal to
 /// YAML 1.1 readers, decimal to others, so pilco's readers refuse it rather than guess.
 [[nodiscard]] bool hasLeadingZero(std::string_view text);
+/// The message for such a number: "'040' has a leading zero (octal to some YAML readers); write it without".
+[[nodiscard]] std::string leadingZeroText(std::string_view text);
 
 }  // namespace pilco

@@ -128,8 +128,7 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
           input, spec.kind == Kind::Integer ? YamlScalarType::integer : YamlScalarType::number);
       if (!form.empty()) bad(form);
       if (hasLeadingZero(input.Scalar())) {
-        fail(source, input.Mark(), path,
-             "'" + input.Scalar() + "' has a leading zero (octal to some YAML readers); write it without");
+        fail(source, input.Mark(), path, leadingZeroText(input.Scalar()));
       }
       const auto value = parseDouble(input);
       if (!value) bad(describeValue(input));

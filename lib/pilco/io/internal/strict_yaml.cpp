@@ -27,10 +27,6 @@ bool contains(std::span<const std::string_view> keys, std::string_view key) {
   return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
-std::string leadingZeroText(std::string_view text) {
-  return inQuotes(text) + " has a leading zero (octal to some YAML readers); write it without";
-}
-
 std::string lead(std::string_view prefix, std::string_view separator) {
   return prefix.empty() ? std::string() : std::string(prefix) + std::string(separator);
 }

@@ -45,8 +45,6 @@ template <std::integral I>
 std::string rowText(I i) {
   return "row " + std::to_string(i + 1);
 }
-/// "'040' has a leading zero (octal to some YAML readers); write it without"
-std::string leadingZeroText(std::string_view text);
 /// `prefix` followed by `separator`, or nothing for an empty prefix ("set 2" + ", " + "row 1").
 std::string lead(std::string_view prefix, std::string_view separator);
 
