@@ -33,6 +33,7 @@ Command setupPredict(CLI::App& parent);
 Command setupLearn(CLI::App& parent);
 Command setupEvaluate(CLI::App& parent);
 Command setupRun(CLI::App& parent);
+Command setupReport(CLI::App& parent);
 Command setupCheckGradients(CLI::App& parent);
 
 }  // namespace pilco::app

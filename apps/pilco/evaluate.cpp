@@ -46,7 +46,8 @@ constexpr const char* kDescription =
 
 /// The files pilco evaluate writes into its folder: fixed names and trial_<k>.csv.
 bool isEvaluateOutput(const std::string& name) {
-  static const std::set<std::string> kFixed{"prediction.csv", "costs.csv", "summary.yaml", "gradient.yaml"};
+  static const std::set<std::string> kFixed{"prediction.csv", "costs.csv", "summary.yaml", "gradient.yaml",
+                                              "scenario.yaml"};
   return kFixed.contains(name) || isTrialFileName(name);
 }
 
@@ -103,6 +104,8 @@ int runEvaluate(const EvaluateOptions& options) {
   const FolderLock lock(dir);  // one evaluation at a time writes here
 
   writeCsv(dir / "prediction.csv", predictionTable(scenario, prediction));
+  // The scenario as evaluated (seed included), so that the folder explains itself (pilco report).
+  writeFileAtomically(dir / "scenario.yaml", effectiveYaml(scenario));
 
   // Immediate costs per step, predicted and (with rollouts) real: the seed's figure 4.6.
   TrajectoryTable costs;
@@ -192,6 +195,7 @@ Command setupEvaluate(CLI::App& parent) {
       "                  the immediate cost's mean and standard deviation\n"
       "  costs.csv       predicted immediate cost per step and, with --rollouts, the real one\n"
       "  summary.yaml    the expected cumulative cost J and each rollout's incurred cost\n"
+      "  scenario.yaml   the effective scenario evaluated (pilco report DIR draws the folder)\n"
       "  gradient.yaml   with --gradient: dJ/dp in the layout of the policy file\n"
       "  trial_000.csv.. with --rollouts K: the K rollouts of the policy on the plant\n"
       "The prediction starts from the scenario's start distribution (J averages over\n"

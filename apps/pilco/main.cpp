@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       setupCheck(app),  setupList(app),  setupSchema(app),   setupRollout(app),
       setupTrain(app),  setupPredict(app), setupLearn(app), setupEvaluate(app), setupRun(app),
-      setupCheckGradients(app),
+      setupReport(app), setupCheckGradients(app),
   };
 
   try {

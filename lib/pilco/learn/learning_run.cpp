@@ -110,6 +110,33 @@ std::vector<TrialRecord> parseTrials(const std::string& text, const std::string&
   return records;
 }
 
+/// Every search's progress per iteration (optimisation_<i>.csv): the seed's figure 4.5.
+TrajectoryTable optimisationTrace(const PolicySearchOutcome& search) {
+  TrajectoryTable t;
+  t.columns = {"search", "kept", "iteration", "evaluations", "J", "best_J", "seconds"};
+  std::string starts = "search: ";
+  Index rows = 0;
+  for (std::size_t k = 0; k < search.traces.size(); ++k) {
+    starts += (k > 0 ? ", " : "") + std::to_string(k + 1) + " from the " + search.traces[k].start + " policy";
+    rows += static_cast<Index>(search.traces[k].points.size());
+  }
+  t.comments = {"pilco run: the policy searches of one iteration, one row per optimiser iteration", starts,
+                "kept: 1 for the search whose policy was kept"};
+  // The kept search is the last one run from the kept start (a restart can reuse a start).
+  std::size_t kept = search.traces.size();
+  for (std::size_t k = 0; k < search.traces.size(); ++k)
+    if (search.traces[k].start == search.start) kept = k;
+  t.values.resize(rows, static_cast<Index>(t.columns.size()));
+  Index row = 0;
+  for (std::size_t k = 0; k < search.traces.size(); ++k) {
+    for (const PolicyLearningProgress& p : search.traces[k].points) {
+      t.values.row(row++) << static_cast<double>(k + 1), k == kept ? 1.0 : 0.0, static_cast<double>(p.iteration),
+          static_cast<double>(p.evaluations), p.value, p.bestValue, p.seconds;
+    }
+  }
+  return t;
+}
+
 /// The figures of one policy optimisation, kept beside the policy (learning_<i>.yaml).
 struct LearningFigures {
   std::string start = "previous";  ///< where the kept search started
@@ -424,6 +451,7 @@ class Run {
     f.start = search.start;
     f.otherStarts = std::move(search.otherStarts);
     const PolicyLearningResult& r = search.result;
+    writeCsv(file(stageFileName("optimisation", i, "csv")), optimisationTrace(search));
 
     try {
       probe(RunStage::Prediction, i);
@@ -520,7 +548,7 @@ bool isTrialFileName(const std::string& name) {
 
 bool isRunFolderFile(const std::string& name) {
   if (name == "scenario.yaml" || name == "run.yaml" || name == "trials.csv") return true;
-  for (std::string_view stage : {"trial_", "model_", "policy_", "learning_", "prediction_"}) {
+  for (std::string_view stage : {"trial_", "model_", "policy_", "learning_", "prediction_", "optimisation_"}) {
     if (name.starts_with(stage)) return true;
   }
   return false;

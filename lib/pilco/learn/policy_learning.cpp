@@ -79,9 +79,11 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   }
   StallRule stall(settings.stallIterations, settings.stallTolerance);
   std::optional<OptimiserStatus> ownStop;  // why the optimisation was ended here, if it was
+  std::vector<PolicyLearningProgress> trace;
   ms.progress = [&](const MinimiseProgress& p) {
     const double seconds = elapsed();
-    if (settings.progress) settings.progress({p.iteration, p.evaluations, p.value, p.bestValue, seconds});
+    trace.push_back({p.iteration, p.evaluations, p.value, p.bestValue, seconds});
+    if (settings.progress) settings.progress(trace.back());
     if (settings.stop != nullptr && settings.stop->load()) return false;
     if (stall.stalled(p.bestValue)) {
       ownStop = OptimiserStatus::Stalled;
@@ -118,6 +120,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   }
   result.seconds = elapsed();
   result.evaluationSeconds = evaluationSeconds;
+  result.trace = std::move(trace);
   return result;
 }
 

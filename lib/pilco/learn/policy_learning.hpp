@@ -79,6 +79,7 @@ struct PolicyLearningResult {
   bool interrupted = false;        ///< stopped through settings.stop
   double seconds = 0;
   double evaluationSeconds = 0;    ///< of `seconds`, spent evaluating J and dJ/dp
+  std::vector<PolicyLearningProgress> trace;  ///< one entry per iteration (the seed's figure 4.5)
 };
 
 PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const Policy& start,

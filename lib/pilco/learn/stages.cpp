@@ -93,6 +93,8 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
   }
   const auto best = static_cast<std::size_t>(searches.best);
   for (std::size_t k = 0; k < searches.searches.size(); ++k)
+    out.traces.push_back({startName(k), searches.searches[k].trace});
+  for (std::size_t k = 0; k < searches.searches.size(); ++k)
     if (k != best) out.otherStarts.push_back(searchStart(startName(k), searches.searches[k]));
   out.start = startName(best);
   PolicyLearningResult r = std::move(searches.searches[best]);
@@ -108,6 +110,8 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
     report.warn(label + "the previous policy cannot be evaluated on the new model; "
                 "the search starts again from the initial policy");
     r = learnPolicy(problem, *request.fallback, settings);
+    out.start = "initial";
+    out.traces.push_back({out.start, r.trace});
     if (r.interrupted) {
       out.result = std::move(r);
       out.interrupted = true;
@@ -126,6 +130,7 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
                "); searching again from a fresh random policy");
     const std::unique_ptr<Policy> restart = freshPolicy(fresh);
     PolicyLearningResult again = learnPolicy(problem, *restart, settings);
+    out.traces.push_back({startName(k), again.trace});
     if (again.interrupted) {
       out.result = !startFailed(again) && again.value < r.value ? std::move(again) : std::move(r);
       out.interrupted = true;

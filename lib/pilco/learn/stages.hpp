@@ -69,10 +69,17 @@ struct PolicySearchRequest {
   std::uint64_t firstFreshStream = 0;
 };
 
+/// The per-iteration trace of one search of a policy search stage.
+struct SearchTrace {
+  std::string start;  ///< as SearchStart::start, or "initial" for the fallback
+  std::vector<PolicyLearningProgress> points;
+};
+
 struct PolicySearchOutcome {
   PolicyLearningResult result;          ///< the kept search
   std::string start = "previous";       ///< where it started
   std::vector<SearchStart> otherStarts;  ///< the searches that were not kept
+  std::vector<SearchTrace> traces;       ///< every search, in the order they ran
   /// Stopped through settings.stop; `result` holds the best policy evaluated so far.
   bool interrupted = false;
 };
