@@ -64,6 +64,7 @@ pilco_cli_test("rollout: --no-noise, --start, --actions, --policy, --horizon and
 pilco_cli_test("every broken scenario file exits 2 with its message and writes nothing" broken)
 pilco_cli_test("train and predict: model files, diagnostics, held-out errors, bad trajectories" train-predict)
 pilco_cli_test("learn and evaluate from hand-written model and policy files; bad files" learn-evaluate)
+pilco_cli_test("report: a run, an unfinished run and an evaluate folder; bad folders and files write nothing" report)
 pilco_cli_test("a run gives the same bytes whatever the BLAS and OpenMP thread variables say" environment-independent)
 pilco_cli_test("run: the run folder, one line per trial, --resume, Ctrl-C" run-resume)
 pilco_cli_test("train and learn reproduce a run's model and policy (fresh starts included)" stages-reproduce-run)
@@ -116,3 +117,19 @@ add_test(NAME "harness: learning_runs.sh runs seeds in parallel jobs and summari
 set_tests_properties("harness: run statistics are right on hand-made run folders"
                      "harness: learning_runs.sh runs seeds in parallel jobs and summarises them"
                      PROPERTIES LABELS harness)
+
+# ------------------------------------------------------------------------------------------------
+# The report in a real browser (tests/browser): headless Chromium driven by playwright-core,
+# pinned and fetched like the report's own libraries. Screenshots: build/<preset>/report-screenshots.
+# Label: browser.
+# ------------------------------------------------------------------------------------------------
+pilco_web_asset(PLAYWRIGHT playwright-core 1.66.0
+  56302d9afa08d04e6835879ab3b978b153726ebd90d1f5baed82d019d5d0818bc6e185760e2bed48345a2a756e26e45886a13a941b3f31babb0741442eea528c
+  index.js)
+get_filename_component(playwright_dir ${PLAYWRIGHT_FILE} DIRECTORY)
+add_test(NAME "browser: the report of a run and of an evaluation draws every chart and animates in Chromium"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_test.sh $<TARGET_FILE:pilco> ${playwright_dir}
+                 ${CMAKE_BINARY_DIR}/report-screenshots
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("browser: the report of a run and of an evaluation draws every chart and animates in Chromium"
+                     PROPERTIES LABELS browser TIMEOUT 300)

@@ -1,5 +1,6 @@
 #include "logging.hpp"
 
+#include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -29,10 +30,16 @@ spdlog::level::level_enum& currentLevel() {
 spdlog::sink_ptr sharedSink() {
   static const spdlog::sink_ptr sink = [] {
     auto s = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-    s->set_pattern("[%n] [%^%l%$] %v");
+    s->set_pattern("%H:%M:%S [%n] [%^%l%$] %v");
     return s;
   }();
   return sink;
+}
+
+/// Sinks every logger writes to besides stderr (a run's log file).
+std::vector<spdlog::sink_ptr>& extraSinks() {
+  static std::vector<spdlog::sink_ptr> sinks;
+  return sinks;
 }
 
 }  // namespace
@@ -58,9 +65,23 @@ void initLogging(const std::string& level) {
   throw std::logic_error("unknown log level '" + level + "'");
 }
 
+void addLogFile(const std::filesystem::path& path) {
+  auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(path.string(), /*truncate=*/false);
+  sink->set_pattern("%Y-%m-%d %H:%M:%S.%e [%n] [%l] %v");
+  sink->set_level(spdlog::level::trace);
+  extraSinks().push_back(sink);
+  spdlog::apply_all([&](const std::shared_ptr<spdlog::logger>& lg) {
+    lg->sinks().push_back(sink);
+    lg->flush_on(spdlog::level::info);
+  });
+}
+
 std::shared_ptr<spdlog::logger> logger(const std::string& name) {
   if (auto existing = spdlog::get(name)) return existing;
-  auto lg = std::make_shared<spdlog::logger>(name, sharedSink());
+  std::vector<spdlog::sink_ptr> sinks{sharedSink()};
+  sinks.insert(sinks.end(), extraSinks().begin(), extraSinks().end());
+  auto lg = std::make_shared<spdlog::logger>(name, sinks.begin(), sinks.end());
+  if (!extraSinks().empty()) lg->flush_on(spdlog::level::info);
   lg->set_level(currentLevel());
   spdlog::register_logger(lg);
   return lg;

@@ -27,6 +27,7 @@ struct ReportOptions {
 
 int runReport(const ReportOptions& options) {
   const auto log = logger("report");
+  checkReportFolder(options.folder);  // before the output: its folder is DIR by default
   const fs::path out = options.out.empty() ? fs::path(options.folder) / "report.html" : fs::path(options.out);
   const NamedPath output{"--out", out};
   std::vector<NamedPath> inputs;
@@ -34,7 +35,7 @@ int runReport(const ReportOptions& options) {
   std::error_code ec;
   if (fs::is_directory(options.folder, ec)) {
     for (const auto& entry : fs::directory_iterator(options.folder, ec))
-      if (entry.path().filename() != "report.html") inputs.push_back({"a file of DIR", entry.path()});
+      if (entry.path().filename() != "report.html") inputs.push_back({"DIR", entry.path()});
   }
   refuseOutputThatIsAnInput(output, inputs);
   requireWritableFile(output);

@@ -15,6 +15,7 @@
 #include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/learn/learning_run.hpp"
+#include "pilco/report/html_report.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "progress.hpp"
@@ -32,6 +33,7 @@ struct RunCliOptions {
   std::optional<std::uint64_t> seed;
   std::optional<Index> iterations;
   bool stopWhenSolved = false;
+  bool report = false;
 };
 
 std::string seconds(double s) {
@@ -48,16 +50,25 @@ std::string cost(double c) {
   return text;
 }
 
-/// Logs to stderr, one table line per trial on stdout.
+/// Logs to stderr and the folder's run.log, one table line per trial on stdout; with --report,
+/// rewrites the folder's report.html after every trial.
 class ConsoleObserver final : public RunObserver {
  public:
-  ConsoleObserver() : log_(logger("run")), progress_(log_) {}
+  explicit ConsoleObserver(bool report)
+      : log_(logger("run")), progress_(log_), training_(log_), report_(report) {}
+  void started(const std::filesystem::path& folder) override {
+    folder_ = folder;
+    addLogFile(folder / "run.log");
+    log_->info("pilco {} in {}", PILCO_VERSION, folder.string());
+    if (report_) log_->info("the report is rewritten after every trial: {}", (folder / "report.html").string());
+  }
   void info(const std::string& message) override { log_->info("{}", message); }
   void warning(const std::string& message) override { log_->warn("{}", message); }
   void optimisation(const PolicyLearningProgress& p) override {
     if (p.iteration == 0) progress_ = OptimisationProgressLog(log_);
     progress_.report(p);
   }
+  void training(const TrainingProgress& p) override { training_.report(p); }
   void trial(const TrialRecord& r) override {
     if (!headerPrinted_) {
       std::printf("%5s %4s %6s %10s %10s %6s %8s %8s %8s\n", "trial", "iter", "points", "predicted", "real",
@@ -69,11 +80,24 @@ class ConsoleObserver final : public RunObserver {
                 cost(r.predictedCost).c_str(), cost(r.realCost).c_str(), r.solved ? "yes" : "no",
                 seconds(r.trainSeconds).c_str(), seconds(r.learnSeconds).c_str(), seconds(r.rolloutSeconds).c_str());
     std::fflush(stdout);
+    if (report_) writeFolderReport();
   }
 
  private:
+  // A report that cannot be written is a warning: it must not end a long run.
+  void writeFolderReport() {
+    try {
+      writeReport({folder_, {}}, folder_ / "report.html");
+    } catch (const std::exception& e) {
+      log_->warn("the report could not be written: {}", e.what());
+    }
+  }
+
   std::shared_ptr<spdlog::logger> log_;
   OptimisationProgressLog progress_;
+  TrainingProgressLog training_;
+  bool report_ = false;
+  std::filesystem::path folder_;
   bool headerPrinted_ = false;
 };
 
@@ -81,7 +105,7 @@ int runRun(const RunCliOptions& options) {
   auto log = logger("run");
   if (options.resume.empty() == options.scenario.empty())
     throw InvalidArgument("give either a SCENARIO file or --resume DIR");
-  ConsoleObserver observer;
+  ConsoleObserver observer(options.report);
   const StopOnInterrupt stop;
   RunOptions run;
   run.stop = stop.flag();
@@ -137,7 +161,8 @@ Command setupRun(CLI::App& parent) {
       "searched in parallel, the lowest J on the model kept), apply it to the plant and add the\n"
       "trial. The run folder keeps the effective scenario, every trial (trial_<k>.csv), model\n"
       "and policy (model_<i>.yaml, policy_<i>.yaml), the policy search (learning_<i>.yaml),\n"
-      "prediction (prediction_<i>.csv) and trials.csv, one row per trial:\n"
+      "prediction (prediction_<i>.csv), the optimiser's trace (optimisation_<i>.csv), its log\n"
+      "(run.log) and trials.csv, one row per trial:\n"
       "data points, predicted and real cost, success (learning.success), seconds per stage.\n"
       "One line per trial goes to stdout, progress to stderr. Ctrl-C stops after saving what is\n"
       "finished (exit code 130); `pilco run --resume DIR` continues and reaches the same result\n"
@@ -152,6 +177,8 @@ Command setupRun(CLI::App& parent) {
                   "Learning iterations N (default: learning.iterations; with --resume: extend the run)")
       ->check(wholeNumberFrom(1, limits::kMaxIterations));
   sub->add_flag("--stop-when-solved", options->stopWhenSolved, "End the run after the first solved trial");
+  sub->add_flag("--report", options->report,
+                "Rewrite DIR/report.html (pilco report) after every trial, to watch the run in a browser");
   return {sub, [options] { return runRun(*options); }};
 }
 

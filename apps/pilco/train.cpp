@@ -54,6 +54,8 @@ int runTrain(const TrainOptions& options) {
   if (options.seed) settings.seed = *options.seed;
   const StopOnInterrupt stop;
   settings.stop = stop.flag();
+  TrainingProgressLog progress(log);
+  settings.progress = [&](const TrainingProgress& p) { progress.report(p); };
   log->info("{} from {}; {}, {}", counted(data.inputs.rows(), "transition"), counted(options.data.size(), "file"),
             counted(data.inputs.cols(), "input"), counted(data.targets.cols(), "output"));
   const StageReport report{[&](const std::string& m) { log->info("{}", m); },

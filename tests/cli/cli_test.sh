@@ -8,7 +8,7 @@ pilco=$1
 case_name=$2
 arg=${3:-}
 
-available=(check list schema rollout train predict learn evaluate run check-gradients)
+available=(check list schema rollout train predict learn evaluate run report check-gradients)
 out=$(mktemp)
 err=$(mktemp)
 work=$(mktemp -d)
@@ -644,6 +644,99 @@ YAML
     run rollout configs/unicycle.yaml --seed 1 --out "$work/u.csv"
     expect_code 0
     grep -Eq "stopped by a state constraint: (theta|psif) = " "$err" || fail "the violated constraint is not named"
+    ;;
+  report)
+    # pilco report: what it draws from a run folder, an unfinished run and an evaluate folder;
+    # bad folders and files are refused with their names and nothing is written.
+    report_data() {  # the JSON embedded in a report page
+      python3 -c 'import json, re, sys
+page = open(sys.argv[1], encoding="utf-8").read()
+m = re.search(r"<script type=\"application/json\" id=\"pilco-data\">(.*?)</script>", page, re.S)
+print(json.dumps(json.loads(m.group(1))))' "$1"
+    }
+    sed -e 's/^  horizon: 40 .*/  horizon: 10/' -e 's/^  iterations: 20/  iterations: 2/' \
+      -e 's/^    max_iterations: 75/    max_iterations: 5/' configs/pendulum.yaml >"$work/small.yaml"
+    run run "$work/small.yaml" --seed 2 --out "$work/run"
+    expect_code 0
+    run report "$work/run"
+    expect_code 0
+    [[ -s $work/run/report.html ]] || fail "no report.html in the run folder"
+    report_data "$work/run/report.html" >"$work/data.json"
+    python3 - "$work/data.json" <<'PY' || fail "the report's data do not describe the run"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["kind"] == "run" and d["complete"] is True, d["kind"]
+assert d["scenario"]["plant_type"] == "pendulum" and d["scenario"]["state"] == ["dtheta", "theta"]
+assert [t["trial"] for t in d["trajectories"]] == [0, 1, 2]
+assert [p["iteration"] for p in d["predictions"]] == [1, 2] and [p["trial"] for p in d["predictions"]] == [1, 2]
+assert [o["iteration"] for o in d["optimisation"]] == [1, 2]
+opt = d["optimisation"][0]["table"]
+assert opt["columns"] == ["search", "kept", "iteration", "evaluations", "J", "best_J", "seconds"]
+best = [r[5] for r in opt["rows"]]
+assert all(b >= a for a, b in zip(best[1:], best)), "best J never rises"
+assert [m["iteration"] for m in d["model_errors"]] == [1, 2] and len(d["model_errors"][0]["rmse"]) == 2
+assert d["notes"] == []
+PY
+    # The trace agrees with learning_001.yaml's figures.
+    last_best=$(grep -v '^#' "$work/run/optimisation_001.csv" | tail -1 | cut -d, -f6)
+    python3 -c "import sys, yaml; f = yaml.safe_load(open(sys.argv[1])); assert abs(f['predicted_cost'] - float(sys.argv[2])) <= 1e-9 * abs(f['predicted_cost']), (f, sys.argv[2])" \
+      "$work/run/learning_001.yaml" "$last_best" || fail "optimisation_001.csv ends elsewhere than learning_001.yaml"
+    # --out elsewhere; an output that is a folder or one of the run's files is refused.
+    run report "$work/run" --out "$work/r.html"
+    expect_code 0
+    run report "$work/run" --out "$work/run/trials.csv"
+    expect_code 2
+    grep -q "trials.csv is the DIR input" "$err" || fail "an output over an input is not refused: $(cat "$err")"
+    run report "$work/run" --out "$work"
+    [[ $code -ne 0 ]] || fail "an output that is a folder is accepted"
+    # An unfinished run is drawn as far as it goes.
+    cp -r "$work/run" "$work/part"
+    rm "$work/part/report.html" "$work/part/trial_002.csv" "$work/part/policy_002.yaml"
+    head -n -1 "$work/part/trials.csv" >"$work/t" && mv "$work/t" "$work/part/trials.csv"
+    run report "$work/part"
+    expect_code 0
+    report_data "$work/part/report.html" | python3 -c 'import json, sys
+d = json.load(sys.stdin)
+assert d["complete"] is False and "1 of 2 iterations" in d["notes"][0], d["notes"]
+assert [t["trial"] for t in d["trajectories"]] == [0, 1]
+assert [(p["iteration"], p["trial"]) for p in d["predictions"]] == [(1, 1), (2, None)]' \
+      || fail "the unfinished run is not drawn as far as it goes"
+    # Not a folder, not a run, a trial listed but missing, a corrupt file: exit 2, no report.
+    run report "$work/nothing"
+    expect_code 2
+    grep -q "nothing: no such folder" "$err" || fail "a missing folder is not named"
+    mkdir "$work/empty"
+    run report "$work/empty"
+    expect_code 2
+    grep -q "neither a run folder (no run.yaml) nor a pilco evaluate output folder" "$err" || fail "a non-run folder is not refused"
+    [[ ! -e $work/empty/report.html ]] || fail "a report was written for a folder that is not a run"
+    cp -r "$work/run" "$work/broken" && rm "$work/broken/report.html" "$work/broken/trial_001.csv"
+    run report "$work/broken"
+    expect_code 2
+    grep -q "trials.csv lists trial 1 but .*trial_001.csv is missing" "$err" || fail "a missing trial file is not named"
+    [[ ! -e $work/broken/report.html ]] || fail "a report was written for a broken run"
+    cp "$work/run/trial_001.csv" "$work/broken/trial_001.csv"
+    sed -i '8s/,[^,]*$/,abc/' "$work/broken/trial_001.csv"
+    run report "$work/broken"
+    expect_code 2
+    grep -q "trial_001.csv:8: column .*'abc' is not a number" "$err" || fail "a corrupt trial file is not named"
+    [[ ! -e $work/broken/report.html ]] || fail "a report was written for a corrupt run"
+    # An evaluate folder: drawn with the scenario it keeps, or with --scenario.
+    run evaluate "$work/small.yaml" --model "$work/run/model_002.yaml" --policy "$work/run/policy_002.yaml" \
+      --rollouts 2 --out "$work/ev"
+    expect_code 0
+    run report "$work/ev"
+    expect_code 0
+    report_data "$work/ev/report.html" | python3 -c 'import json, sys
+d = json.load(sys.stdin)
+assert d["kind"] == "evaluate" and [t["trial"] for t in d["trajectories"]] == [0, 1] and len(d["predictions"]) == 1' \
+      || fail "the evaluate folder is not drawn"
+    rm "$work/ev/scenario.yaml" "$work/ev/report.html"
+    run report "$work/ev"
+    expect_code 2
+    grep -q "scenario.yaml is missing; give the evaluated scenario with --scenario" "$err" || fail "a missing scenario is not explained"
+    run report "$work/ev" --scenario "$work/small.yaml"
+    expect_code 0
     ;;
   *)
     echo "unknown test case '$case_name'" >&2

@@ -357,6 +357,7 @@ class Run {
     GpTrainingSettings settings = trainingSettings(sc_);
     settings.seed = derivedSeed(opt_.seed, kModelStreams + static_cast<std::uint64_t>(i));
     settings.stop = opt_.stop;
+    settings.progress = [this](const TrainingProgress& p) { obs_.training(p); };
     std::optional<GpModel> previous;
     if (i > 1) previous = readModel(i - 1);
     try {
@@ -547,7 +548,9 @@ bool isTrialFileName(const std::string& name) {
 }
 
 bool isRunFolderFile(const std::string& name) {
-  if (name == "scenario.yaml" || name == "run.yaml" || name == "trials.csv") return true;
+  if (name == "scenario.yaml" || name == "run.yaml" || name == "trials.csv" || name == "run.log" ||
+      name == "report.html")
+    return true;
   for (std::string_view stage : {"trial_", "model_", "policy_", "learning_", "prediction_", "optimisation_"}) {
     if (name.starts_with(stage)) return true;
   }
@@ -573,6 +576,7 @@ RunSummary startRun(const Scenario& scenario, const std::string& scenarioSource,
   if (fs::exists(dir / "run.yaml"))
     throw InvalidArgument(dir.string() + " already holds a run; continue it with `pilco run --resume " +
                           dir.string() + "` or choose another --out");
+  if (opt.observer != nullptr) opt.observer->started(dir);
   // The folder's scenario is what the run used, its seed included.
   Scenario used = scenario;
   used.seed = opt.seed;
@@ -592,6 +596,7 @@ RunSummary resumeRun(RunOptions options) {
   if (!fs::exists(dir / "run.yaml"))
     throw IoError(dir.string() + " is not a pilco run folder (it has no run.yaml)");
   const FolderLock lock(dir);
+  if (options.observer != nullptr) options.observer->started(dir);
   RunFile run = readRunFile(dir / "run.yaml");
   if (options.iterations > 0 && options.iterations != run.iterations) {
     run.iterations = options.iterations;

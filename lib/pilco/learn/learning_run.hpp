@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "pilco/learn/policy_learning.hpp"
+#include "pilco/train/gp_training.hpp"
 #include "pilco/scenario/scenario.hpp"
 
 namespace pilco {
@@ -56,10 +57,14 @@ struct TrialRecord {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
+  /// The run holds its folder (locked, created) and is about to work in it.
+  virtual void started(const std::filesystem::path& /*folder*/) {}
   virtual void info(const std::string& /*message*/) {}
   virtual void warning(const std::string& /*message*/) {}
   virtual void trial(const TrialRecord& /*record*/) {}
   virtual void optimisation(const PolicyLearningProgress& /*progress*/) {}
+  /// The model training's progress; may be called from several threads at once.
+  virtual void training(const TrainingProgress& /*progress*/) {}
 };
 
 /// The stages of one iteration, each of which recovers from numerical failures:

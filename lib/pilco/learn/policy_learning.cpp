@@ -82,7 +82,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   std::vector<PolicyLearningProgress> trace;
   ms.progress = [&](const MinimiseProgress& p) {
     const double seconds = elapsed();
-    trace.push_back({p.iteration, p.evaluations, p.value, p.bestValue, seconds});
+    trace.push_back({p.iteration, p.evaluations, p.value, p.bestValue, seconds, settings.maxIterations});
     if (settings.progress) settings.progress(trace.back());
     if (settings.stop != nullptr && settings.stop->load()) return false;
     if (stall.stalled(p.bestValue)) {

@@ -33,6 +33,7 @@ struct PolicyLearningProgress {
   double value = 0;      ///< J at the current iterate
   double bestValue = 0;  ///< lowest J so far
   double seconds = 0;    ///< since the start of the optimisation
+  Index maxIterations = 0;  ///< the optimisation's iteration cap
 };
 
 struct PolicyLearningSettings {

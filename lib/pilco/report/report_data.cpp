@@ -243,6 +243,8 @@ void gatherEvaluate(JsonWriter& w, const fs::path& dir) {
 
 }  // namespace
 
+void checkReportFolder(const fs::path& folder) { (void)folderKind(folder); }
+
 std::string reportData(const ReportSource& source) {
   const fs::path& dir = source.folder;
   const FolderKind kind = folderKind(dir);

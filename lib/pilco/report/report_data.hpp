@@ -27,6 +27,9 @@ struct ReportSource {
   std::filesystem::path scenario;
 };
 
+/// Throws InvalidArgument unless `folder` is a run folder or an evaluate output folder.
+void checkReportFolder(const std::filesystem::path& folder);
+
 /// The JSON document described above.
 [[nodiscard]] std::string reportData(const ReportSource& source);
 

@@ -41,7 +41,8 @@ Vec positiveSpread(Vec s) {
 
 /// Trains one output from `start`, which it leaves at the trained hyper-parameters.
 OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, const Vec& fallback,
-                           const CurbSettings& curb, const GpTrainingSettings& settings) {
+                           const CurbSettings& curb, const GpTrainingSettings& settings,
+                           const std::string& name) {
   const auto t0 = std::chrono::steady_clock::now();
   const Index d = inputs.cols();
   OutputTraining out;
@@ -68,6 +69,7 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
   bool stalled = false;
   StallRule stall(settings.fullStallIterations, settings.fullStallTolerance);
   ms.progress = [&](const MinimiseProgress& p) {
+    if (settings.progress) settings.progress({name, p.iteration, ms.maxIterations, p.value, secondsSince(t0)});
     if (settings.stop != nullptr && settings.stop->load()) return false;
     stalled = stall.stalled(p.bestValue);
     return !stalled;
@@ -206,10 +208,11 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     // Each output reads and writes only its own column and entry.
     Vec column = start.col(a);
     const Vec fallback = trainStart.col(a);
-    OutputTraining o = trainOutput(x, y.col(a), column, fallback, curb, settings);
-    o.name = a < static_cast<Index>(data.targetNames.size())
-                 ? data.targetNames[static_cast<std::size_t>(a)]
-                 : "output " + std::to_string(a + 1);
+    const std::string name = a < static_cast<Index>(data.targetNames.size())
+                                 ? data.targetNames[static_cast<std::size_t>(a)]
+                                 : "output " + std::to_string(a + 1);
+    OutputTraining o = trainOutput(x, y.col(a), column, fallback, curb, settings, name);
+    o.name = name;
     hyp.col(a) = column;
     result.outputs[static_cast<std::size_t>(a)] = std::move(o);
   });
@@ -254,7 +257,10 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     // sparseStallIterations iterations.
     StallRule stall(settings.sparseStallIterations, settings.sparseStallTolerance);
     bool stalled = false;
+    const auto sparseStart = std::chrono::steady_clock::now();
     ms.progress = [&](const MinimiseProgress& p) {
+      if (settings.progress)
+        settings.progress({"inducing inputs", p.iteration, ms.maxIterations, p.value, secondsSince(sparseStart)});
       if (settings.stop != nullptr && settings.stop->load()) return false;
       stalled = stall.stalled(p.bestValue);
       return !stalled;

@@ -17,6 +17,7 @@
 // optimiser, which keeps the best point it evaluated.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,14 @@
 #include "pilco/train/training_data.hpp"
 
 namespace pilco {
+
+/// Where a training is, after each optimiser iteration.
+struct TrainingProgress {
+  std::string stage;  ///< "dtheta" (an output's hyper-parameters) or "inducing inputs"
+  Index iteration = 0, maxIterations = 0;
+  double objective = 0;  ///< the stage's objective at the iterate (negative log evidence)
+  double seconds = 0;    ///< since the stage began
+};
 
 struct GpTrainingSettings {
   Index fullIterations = 300;    ///< optimiser iterations per output, full GP
@@ -50,6 +59,9 @@ struct GpTrainingSettings {
   /// When set and it becomes true, every optimisation stops at its next iteration and the
   /// result is marked interrupted (its model is then not the trained one: discard it).
   const std::atomic<bool>* stop = nullptr;
+  /// Told after every optimiser iteration (may be empty). Outputs train in parallel, so it
+  /// may be called from several threads at once.
+  std::function<void(const TrainingProgress&)> progress;
 };
 
 /// What training did for one output.
