@@ -400,18 +400,23 @@
       this.play.textContent = '▶ Play';
     }
 
+    // The view: the whole trial when it fits at a size where the links are easy to see, else
+    // a window that follows the cart (the track's ticks show its motion).
     computeBounds() {
       if (!this.geometry) return null;
-      let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+      let x0 = Infinity, x1 = -Infinity, reach = 0.3;
       for (const row of this.table.rows) {
-        for (const [x, y] of this.geometry(stateAt(this.table, row)).chain) {
-          x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+        const chain = this.geometry(stateAt(this.table, row)).chain;
+        const [bx, by] = chain[0];
+        for (const [x, y] of chain) {
+          x0 = Math.min(x0, x); x1 = Math.max(x1, x);
+          reach = Math.max(reach, Math.hypot(x - bx, y - by));
         }
       }
-      const reach = Math.max(y1 - y0, 0.5);
-      const cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
-      const half = Math.max((x1 - x0) / 2, reach / 2 * 1.9) * 1.15 + 0.05;
-      return { cx, cy, half };
+      const minimum = 1.9 * reach * 1.15;  // the links up or down fit the height
+      const whole = (x1 - x0) / 2 + 0.2 * reach;
+      const follow = whole > 4 * reach;
+      return { cx: (x0 + x1) / 2, cy: 0, half: follow ? 4 * reach : Math.max(minimum, whole), follow };
     }
 
     draw(step) {
@@ -436,20 +441,31 @@
 
     drawPlant(g, s, step, W, H) {
       const b = this.bounds;
-      const scale = Math.min(W, H * 1.9) / (2 * b.half);
-      const X = (x) => W / 2 + (x - b.cx) * scale;
-      const Y = (y) => 30 + H / 2 - (y - b.cy) * scale;
       const shape = this.geometry(s);
+      const scale = Math.min(W, H * 1.9) / (2 * b.half);
+      const cx = b.follow ? shape.chain[0][0] : b.cx;
+      const X = (x) => W / 2 + (x - cx) * scale;
+      const Y = (y) => 30 + H / 2 - (y - b.cy) * scale;
       g.strokeStyle = '#8c959f';
       g.lineWidth = 1;
       if (shape.cart !== undefined) {
         g.beginPath(); g.moveTo(0, Y(0) + 14); g.lineTo(W, Y(0) + 14); g.stroke();
+        // Ticks every 0.5 m along the track, labelled every metre.
+        g.fillStyle = '#8c959f';
+        g.font = '11px DejaVu Sans, sans-serif';
+        for (let m = Math.ceil((cx - W / 2 / scale) * 2) / 2; m <= cx + W / 2 / scale; m += 0.5) {
+          g.beginPath(); g.moveTo(X(m), Y(0) + 14); g.lineTo(X(m), Y(0) + 20); g.stroke();
+          if (Math.abs(m - Math.round(m)) < 1e-9) g.fillText(String(Math.round(m)) + ' m', X(m) - 8, Y(0) + 32);
+        }
         g.fillStyle = '#0969da';
         g.fillRect(X(shape.cart) - 28, Y(0) - 12, 56, 24);
       }
       if (this.predicted.length > step) {
         const { centre, S } = tipCovariance(this.geometry, this.predicted[step]);
-        drawEllipse(g, X, Y, centre, S, scale);
+        g.save();
+        g.beginPath(); g.rect(0, 0, W, H + 30); g.clip();  // a wide ellipse stays in the picture
+        drawEllipse(g, X, Y, centre, S, scale, W);
+        g.restore();
       }
       g.strokeStyle = '#cf222e';
       g.lineWidth = 6;
@@ -482,8 +498,8 @@
       g.moveTo(X(x), Y(y)); g.lineTo(X(x) + 18 * Math.cos(yaw), Y(y) - 18 * Math.sin(yaw)); g.stroke();
       const views = [['front: roll θ', s.theta || 0], ['side: pitch ψf', s.psif || 0]];
       views.forEach(([label, angle], i) => {
-        const ox = 40 + size + i * (W - size - 40) / 2 + (W - size - 40) / 4, oy = 50 + size - 10;
-        const r = 26, l = size * 0.55;
+        const ox = 40 + size + i * (W - size - 40) / 2 + (W - size - 40) / 4, oy = 50 + size - 40;
+        const r = 22, l = size * 0.5;
         g.fillStyle = '#59636e'; g.fillText(label, ox - 40, 64);
         g.strokeStyle = '#8c959f'; g.lineWidth = 1; g.beginPath(); g.moveTo(ox - 60, oy + r); g.lineTo(ox + 60, oy + r); g.stroke();
         g.strokeStyle = '#0969da'; g.lineWidth = 3; g.beginPath(); g.arc(ox, oy, r, 0, 2 * Math.PI); g.stroke();
@@ -516,7 +532,7 @@
       if (u === undefined) return;
       const limit = sc.max_control.length ? sc.max_control[0] : Math.max(1e-12, ...this.table.rows.map((r) => Math.abs(r[this.table.columns.indexOf(sc.controls[0])])));
       const f = Math.max(-1, Math.min(1, u / limit));
-      const y = H - 22, mid = W / 2, half = W / 2 - 60;
+      const left = 170, y = H - 22, half = (W - 20 - left) / 2, mid = left + half;
       g.strokeStyle = '#8c959f'; g.lineWidth = 1; g.strokeRect(mid - half, y, 2 * half, 12);
       g.fillStyle = '#1a7f37';
       g.fillRect(f >= 0 ? mid : mid + f * half, y, Math.abs(f) * half, 12);
@@ -537,7 +553,7 @@
     }
   }
 
-  function drawEllipse(g, X, Y, centre, S, scale) {
+  function drawEllipse(g, X, Y, centre, S, scale, width) {
     // 95% of a 2-D Gaussian lies within chi2(2) = 5.991 squared Mahalanobis distance.
     const a = S[0][0], b = S[0][1], d = S[1][1];
     const tr = (a + d) / 2, det = Math.sqrt(Math.max(0, ((a - d) / 2) ** 2 + b * b));
@@ -552,7 +568,8 @@
     g.fillStyle = 'rgba(76, 120, 168, 0.18)';
     g.strokeStyle = '#4c78a8';
     g.lineWidth = 1.5;
-    g.fill();
+    // An ellipse wider than the picture (a prediction that has lost the system) is only outlined.
+    if (k * Math.sqrt(l1) * scale < width / 2) g.fill();
     g.stroke();
     g.restore();
   }
