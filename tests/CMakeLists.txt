@@ -36,6 +36,7 @@ pilco_module_tests(opt pilco_opt)
 pilco_module_tests(scenario pilco_scenario)
 pilco_module_tests(train pilco_train)
 pilco_module_tests(learn pilco_learn)
+pilco_module_tests(report pilco_report)
 pilco_module_tests(contract pilco_lib)
 
 # ------------------------------------------------------------------------------------------------
