@@ -53,6 +53,7 @@ bool isEvaluateOutput(const std::string& name) {
 
 struct EvaluateOptions {
   std::string scenario;
+  std::vector<std::string> overrides;  ///< --set PATH=VALUE
   std::string model;
   std::string policy;
   std::string out;
@@ -71,7 +72,7 @@ int runEvaluate(const EvaluateOptions& options) {
     throw InvalidArgument("--out " + options.out + " is a run folder; its trial files would be replaced by "
                           "the evaluation's rollouts: choose another folder");
   }
-  Scenario scenario = loadScenario(options.scenario);
+  Scenario scenario = loadScenario(options.scenario, options.overrides);
   if (options.seed) scenario.seed = *options.seed;
   const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
   const auto policy = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
@@ -201,6 +202,7 @@ Command setupEvaluate(CLI::App& parent) {
       "The prediction starts from the scenario's start distribution (J averages over\n"
       "start.extra_means as well). Rollout k uses the seed pilco run gives trial k.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  addOverrideOption(*sub, options->overrides);
   sub->add_option("--model", options->model, "Dynamics model file (from pilco train)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "logging.hpp"
@@ -31,6 +32,7 @@ constexpr const char* kDescription = "Optimise the policy parameters on the lear
 
 struct LearnOptions {
   std::string scenario;
+  std::vector<std::string> overrides;  ///< --set PATH=VALUE
   std::string model;
   std::string policy;
   std::string out;
@@ -44,7 +46,7 @@ int runLearn(const LearnOptions& options) {
   const NamedPath out{"--out", options.out};
   refuseOutputThatIsAnInput(out, {{"SCENARIO", options.scenario}, {"--model", options.model}, {"--policy", options.policy}});
   requireWritableFile(out);
-  Scenario scenario = loadScenario(options.scenario);
+  Scenario scenario = loadScenario(options.scenario, options.overrides);
   if (options.seed) scenario.seed = *options.seed;
   const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
   std::unique_ptr<Policy> start;
@@ -119,6 +121,7 @@ Command setupLearn(CLI::App& parent) {
       "whatever the optimiser's status. Ctrl-C stops the optimisation and writes the best so far.\n"
       "Exit code 4 when not even the start policy can be evaluated on the model.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  addOverrideOption(*sub, options->overrides);
   sub->add_option("--model", options->model, "Dynamics model file (from pilco train)")
       ->required()
       ->check(CLI::ExistingFile);

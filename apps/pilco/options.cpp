@@ -64,4 +64,13 @@ CLI::Validator numberFrom(double min, double max, bool excludeMin) {
       range);
 }
 
+CLI::Option* addOverrideOption(CLI::App& sub, std::vector<std::string>& overrides) {
+  return sub.add_option("--set", overrides,
+                        "Change a setting of the scenario, e.g. --set learning.horizon=60 --set "
+                        "start.mean=[0,0] (repeatable; checked like the file; recorded in the effective scenario)")
+      ->type_name("PATH=VALUE")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 }  // namespace pilco::app

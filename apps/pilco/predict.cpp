@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "logging.hpp"
+#include "options.hpp"
 #include "output_paths.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/model_file.hpp"
@@ -27,6 +28,7 @@ constexpr const char* kDescription = "One-step predictions of a trained dynamics
 
 struct PredictOptions {
   std::string scenario;
+  std::vector<std::string> overrides;  ///< --set PATH=VALUE
   std::string model;
   std::vector<std::string> data;
   std::string inputs;
@@ -58,7 +60,7 @@ int runPredict(const PredictOptions& options) {
     refuseOutputThatIsAnInput(out, inputs);
     requireWritableFile(out);
   }
-  const Scenario sc = loadScenario(options.scenario);
+  const Scenario sc = loadScenario(options.scenario, options.overrides);
   const GpModel model = gpModelFromFile(sc, readModelFile(options.model), options.model);
   const auto names = modelInputNames(sc);
 
@@ -151,6 +153,7 @@ Command setupPredict(CLI::App& parent) {
       "With --inputs: predicts the model's targets at the rows of a CSV file whose columns are\n"
       "named as the model's inputs (the dynamics inputs, then the controls), to --out or stdout.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  addOverrideOption(*sub, options->overrides);
   sub->add_option("--model", options->model, "Model file (YAML, from pilco train)")->required()->check(CLI::ExistingFile);
   sub->add_option("--data", options->data, "Held-out trajectory files (CSV)")->expected(1, -1);
   sub->add_option("--inputs", options->inputs, "CSV file of model inputs")->check(CLI::ExistingFile);

@@ -31,6 +31,7 @@ constexpr const char* kDescription =
 
 struct RolloutOptions {
   std::string scenario;
+  std::vector<std::string> overrides;  ///< --set PATH=VALUE
   std::optional<std::uint64_t> seed;
   std::string out = "-";
   std::vector<double> start;
@@ -46,7 +47,7 @@ int runRollout(const RolloutOptions& options) {
     refuseOutputThatIsAnInput(out, {{"SCENARIO", options.scenario}, {"--actions", options.actions}, {"--policy", options.policy}});
     requireWritableFile(out);
   }
-  const Scenario scenario = loadScenario(options.scenario);
+  const Scenario scenario = loadScenario(options.scenario, options.overrides);
   const std::uint64_t seed = options.seed.value_or(scenario.seed);
   const Index horizon = options.horizon.value_or(scenario.learning.horizon);
 
@@ -97,6 +98,7 @@ Command setupRollout(CLI::App& parent) {
       "a policy file (--policy), and write the observed states, actions, latent (noise-free)\n"
       "states and costs as CSV.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  addOverrideOption(*sub, options->overrides);
   sub->add_option("--seed", options->seed, "Seed of the start state, noise and random actions (default: the scenario's seed)")
       ->check(seedNumber());
   sub->add_option("-o,--out", options->out, "Trajectory file to write (atomically); - for stdout")

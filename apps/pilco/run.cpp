@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "logging.hpp"
@@ -28,6 +29,7 @@ constexpr const char* kDescription = "Learn a controller from scratch: the full 
 
 struct RunCliOptions {
   std::string scenario;
+  std::vector<std::string> overrides;  ///< --set PATH=VALUE
   std::string out;
   std::string resume;
   std::optional<std::uint64_t> seed;
@@ -114,12 +116,14 @@ int runRun(const RunCliOptions& options) {
   RunSummary summary;
   if (!options.resume.empty()) {
     if (options.seed) throw InvalidArgument("--seed cannot be given with --resume: a run keeps its seed");
+    if (!options.overrides.empty())
+      throw InvalidArgument("--set cannot be given with --resume: a run keeps its settings (DIR/scenario.yaml)");
     run.directory = options.resume;
     run.iterations = options.iterations.value_or(0);
     log->info("resuming the run in {}", run.directory.string());
     summary = resumeRun(run);
   } else {
-    const Scenario scenario = loadScenario(options.scenario);
+    const Scenario scenario = loadScenario(options.scenario, options.overrides);
     run.seed = options.seed.value_or(scenario.seed);
     run.iterations = options.iterations.value_or(scenario.learning.iterations);
     run.directory = options.out.empty() ? "runs/" + scenario.name + "-seed" + std::to_string(run.seed) : options.out;
@@ -170,6 +174,7 @@ Command setupRun(CLI::App& parent) {
       "the previous model, a failed policy search keeps the previous policy, a rollout that\n"
       "fails keeps its steps so far; each is logged as a warning and recorded in the folder.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)");
+  addOverrideOption(*sub, options->overrides);
   sub->add_option("-o,--out", options->out, "Run folder (default: runs/<name>-seed<seed>)");
   sub->add_option("--resume", options->resume, "Continue the run in this folder")->check(CLI::ExistingDirectory);
   sub->add_option("--seed", options->seed, "Seed of the run (default: the scenario's)")->check(seedNumber());

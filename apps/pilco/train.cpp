@@ -29,6 +29,7 @@ constexpr const char* kDescription = "Train the GP dynamics model on trajectory 
 
 struct TrainOptions {
   std::string scenario;
+  std::vector<std::string> overrides;  ///< --set PATH=VALUE
   std::vector<std::string> data;
   std::string out;
   std::string init;
@@ -42,7 +43,7 @@ int runTrain(const TrainOptions& options) {
   const NamedPath out{"--out", options.out};
   refuseOutputThatIsAnInput(out, inputs);
   requireWritableFile(out);
-  const Scenario scenario = loadScenario(options.scenario);
+  const Scenario scenario = loadScenario(options.scenario, options.overrides);
   // Read everything before training, so that a bad file fails fast and nothing is written.
   std::vector<TrajectoryTable> tables;
   for (const auto& file : options.data) tables.push_back(readCsv(file));
@@ -92,6 +93,7 @@ Command setupTrain(CLI::App& parent) {
       "logs the noise, signal-to-noise ratio and objective of each output, and writes the model\n"
       "file atomically. A bad trajectory file fails before training and writes nothing.");
   sub->add_option("SCENARIO", options->scenario, "Scenario file (YAML)")->required();
+  addOverrideOption(*sub, options->overrides);
   sub->add_option("--data", options->data, "Trajectory files (CSV, as pilco rollout writes them)")
       ->required()
       ->expected(1, -1);

@@ -491,6 +491,7 @@ struct RunFile {
   std::uint64_t seed = 1;
   Index iterations = 1;
   bool stopWhenSolved = false;
+  std::vector<std::string> overrides;  ///< the --set texts the run started with
 };
 
 std::string formatRunFile(const RunFile& r) {
@@ -498,6 +499,9 @@ std::string formatRunFile(const RunFile& r) {
   w.comment("pilco run: what `pilco run --resume` continues with").beginMap();
   w.text("scenario", r.scenarioSource).unsignedInteger("seed", r.seed);
   w.integer("iterations", r.iterations).boolean("stop_when_solved", r.stopWhenSolved);
+  w.key("overrides").beginSeq(true);
+  for (const auto& o : r.overrides) w.text(o);
+  w.endSeq();
   return w.endMap().str();
 }
 
@@ -509,6 +513,8 @@ RunFile readRunFile(const fs::path& path) {
     r.seed = n["seed"].as<std::uint64_t>();
     r.iterations = n["iterations"].as<Index>();
     r.stopWhenSolved = n["stop_when_solved"].as<bool>();
+    if (n["overrides"])  // absent in folders of earlier versions
+      for (const auto& o : n["overrides"]) r.overrides.push_back(o.as<std::string>());
     return r;
   } catch (const YAML::Exception& e) {
     throw IoError(path.string() + ": not a pilco run file: " + e.what());
@@ -585,7 +591,7 @@ RunSummary startRun(const Scenario& scenario, const std::string& scenarioSource,
   writeFileAtomically(dir / "scenario.yaml", effectiveYaml(used));
   // Written last: a folder with run.yaml is a run that can be resumed.
   writeFileAtomically(dir / "run.yaml",
-                      formatRunFile({scenarioSource, opt.seed, opt.iterations, opt.stopWhenSolved}));
+                      formatRunFile({scenarioSource, opt.seed, opt.iterations, opt.stopWhenSolved, scenario.overrides}));
   Scenario sc = loadScenario(dir / "scenario.yaml");  // what a resumed run will see
   sc.seed = opt.seed;
   return Run(std::move(sc), opt).execute({});

@@ -13,6 +13,7 @@
 #include "pilco/io/yaml_input.hpp"
 #include "pilco/moments/trig.hpp"
 #include "pilco/scenario/limits.hpp"
+#include "pilco/scenario/overrides.hpp"
 #include "pilco/scenario/registry.hpp"
 
 namespace pilco {
@@ -351,7 +352,27 @@ std::string scenarioJsonSchema() {
                             "https://pilco.invalid/schemas/scenario.schema.json", rules);
 }
 
-Scenario parseScenario(const std::string& text, const std::string& source) {
+namespace {
+
+Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source);
+
+/// A spec message about `source` without its "source:line:column: " (an override's node has
+/// no place in the file).
+std::string withoutLocation(const std::string& message, const std::string& source) {
+  if (!message.starts_with(source + ":")) return message;
+  std::size_t at = source.size() + 1;
+  for (int part = 0; part < 2 && at < message.size() && std::isdigit(static_cast<unsigned char>(message[at])); ++part) {
+    while (at < message.size() && std::isdigit(static_cast<unsigned char>(message[at]))) ++at;
+    if (at < message.size() && message[at] == ':') ++at;
+  }
+  while (at < message.size() && message[at] == ' ') ++at;
+  return message.substr(at);
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& overrides) {
   YAML::Node raw;
   try {
     raw = loadYamlDocument(text, source);
@@ -361,6 +382,34 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   if (!raw.IsDefined() || raw.IsNull()) {
     throw spec::InputError(source + ": the file is empty; expected a scenario (see `pilco schema`)");
   }
+  if (overrides.empty()) return scenarioFromDocument(raw, source);
+  // The file alone first, so that its own errors point into it.
+  (void)scenarioFromDocument(raw, source);
+  YAML::Node changed = YAML::Clone(raw);
+  std::string applied;
+  for (const std::string& text : overrides) {
+    const ScenarioOverride o = parseOverride(text);
+    applyOverride(changed, o);
+    try {
+      (void)spec::validate(changed, scenarioSpec(), source);
+    } catch (const spec::InputError& e) {
+      throw spec::InputError("--set " + o.text + ": " + withoutLocation(e.what(), source));
+    }
+    applied += (applied.empty() ? "" : ", ") + ("--set " + o.text);
+  }
+  Scenario sc;
+  try {
+    sc = scenarioFromDocument(changed, source);
+  } catch (const spec::InputError& e) {
+    throw spec::InputError(std::string(e.what()) + " (with " + applied + ")");
+  }
+  sc.overrides = overrides;
+  return sc;
+}
+
+namespace {
+
+Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) {
   YAML::Node eff = spec::validate(raw, scenarioSpec(), source);
   const Checker check{source, raw};
 
@@ -574,9 +623,11 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   return sc;
 }
 
-Scenario loadScenario(const std::filesystem::path& path) {
+}  // namespace
+
+Scenario loadScenario(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   // Filesystem failures (missing, unreadable, a directory, too large) are IoErrors naming the path.
-  return parseScenario(readFile(path, kMaxScenarioFileBytes), path.string());
+  return parseScenario(readFile(path, kMaxScenarioFileBytes), path.string(), overrides);
 }
 
 std::string effectiveYaml(const Scenario& scenario) {

@@ -77,6 +77,7 @@ struct LearningSettings {
 
 struct Scenario {
   std::string source;  ///< the file it was read from (for messages)
+  std::vector<std::string> overrides;  ///< the --set PATH=VALUE texts applied, in order
   std::string name;
   std::uint64_t seed = 1;
 
@@ -122,9 +123,12 @@ std::string scenarioJsonSchema();
 
 /// Reads and checks a scenario file. Throws spec::InputError (an InvalidArgument) naming the
 /// file, line, column and field of the first problem, or when the file cannot be read.
-Scenario loadScenario(const std::filesystem::path& path);
+/// With `overrides` (--set PATH=VALUE, overrides.hpp), the file must be valid by itself, then
+/// each override is applied and checked in turn; their errors name the override.
+Scenario loadScenario(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 /// The same from text; `source` names it in messages.
-Scenario parseScenario(const std::string& text, const std::string& source);
+Scenario parseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& overrides = {});
 
 /// The effective scenario as YAML text, with a header comment.
 std::string effectiveYaml(const Scenario& scenario);
