@@ -34,6 +34,8 @@ Command setupLearn(CLI::App& parent);
 Command setupEvaluate(CLI::App& parent);
 Command setupRun(CLI::App& parent);
 Command setupReport(CLI::App& parent);
+Command setupSweep(CLI::App& parent);
+Command setupSummary(CLI::App& parent);
 Command setupCheckGradients(CLI::App& parent);
 
 }  // namespace pilco::app

@@ -6,12 +6,15 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "command.hpp"
+#include "options.hpp"
+#include "pilco/core/parallel.hpp"
 #include "logging.hpp"
 #include "pilco/core/allocator.hpp"
 #include "pilco/core/error.hpp"
@@ -77,6 +80,11 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", logLevel, "Verbosity of the log messages on stderr")
       ->check(CLI::IsMember(logLevelNames()))
       ->capture_default_str();
+  std::optional<int> threads;
+  app.add_option("--threads", threads,
+                 "Threads of pilco's own pool (default " + std::to_string(pilco::availableThreads()) +
+                     " here: PILCO_THREADS, else SLURM_CPUS_PER_TASK, else the CPUs this process may use)")
+      ->check(wholeNumberFrom(1, 4096));
   // Global options are also accepted after the subcommand's name.
   app.fallthrough();
   // At most one subcommand; "none" is reported below, after CLI11 has named any unknown
@@ -87,7 +95,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       setupCheck(app),  setupList(app),  setupSchema(app),   setupRollout(app),
       setupTrain(app),  setupPredict(app), setupLearn(app), setupEvaluate(app), setupRun(app),
-      setupReport(app), setupCheckGradients(app),
+      setupReport(app), setupSweep(app), setupSummary(app), setupCheckGradients(app),
   };
 
   try {
@@ -99,6 +107,7 @@ int main(int argc, char** argv) {
   }
 
   initLogging(logLevel);
+  if (threads) pilco::setParallelThreads(*threads);
   for (const auto& command : commands) {
     if (command.app->parsed()) return finishStandardOutput(command.app->get_name(), runGuarded(command));
   }

@@ -36,6 +36,7 @@ struct RunCliOptions {
   std::optional<Index> iterations;
   bool stopWhenSolved = false;
   bool report = false;
+  bool continueRun = false;
 };
 
 std::string seconds(double s) {
@@ -103,6 +104,32 @@ class ConsoleObserver final : public RunObserver {
   bool headerPrinted_ = false;
 };
 
+std::string joinedOverrides(const std::vector<std::string>& overrides) {
+  std::string out;
+  for (const auto& o : overrides) out += (out.empty() ? "" : " --set ") + o;
+  return out;
+}
+
+/// Reports how the run ended; its exit code.
+int finish(const RunSummary& summary, const RunOptions& run, spdlog::logger& log) {
+  switch (summary.status) {
+    case RunStatus::Interrupted:
+      log.warn("interrupted after {}, everything finished is saved; continue with `pilco run --resume {}`",
+                counted(summary.trials.size(), "trial"), run.directory.string());
+      return kInterrupted;
+    case RunStatus::Solved:
+    case RunStatus::Completed:
+      break;
+  }
+  if (summary.firstSolved)
+    log.info("first solved at trial {}; {} in {}, {:.1f} s", *summary.firstSolved, counted(summary.trials.size(), "trial"),
+              run.directory.string(), summary.seconds);
+  else
+    log.info("not solved in {}; results in {}, {:.1f} s", counted(summary.trials.size(), "trial"), run.directory.string(),
+              summary.seconds);
+  return kSuccess;
+}
+
 int runRun(const RunCliOptions& options) {
   auto log = logger("run");
   if (options.resume.empty() == options.scenario.empty())
@@ -127,6 +154,18 @@ int runRun(const RunCliOptions& options) {
     run.seed = options.seed.value_or(scenario.seed);
     run.iterations = options.iterations.value_or(scenario.learning.iterations);
     run.directory = options.out.empty() ? "runs/" + scenario.name + "-seed" + std::to_string(run.seed) : options.out;
+    if (options.continueRun && std::filesystem::exists(run.directory / "run.yaml")) {
+      // The same run started before (a sweep's job run again): resume it, or end at once when
+      // it is finished. Another run in the folder is refused.
+      const RunRecord held = readRunRecord(run.directory);
+      if (held.seed != run.seed || held.overrides != scenario.overrides)
+        throw InvalidArgument(run.directory.string() + " holds another run (seed " + std::to_string(held.seed) +
+                              (held.overrides.empty() ? std::string() : ", --set " + joinedOverrides(held.overrides)) +
+                              "); --continue resumes only the same run");
+      run.iterations = options.iterations.value_or(0);
+      log->info("continuing the run in {}", run.directory.string());
+      return finish(resumeRun(run), run, *log);
+    }
     const NamedPath folder{"--out", run.directory};
     refuseInputsInOutputFolder(folder, {{"SCENARIO", options.scenario}}, isRunFolderFile);
     requireWritableFolder(folder);
@@ -135,22 +174,7 @@ int runRun(const RunCliOptions& options) {
               run.seed, run.directory.string());
     summary = startRun(scenario, options.scenario, run);
   }
-  switch (summary.status) {
-    case RunStatus::Interrupted:
-      log->warn("interrupted after {}, everything finished is saved; continue with `pilco run --resume {}`",
-                counted(summary.trials.size(), "trial"), run.directory.string());
-      return kInterrupted;
-    case RunStatus::Solved:
-    case RunStatus::Completed:
-      break;
-  }
-  if (summary.firstSolved)
-    log->info("first solved at trial {}; {} in {}, {:.1f} s", *summary.firstSolved, counted(summary.trials.size(), "trial"),
-              run.directory.string(), summary.seconds);
-  else
-    log->info("not solved in {}; results in {}, {:.1f} s", counted(summary.trials.size(), "trial"), run.directory.string(),
-              summary.seconds);
-  return kSuccess;
+  return finish(summary, run, *log);
 }
 
 }  // namespace
@@ -182,6 +206,9 @@ Command setupRun(CLI::App& parent) {
                   "Learning iterations N (default: learning.iterations; with --resume: extend the run)")
       ->check(wholeNumberFrom(1, limits::kMaxIterations));
   sub->add_flag("--stop-when-solved", options->stopWhenSolved, "End the run after the first solved trial");
+  sub->add_flag("--continue", options->continueRun,
+                "If --out already holds this run (same seed and --set), resume it; a finished run ends at "
+                "once (what a sweep's jobs do, so that a sweep can be run again)");
   sub->add_flag("--report", options->report,
                 "Rewrite DIR/report.html (pilco report) after every trial, to watch the run in a browser");
   return {sub, [options] { return runRun(*options); }};

@@ -8,7 +8,7 @@ pilco=$1
 case_name=$2
 arg=${3:-}
 
-available=(check list schema rollout train predict learn evaluate run report check-gradients)
+available=(check list schema rollout train predict learn evaluate run report sweep summary check-gradients)
 out=$(mktemp)
 err=$(mktemp)
 work=$(mktemp -d)

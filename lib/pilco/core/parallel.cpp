@@ -1,5 +1,7 @@
 #include "pilco/core/parallel.hpp"
 
+#include <sched.h>
+
 #include <atomic>
 #include <condition_variable>
 #include <cstdlib>
@@ -7,6 +9,8 @@
 #include <mutex>
 #include <thread>
 #include <vector>
+
+#include "pilco/core/error.hpp"
 
 namespace pilco {
 namespace {
@@ -96,9 +100,29 @@ class Pool {
   bool stop_ = false;
 };
 
+std::atomic<int>& requestedThreads() {
+  static std::atomic<int> requested{0};
+  return requested;
+}
+
+int wholeNumberFrom(const char* name) {
+  const char* text = std::getenv(name);
+  if (text == nullptr) return 0;
+  char* end = nullptr;
+  const long n = std::strtol(text, &end, 10);
+  return end != text && *end == '\0' && n >= 1 && n <= 4096 ? static_cast<int>(n) : 0;
+}
+
 int defaultThreads() {
-  if (const char* env = std::getenv("PILCO_THREADS")) {
-    const int n = std::atoi(env);
+  if (const int n = requestedThreads().load(); n >= 1) return n;
+  if (const int n = wholeNumberFrom("PILCO_THREADS"); n >= 1) return n;
+  // A Slurm task gets its CPUs through --cpus-per-task; the affinity mask covers the rest
+  // (taskset, cgroups, other batch systems).
+  if (const int n = wholeNumberFrom("SLURM_CPUS_PER_TASK"); n >= 1) return n;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) {
+    const int n = CPU_COUNT(&set);
     if (n >= 1) return n;
   }
   const unsigned hw = std::thread::hardware_concurrency();
@@ -113,6 +137,13 @@ Pool& pool() {
 }  // namespace
 
 int parallelThreads() { return pool().size(); }
+
+int availableThreads() { return defaultThreads(); }
+
+void setParallelThreads(int threads) {
+  if (threads < 1) throw InvalidArgument("the thread count must be at least 1");
+  requestedThreads() = threads;
+}
 
 void parallelFor(Index count, const std::function<void(Index)>& task) {
   if (count <= 0) return;

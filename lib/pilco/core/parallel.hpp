@@ -13,8 +13,15 @@ namespace pilco {
 /// Exceptions thrown by tasks are rethrown in the caller (the first one).
 void parallelFor(Index count, const std::function<void(Index)>& task);
 
-/// Number of threads parallelFor uses (workers + caller); PILCO_THREADS overrides the default
-/// (all hardware threads).
+/// Number of threads parallelFor uses (workers + caller): setParallelThreads's, else
+/// PILCO_THREADS, else SLURM_CPUS_PER_TASK, else the CPUs the process may run on (its
+/// affinity mask), else all hardware threads. Fixed at the first parallelFor.
 int parallelThreads();
+
+/// The count parallelThreads would choose, without starting the pool.
+int availableThreads();
+
+/// Sets the thread count (the --threads option); only before the first parallelFor.
+void setParallelThreads(int threads);
 
 }  // namespace pilco

@@ -486,15 +486,7 @@ class Run {
   std::vector<TrialRecord> records_;
 };
 
-struct RunFile {
-  std::string scenarioSource;
-  std::uint64_t seed = 1;
-  Index iterations = 1;
-  bool stopWhenSolved = false;
-  std::vector<std::string> overrides;  ///< the --set texts the run started with
-};
-
-std::string formatRunFile(const RunFile& r) {
+std::string formatRunRecord(const RunRecord& r) {
   YamlWriter w;
   w.comment("pilco run: what `pilco run --resume` continues with").beginMap();
   w.text("scenario", r.scenarioSource).unsignedInteger("seed", r.seed);
@@ -505,10 +497,10 @@ std::string formatRunFile(const RunFile& r) {
   return w.endMap().str();
 }
 
-RunFile readRunFile(const fs::path& path) {
+RunRecord readRunYaml(const fs::path& path) {
   try {
     const YAML::Node n = YAML::Load(readFile(path));
-    RunFile r;
+    RunRecord r;
     r.scenarioSource = n["scenario"].as<std::string>();
     r.seed = n["seed"].as<std::uint64_t>();
     r.iterations = n["iterations"].as<Index>();
@@ -522,6 +514,8 @@ RunFile readRunFile(const fs::path& path) {
 }
 
 }  // namespace
+
+RunRecord readRunRecord(const fs::path& folder) { return readRunYaml(folder / "run.yaml"); }
 
 std::unique_ptr<Policy> initialPolicy(const Scenario& scenario, std::uint64_t seed) {
   Rng rng = streamRng(seed, kInitialPolicyStream);
@@ -591,7 +585,7 @@ RunSummary startRun(const Scenario& scenario, const std::string& scenarioSource,
   writeFileAtomically(dir / "scenario.yaml", effectiveYaml(used));
   // Written last: a folder with run.yaml is a run that can be resumed.
   writeFileAtomically(dir / "run.yaml",
-                      formatRunFile({scenarioSource, opt.seed, opt.iterations, opt.stopWhenSolved, scenario.overrides}));
+                      formatRunRecord({scenarioSource, opt.seed, opt.iterations, opt.stopWhenSolved, scenario.overrides}));
   Scenario sc = loadScenario(dir / "scenario.yaml");  // what a resumed run will see
   sc.seed = opt.seed;
   return Run(std::move(sc), opt).execute({});
@@ -603,10 +597,10 @@ RunSummary resumeRun(RunOptions options) {
     throw IoError(dir.string() + " is not a pilco run folder (it has no run.yaml)");
   const FolderLock lock(dir);
   if (options.observer != nullptr) options.observer->started(dir);
-  RunFile run = readRunFile(dir / "run.yaml");
+  RunRecord run = readRunRecord(dir);
   if (options.iterations > 0 && options.iterations != run.iterations) {
     run.iterations = options.iterations;
-    writeFileAtomically(dir / "run.yaml", formatRunFile(run));
+    writeFileAtomically(dir / "run.yaml", formatRunRecord(run));
   }
   options.seed = run.seed;
   options.iterations = run.iterations;

@@ -53,6 +53,18 @@ struct TrialRecord {
   Index optimiserIterations = 0, evaluations = 0;
 };
 
+/// What run.yaml records: how the run was started, what `--resume` continues with.
+struct RunRecord {
+  std::string scenarioSource;  ///< the scenario file as given to pilco run
+  std::uint64_t seed = 1;
+  Index iterations = 1;
+  bool stopWhenSolved = false;
+  std::vector<std::string> overrides;  ///< the --set texts the run started with
+};
+
+/// The run.yaml of a run folder. Throws IoError naming the file when it is missing or not one.
+RunRecord readRunRecord(const std::filesystem::path& folder);
+
 /// What a run reports while it works (every method may be left as is).
 class RunObserver {
  public:
