@@ -15,6 +15,7 @@
 #include "output_paths.hpp"
 #include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/core/parallel.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/report/html_report.hpp"
 #include "pilco/scenario/limits.hpp"
@@ -62,7 +63,7 @@ class ConsoleObserver final : public RunObserver {
   void started(const std::filesystem::path& folder) override {
     folder_ = folder;
     addLogFile(folder / "run.log");
-    log_->info("pilco {} in {}", PILCO_VERSION, folder.string());
+    log_->info("pilco {} in {}, {}", PILCO_VERSION, folder.string(), counted(parallelThreads(), "thread"));
     if (report_) log_->info("the report is rewritten after every trial: {}", (folder / "report.html").string());
   }
   void info(const std::string& message) override { log_->info("{}", message); }

@@ -738,6 +738,123 @@ assert d["kind"] == "evaluate" and [t["trial"] for t in d["trajectories"]] == [0
     run report "$work/ev" --scenario "$work/small.yaml"
     expect_code 0
     ;;
+  sweep-parallel | sweep-slurm)
+    # A sweep of 2 settings x 2 seeds of a short pendulum run, through GNU parallel or a
+    # single-node Slurm started here; the summary; a sweep run again continues; another sweep
+    # into the same folder is refused.
+    cat >"$work/sweep.yaml" <<SWEEP
+# two horizons x two seeds
+scenarios: [$PWD/configs/pendulum.yaml]
+seeds: [1, 2]
+set: {learning.optimiser.max_iterations: 5}
+grid:
+  learning.horizon: [10, 15]
+iterations: 2
+SWEEP
+    if [[ $case_name == sweep-slurm ]]; then
+      tests/sweep/slurm_cluster.sh start "$work/slurm" >"$work/slurm.env" || fail "the Slurm cluster did not start"
+      trap 'tests/sweep/slurm_cluster.sh stop "$work/slurm"; rm -rf "$out" "$err" "$work"' EXIT
+      # shellcheck disable=SC1091
+      source "$work/slurm.env"
+      run sweep "$work/sweep.yaml" --out "$work/s" --scheduler slurm --wait -j 1
+      expect_code 0
+      # One job at a time gets every core: the task's CPUs, through SLURM_CPUS_PER_TASK.
+      grep -q "cpus-per-task=$(nproc)" "$work/s/slurm.sbatch" || fail "the array script asks for other CPUs"
+      grep -q ", $(nproc) thread" "$work/s/runs/pendulum-horizon-10-seed1/run.log" \
+        || fail "the Slurm task did not run with its CPUs: $(head -2 "$work/s/runs/pendulum-horizon-10-seed1/run.log")"
+      ls "$work/s/logs"/slurm-*_4.out >/dev/null 2>&1 || fail "no output of array task 4"
+    else
+      run sweep "$work/sweep.yaml" --out "$work/s" -j 2
+      expect_code 0
+      [[ $(wc -l <"$work/s/parallel.log") -eq 5 ]] || fail "GNU parallel did not run 4 jobs: $(cat "$work/s/parallel.log")"
+    fi
+    [[ $(wc -l <"$work/s/jobs.txt") -eq 4 ]] || fail "jobs.txt does not hold 4 jobs"
+    for job in pendulum-horizon-10-seed1 pendulum-horizon-10-seed2 pendulum-horizon-15-seed1 pendulum-horizon-15-seed2; do
+      [[ -f $work/s/runs/$job/policy_002.yaml ]] || fail "job $job did not finish"
+      grep -q "overrides: \[learning.optimiser.max_iterations=5, learning.horizon=" "$work/s/runs/$job/run.yaml" \
+        || fail "$job's run.yaml does not record its overrides"
+    done
+    grep -q "^  horizon: 15$" "$work/s/runs/pendulum-horizon-15-seed2/scenario.yaml" || fail "the override is not in the effective scenario"
+    # The summary: two configurations of two finished runs each; their final costs are the runs'.
+    python3 - "$work/s/summary.csv" "$work/s/runs" <<'PY' || fail "the summary does not describe the runs"
+import csv, os, sys
+rows = {r["configuration"]: r for r in csv.DictReader(open(sys.argv[1]))}
+assert sorted(rows) == ["pendulum-horizon-10", "pendulum-horizon-15"], rows.keys()
+for name, r in rows.items():
+    assert (r["runs"], r["counted"]) == ("2", "2"), r
+    finals = []
+    for seed in (1, 2):
+        trials = [l for l in open(os.path.join(sys.argv[2], f"{name}-seed{seed}", "trials.csv")) if not l.startswith("#")]
+        header = trials[0].strip().split(",")
+        finals.append(float(trials[-1].strip().split(",")[header.index("real_cost")]))
+    assert abs(float(r["final_real_cost_median"]) - sum(finals) / 2) < 1e-9 * abs(sum(finals)), (r, finals)
+    solved = int(r["solved"])
+    assert 0 <= solved <= 2 and float(r["success_low"]) <= solved / 2 <= float(r["success_high"]), r
+PY
+    run summary "$work/s/runs/pendulum-horizon-10-seed1" "$work/s/runs/pendulum-horizon-10-seed2" --out "$work/two.csv"
+    expect_code 0
+    grep -q "^pendulum-horizon-10,2,2," "$work/two.csv" || fail "pilco summary of two run folders"
+    # Run again: every run is finished, nothing is redone.
+    before=$(stat -c %Y "$work/s/runs/pendulum-horizon-15-seed1/policy_002.yaml")
+    if [[ $case_name == sweep-parallel ]]; then
+      run sweep "$work/sweep.yaml" --out "$work/s" -j 2
+      expect_code 0
+      grep -q "continuing the sweep" "$err" || fail "the sweep run again does not say it continues"
+      [[ $(stat -c %Y "$work/s/runs/pendulum-horizon-15-seed1/policy_002.yaml") == "$before" ]] || fail "a finished run was redone"
+      grep -q "continuing the run" "$work/s/logs/pendulum-horizon-15-seed1.err" || fail "the job did not continue its run"
+    fi
+    # Another sweep into the same folder is refused before anything runs.
+    sed 's/\[10, 15\]/[10, 20]/' "$work/sweep.yaml" >"$work/other.yaml"
+    run sweep "$work/other.yaml" --out "$work/s" -j 2
+    expect_code 2
+    grep -q "holds another sweep" "$err" || fail "a second sweep into the folder is not refused"
+    [[ ! -e $work/s/runs/pendulum-horizon-20-seed1 ]] || fail "the refused sweep started a job"
+    ;;
+  sweep-bad)
+    # Bad sweep files: a clear error naming the file and field, and nothing is started.
+    check_bad_sweep() {  # expected message, then the sweep file's lines
+      local expected=$1
+      shift
+      printf '%s\n' "$@" >"$work/bad.yaml"
+      run sweep "$work/bad.yaml" --out "$work/never" --scheduler none
+      expect_code 2
+      grep -qF -- "$expected" "$err" || fail "'$expected' not in: $(cat "$err")"
+      [[ ! -e $work/never ]] || fail "a bad sweep wrote its folder"
+    }
+    scen="scenarios: [$PWD/configs/pendulum.yaml]"
+    check_bad_sweep "bad.yaml:2:1: field 'seed': unknown field; allowed here:" "$scen" "seed: [1]"
+    check_bad_sweep "field 'seeds' is required" "$scen"
+    check_bad_sweep "bad.yaml:2:8: field 'seeds': the list is empty" "$scen" "seeds: []"
+    check_bad_sweep "field 'seeds': a seed appears twice" "$scen" "seeds: [1, 1]"
+    check_bad_sweep "field 'seeds': expected a seed (a whole number from 0), got '-1'" "$scen" "seeds: [-1]"
+    check_bad_sweep "field 'grid.learning.horizon': expected a non-empty list of values" "$scen" "seeds: [1]" \
+      "grid: {learning.horizon: []}"
+    check_bad_sweep "--set learning.horizn=10: field 'learning.horizn': unknown field (did you mean 'horizon'?)" \
+      "$scen" "seeds: [1]" "grid: {learning.horizn: [10]}"
+    check_bad_sweep "--set learning.horizon=0: field 'learning.horizon': expected an integer >= 1" \
+      "$scen" "seeds: [1]" "set: {learning.horizon: 0}"
+    check_bad_sweep "two jobs are named 'pendulum-seed1'" "scenarios: [$PWD/configs/pendulum.yaml, $PWD/configs/pendulum.yaml]" \
+      "seeds: [1]"
+    check_bad_sweep "two jobs are named 'pendulum-description-a_b-seed1'" "$scen" "seeds: [1]" \
+      "grid: {description: ['a b', 'a?b']}"
+    check_bad_sweep "bad.yaml:1:13: field 'scenarios': cannot open '$work/missing.yaml': No such file or directory" \
+      "scenarios: [missing.yaml]" "seeds: [1]"
+    check_bad_sweep "field 'variants.0.set': expected a map of PATH: VALUE" "$scen" "seeds: [1]" "variants: [{name: a, set: 3}]"
+    # --set on the command line: the same checks, recorded in run.yaml; --resume refuses --set.
+    run check configs/pendulum.yaml --set learning.horizn=3
+    expect_code 2
+    grep -q -- "--set learning.horizn=3: field 'learning.horizn': unknown field (did you mean 'horizon'?)" "$err" \
+      || fail "an unknown --set path is not explained"
+    run check configs/pendulum.yaml --set learning.horizon=abc
+    expect_code 2
+    grep -q -- "--set learning.horizon=abc: field 'learning.horizon': expected an integer" "$err" || fail "a bad --set value"
+    run check configs/pendulum.yaml --set horizon
+    expect_code 2
+    grep -q -- "--set horizon: expected PATH=VALUE" "$err" || fail "a --set without '='"
+    run check configs/pendulum.yaml --set start.mean.1=0.5 --set learning.horizon=12
+    expect_code 0
+    grep -q "^  mean: \[0, 0.5\]$" "$out" && grep -q "^  horizon: 12$" "$out" || fail "check --set does not print the result"
+    ;;
   *)
     echo "unknown test case '$case_name'" >&2
     exit 2

@@ -7,6 +7,7 @@
 
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
+#include "pilco/io/io_error.hpp"
 #include "pilco/io/yaml_input.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/scenario.hpp"
@@ -222,6 +223,8 @@ SweepPlan readSweepPlan(const fs::path& path) {
       std::string name;
       try {
         name = loadScenario(file, overrides).name;
+      } catch (const IoError& e) {
+        r.fail(at, "scenarios", e.what());
       } catch (const Error& e) {
         r.fail(s.at, "", "the job" + std::string(s.suffix.empty() ? "" : " '" + s.suffix.substr(1) + "'") + " of " +
                              file.string() + " is invalid: " + e.what());
@@ -272,7 +275,8 @@ std::string slurmScript(const SweepPlan& plan, const fs::path& folder, int cpus)
   s += "set -euo pipefail\n";
   s += "line=$(sed -n \"${SLURM_ARRAY_TASK_ID}p\" " + shellQuoted(jobs) + ")\n";
   s += "[[ -n $line ]] || { echo \"no job ${SLURM_ARRAY_TASK_ID} in " + jobs + "\" >&2; exit 2; }\n";
-  s += "# pilco's threads follow SLURM_CPUS_PER_TASK.\n";
+  s += "# pilco's threads: the task's CPUs.\n";
+  s += "export PILCO_THREADS=${SLURM_CPUS_PER_TASK:-" + std::to_string(cpus) + "}\n";
   s += "exec bash -c \"$line\"\n";
   return s;
 }
