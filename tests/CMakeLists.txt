@@ -37,6 +37,7 @@ pilco_module_tests(scenario pilco_scenario)
 pilco_module_tests(train pilco_train)
 pilco_module_tests(learn pilco_learn)
 pilco_module_tests(report pilco_report)
+pilco_module_tests(sweep pilco_sweep)
 pilco_module_tests(contract pilco_lib)
 
 # ------------------------------------------------------------------------------------------------
