@@ -1,7 +1,7 @@
 # One library per concept; dependencies only point down:
 #   core <- moments <- gp <- policy ; moments <- cost ; {gp, policy, cost} <- propagation
 #   core <- plant ; core <- io (yaml-cpp) ; core <- opt (Ipopt) ; {propagation, plant, io} <- scenario
-#   {scenario, opt} <- train (the dynamics model from trajectories) <- learn <- {report, sweep}
+#   {scenario, opt} <- train (the dynamics model from trajectories) <- learn <- sweep <- report
 
 # DEPS: what the module's public headers expose; PRIVATE_DEPS: what only its sources use.
 # Helpers that are not the module's API live in pilco/<module>/internal/.
@@ -33,8 +33,8 @@ pilco_module(opt DEPS pilco_core PRIVATE_DEPS PkgConfig::IPOPT ${CMAKE_DL_LIBS})
 pilco_module(scenario DEPS pilco_propagation pilco_plant pilco_io yaml-cpp)
 pilco_module(train DEPS pilco_scenario pilco_opt)
 pilco_module(learn DEPS pilco_train yaml-cpp)
-pilco_module(report DEPS pilco_learn PRIVATE_DEPS yaml-cpp)
 pilco_module(sweep DEPS pilco_learn PRIVATE_DEPS yaml-cpp)
+pilco_module(report DEPS pilco_sweep PRIVATE_DEPS yaml-cpp)
 
 # The report page's charting libraries (pinned npm packages, fetched at configure time) and
 # its own script and style sheet, embedded into pilco_report.

@@ -132,9 +132,9 @@ pilco_web_asset(PLAYWRIGHT playwright-core 1.66.0
   56302d9afa08d04e6835879ab3b978b153726ebd90d1f5baed82d019d5d0818bc6e185760e2bed48345a2a756e26e45886a13a941b3f31babb0741442eea528c
   index.js)
 get_filename_component(playwright_dir ${PLAYWRIGHT_FILE} DIRECTORY)
-add_test(NAME "browser: the report of a run and of an evaluation draws every chart and animates in Chromium"
+add_test(NAME "browser: reports of a run, an evaluation and a summary draw every chart and animate in Chromium"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_test.sh $<TARGET_FILE:pilco> ${playwright_dir}
                  ${CMAKE_BINARY_DIR}/report-screenshots
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties("browser: the report of a run and of an evaluation draws every chart and animates in Chromium"
+set_tests_properties("browser: reports of a run, an evaluation and a summary draw every chart and animate in Chromium"
                      PROPERTIES LABELS browser TIMEOUT 300)

@@ -12,6 +12,7 @@
 #include "logging.hpp"
 #include "output_paths.hpp"
 #include "pilco/io/atomic_file.hpp"
+#include "pilco/report/html_report.hpp"
 #include "pilco/sweep/run_statistics.hpp"
 #include "summary.hpp"
 
@@ -27,6 +28,7 @@ constexpr const char* kDescription =
 struct SummaryOptions {
   std::vector<std::string> folders;
   std::string out;
+  std::string report;
 };
 
 std::string number(double x, const char* format = "%.3g") {
@@ -63,10 +65,16 @@ void printSummaryTable(const std::vector<ConfigurationSummary>& summaries) {
   std::printf("median (quartiles); solved/counted: a run still going counts once it is solved or finished\n");
 }
 
+std::vector<fs::path> runFoldersOf(const std::vector<std::string>& folders) {
+  std::vector<fs::path> runs;
+  for (const auto& folder : folders)
+    for (const fs::path& run : runFoldersIn(folder)) runs.push_back(run);
+  return runs;
+}
+
 std::vector<ConfigurationSummary> summariseFolders(const std::vector<std::string>& folders) {
   std::vector<RunOutcome> runs;
-  for (const auto& folder : folders)
-    for (const fs::path& run : runFoldersIn(folder)) runs.push_back(readRunOutcome(run));
+  for (const fs::path& run : runFoldersOf(folders)) runs.push_back(readRunOutcome(run));
   return summarise(runs);
 }
 
@@ -79,11 +87,16 @@ int runSummary(const SummaryOptions& options) {
   if (out.empty() && options.folders.size() == 1 && fs::exists(fs::path(options.folders[0]) / "sweep.yaml", ec))
     out = fs::path(options.folders[0]) / "summary.csv";
   if (!out.empty()) requireWritableFile({"--out", out});
+  if (!options.report.empty()) requireWritableFile({"--report", options.report});
   const auto summaries = summariseFolders(options.folders);
   printSummaryTable(summaries);
   if (!out.empty()) {
     writeFileAtomically(out, summaryCsv(summaries));
     log->info("summary written to {}", out.string());
+  }
+  if (!options.report.empty()) {
+    writeFileAtomically(options.report, reportHtml(summaryData(runFoldersOf(options.folders))));
+    log->info("report written to {} (open it in a web browser)", options.report);
   }
   return kSuccess;
 }
@@ -104,6 +117,9 @@ Command setupSummary(CLI::App& parent) {
       "CSV goes to --out, or to DIR/summary.csv for one sweep folder.");
   sub->add_option("DIR", options->folders, "Run folders or sweep folders")->required()->check(CLI::ExistingDirectory);
   sub->add_option("-o,--out", options->out, "CSV file to write (default: DIR/summary.csv for one sweep folder)");
+  sub->add_option("--report", options->report,
+                  "Also write an HTML page: per configuration, the median and quartile band of the real cost "
+                  "per trial, and the success rate with its interval");
   return {sub, [options] { return runSummary(*options); }};
 }
 

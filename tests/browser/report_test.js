@@ -3,7 +3,8 @@
 // animation advancing when played, the trial picker redrawing the charts. Keeps screenshots.
 //
 //   node report_test.js PLAYWRIGHT_CORE_DIR CHROMIUM OUT_DIR REPORT.html[:KIND] ...
-// KIND is "run" (default) or "evaluate" (a report of a pilco evaluate folder).
+// KIND is "run" (default), "evaluate" (a report of a pilco evaluate folder) or "summary"
+// (pilco summary --report).
 'use strict';
 
 const fs = require('fs');
@@ -35,6 +36,23 @@ async function marksIn(page, chart) {
 async function waitReady(page) {
   await page.waitForFunction(() => ['1', 'error'].includes(document.body.dataset.ready), null, { timeout: 60000 });
   return page.evaluate(() => document.body.dataset.ready);
+}
+
+async function checkSummary(browser, file) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto('file://' + path.resolve(file));
+  check(await waitReady(page) === '1', 'summary: every chart has drawn');
+  const configurations = await page.evaluate(() => window.pilcoReport.data.configurations.length);
+  check(await page.$$eval('table.summary tr', (r) => r.length) === configurations + 1, `summary: the table lists the ${configurations} configurations`);
+  check(await marksIn(page, 'summary-curves') >= 2 * configurations, 'summary: a median line and a quartile band per configuration');
+  const rules = await page.$$eval('[data-chart="summary-success"] svg .mark-rule.role-mark line', (n) => n.length);
+  check(rules === configurations, `summary: one interval per configuration (${rules})`);
+  await page.screenshot({ path: path.join(outDir, 'summary.png'), fullPage: true });
+  check(errors.length === 0, 'summary: no console errors' + (errors.length ? ': ' + errors.join(' | ') : ''));
+  await page.close();
 }
 
 async function checkReport(browser, file, kind) {
@@ -112,7 +130,8 @@ async function checkReport(browser, file, kind) {
     for (const spec of reports) {
       const at = spec.lastIndexOf(':');
       const [file, kind] = at > 0 && !spec.endsWith('.html') ? [spec.slice(0, at), spec.slice(at + 1)] : [spec, 'run'];
-      await checkReport(browser, file, kind);
+      if (kind === 'summary') await checkSummary(browser, file);
+      else await checkReport(browser, file, kind);
     }
   } finally {
     await browser.close();

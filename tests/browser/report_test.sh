@@ -26,8 +26,16 @@ grep -q '^  horizon: 20$' "$work/cartpole.yaml" || { echo "FAIL: configs/cartpol
 "$pilco" evaluate "$work/cartpole.yaml" --model "$work/run/model_002.yaml" --policy "$work/run/policy_002.yaml" \
   --rollouts 2 --out "$work/evaluate" 2>/dev/null
 "$pilco" report "$work/evaluate" 2>/dev/null
+# A summary of two configurations of two runs each (short pendulum runs).
+for horizon in 10 15; do
+  for seed in 1 2; do
+    "$pilco" run configs/pendulum.yaml --seed $seed --iterations 2 --set learning.horizon=$horizon \
+      --set learning.optimiser.max_iterations=5 --out "$work/runs/pendulum-h$horizon-seed$seed" >/dev/null 2>&1
+  done
+done
+"$pilco" summary "$work/runs" --report "$work/summary.html" >/dev/null 2>&1
 
 rm -rf "$shots"
 "$node" tests/browser/report_test.js "$playwright" "$chromium" "$shots" \
-  "$work/run/report.html" "$work/evaluate/report.html:evaluate"
+  "$work/run/report.html" "$work/evaluate/report.html:evaluate" "$work/summary.html:summary"
 echo "screenshots: $shots"

@@ -13,6 +13,7 @@
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/scenario/scenario.hpp"
+#include "pilco/sweep/run_statistics.hpp"
 #include "pilco/train/model_io.hpp"
 #include "pilco/train/one_step.hpp"
 #include "pilco/train/training_data.hpp"
@@ -244,6 +245,54 @@ void gatherEvaluate(JsonWriter& w, const fs::path& dir) {
 }  // namespace
 
 void checkReportFolder(const fs::path& folder) { (void)folderKind(folder); }
+
+std::string summaryData(const std::vector<fs::path>& runFolders) {
+  std::vector<RunOutcome> runs;
+  std::vector<std::vector<double>> realCosts;  // per run, per trial
+  for (const fs::path& folder : runFolders) {
+    runs.push_back(readRunOutcome(folder));
+    std::vector<double> costs;
+    const fs::path trialsPath = folder / "trials.csv";
+    std::error_code ec;
+    if (fs::exists(trialsPath, ec)) {
+      const TrajectoryTable t = readTable(trialsPath, MissingValues::Empty);
+      const Index real = columnOf(t, "real_cost", trialsPath);
+      for (Index r = 0; r < t.values.rows(); ++r) costs.push_back(t.values(r, real));
+    }
+    realCosts.push_back(std::move(costs));
+  }
+  const std::vector<ConfigurationSummary> summaries = summarise(runs);
+  JsonWriter w;
+  w.beginObject().key("format").string("pilco-report-1").key("kind").string("summary");
+  w.key("configurations").beginArray();
+  for (const ConfigurationSummary& s : summaries) {
+    w.beginObject().key("name").string(s.configuration).key("runs").integer(s.runs);
+    w.key("counted").integer(s.counted).key("solved").integer(s.solved);
+    w.key("success_rate").number(s.successRate).key("success_low").number(s.successLow);
+    w.key("success_high").number(s.successHigh);
+    w.key("first_solved_median").number(s.firstSolved.median);
+    TrajectoryTable curve;
+    curve.columns = {"trial", "runs", "median", "q1", "q3"};
+    std::size_t longest = 0;
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (runs[k].configuration == s.configuration) longest = std::max(longest, realCosts[k].size());
+    curve.values.resize(static_cast<Index>(longest), 5);
+    for (std::size_t trial = 0; trial < longest; ++trial) {
+      std::vector<double> values;
+      for (std::size_t k = 0; k < runs.size(); ++k)
+        if (runs[k].configuration == s.configuration && trial < realCosts[k].size())
+          values.push_back(realCosts[k][trial]);
+      const Spread spread = spreadOf(values);
+      curve.values.row(static_cast<Index>(trial)) << static_cast<double>(trial), static_cast<double>(values.size()),
+          spread.median, spread.lower, spread.upper;
+    }
+    w.key("curve");
+    writeTable(w, curve);
+    w.endObject();
+  }
+  w.endArray().endObject();
+  return w.str();
+}
 
 std::string reportData(const ReportSource& source) {
   const fs::path& dir = source.folder;

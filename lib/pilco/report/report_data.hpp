@@ -18,6 +18,7 @@
 // is missing or corrupt where the folder says it is there, is an InvalidArgument naming it.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace pilco {
 
@@ -26,6 +27,14 @@ struct ReportSource {
   /// The scenario of an evaluate folder that holds no scenario.yaml (empty: the folder's).
   std::filesystem::path scenario;
 };
+
+/// The data of a summary page (`pilco summary --report`): per configuration of the runs
+/// (run_statistics.hpp), its success figures and the median and quartiles of the real cost
+/// per trial over its runs:
+///   {"format": "pilco-report-1", "kind": "summary", "configurations": [{"name", "runs",
+///    "counted", "solved", "success_rate", "success_low", "success_high",
+///    "curve": TABLE(trial, runs, median, q1, q3)}]}
+[[nodiscard]] std::string summaryData(const std::vector<std::filesystem::path>& runFolders);
 
 /// Throws InvalidArgument unless `folder` is a run folder or an evaluate output folder.
 void checkReportFolder(const std::filesystem::path& folder);

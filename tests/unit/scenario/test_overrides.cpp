@@ -15,7 +15,7 @@ const std::string kConfigs = (test::repositoryRoot() / "configs").string();
 
 }  // namespace
 
-TEST_CASE("--set overrides change the effective scenario, creating the blocks the file leaves out", "[scenario][overrides]") {
+TEST_CASE("overrides (--set) change the effective scenario, creating the blocks the file leaves out", "[scenario][overrides]") {
   const Scenario plain = loadScenario(kConfigs + "/pendulum.yaml");
   const Scenario sc = loadScenario(kConfigs + "/pendulum.yaml",
                                    {"learning.horizon=12", "start.mean.1=0.5", "learning.optimiser.fresh_starts=2",

@@ -53,7 +53,7 @@
     setTimeout(() => URL.revokeObjectURL(url), 1000);
   }
 
-  const fileStem = (data.folder || sc.name || 'pilco').replace(/[^A-Za-z0-9_.-]+/g, '_');
+  const fileStem = (data.folder || (sc && sc.name) || 'pilco-summary').replace(/[^A-Za-z0-9_.-]+/g, '_');
 
   // A card with a title, a caption, a chart and a CSV button for the chart's data.
   function chartCard(container, id, title, caption, spec, rows, wide) {
@@ -81,6 +81,68 @@
     }).then((result) => { card.dataset.drawn = '1'; return result; });
     pending.push(done);
     return done;
+  }
+
+  // ------------------------------------------------- summary of many runs
+
+  // `pilco summary --report`: per configuration, its success and the median and quartiles of
+  // the real cost per trial over its runs.
+  if (data.kind === 'summary') {
+    document.title = 'pilco summary';
+    root.replaceChildren(el('h1', { text: 'pilco summary' }),
+      el('p', { class: 'subtitle', text: data.configurations.length + ' configurations, ' +
+        data.configurations.reduce((n, c) => n + c.runs, 0) + ' runs' }));
+    const pct = (x) => (x === null ? '–' : Math.round(100 * x) + '%');
+    const table = el('table', { class: 'summary' });
+    table.append(el('tr', {}, ...['configuration', 'runs', 'solved / counted', 'success [95% CI]', 'first solved trial (median)']
+      .map((h) => el('th', { text: h }))));
+    for (const c of data.configurations)
+      table.append(el('tr', {}, el('td', { text: c.name }), el('td', { text: String(c.runs) }),
+        el('td', { text: c.solved + ' / ' + c.counted }),
+        el('td', { text: pct(c.success_rate) + ' [' + pct(c.success_low) + ', ' + pct(c.success_high) + ']' }),
+        el('td', { text: c.first_solved_median === null ? '–' : String(c.first_solved_median) })));
+    root.append(el('section', { class: 'card wide' }, el('h3', { text: 'Configurations' }), table));
+    const grid = el('div', { class: 'grid' });
+    root.append(el('h2', { text: 'Learning' }), grid);
+    const curves = [];
+    for (const c of data.configurations)
+      for (const r of records(c.curve)) curves.push(Object.assign({ configuration: c.name }, r));
+    chartCard(grid, 'summary-curves', 'Learning curves',
+      'Real cost per trial: the median over the runs of each configuration (line) and its quartiles (band).',
+      {
+        data: { values: curves },
+        layer: [
+          { mark: { type: 'area', opacity: 0.2 },
+            encoding: { x: { field: 'trial', type: 'quantitative', title: 'trial', axis: { tickMinStep: 1, format: 'd' } },
+              y: { field: 'q1', type: 'quantitative', title: 'real cost' }, y2: { field: 'q3' },
+              color: { field: 'configuration', type: 'nominal' } } },
+          { mark: { type: 'line', point: true },
+            encoding: { x: { field: 'trial', type: 'quantitative' }, y: { field: 'median', type: 'quantitative' },
+              color: { field: 'configuration', type: 'nominal' },
+              tooltip: [{ field: 'configuration' }, { field: 'trial' }, { field: 'runs' },
+                { field: 'median', format: '.4g' }, { field: 'q1', format: '.4g' }, { field: 'q3', format: '.4g' }] } },
+        ],
+      }, curves, true);
+    const rates = data.configurations.map((c) => ({ configuration: c.name, success: c.success_rate,
+      low: c.success_low, high: c.success_high, runs: c.counted }));
+    chartCard(grid, 'summary-success', 'Success rate',
+      'Solved runs per configuration with the 95% Wilson interval.',
+      {
+        data: { values: rates },
+        height: 36 * rates.length + 20,
+        layer: [
+          { mark: { type: 'rule' }, encoding: { y: { field: 'configuration', type: 'nominal', title: null },
+            x: { field: 'low', type: 'quantitative', title: 'success rate', scale: { domain: [0, 1] }, axis: { format: '%' } },
+            x2: { field: 'high' } } },
+          { mark: { type: 'point', filled: true, size: 80 },
+            encoding: { y: { field: 'configuration', type: 'nominal' }, x: { field: 'success', type: 'quantitative' },
+              tooltip: [{ field: 'configuration' }, { field: 'success', format: '.0%' }, { field: 'low', format: '.0%' },
+                { field: 'high', format: '.0%' }, { field: 'runs' }] } },
+        ],
+      }, rates, true);
+    window.pilcoReport = { data };
+    whenDrawn();
+    return;
   }
 
   // ------------------------------------------------------------ derived data
