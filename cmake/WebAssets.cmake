@@ -4,7 +4,7 @@
 #
 #   pilco_web_asset(<var> <package> <version> <sha512-hex> <file in the package>)
 # sets <var>_FILE to the unpacked file, <var>_LICENSE to the package's licence and <var>_VERSION.
-set(PILCO_WEB_CACHE "${PROJECT_SOURCE_DIR}/.cache/web-assets" CACHE PATH
+set(PILCO_WEB_CACHE "${CMAKE_CURRENT_LIST_DIR}/../.cache/web-assets" CACHE PATH
     "Folder for the downloaded npm packages of the report (kept between builds)")
 set(PILCO_NPM_REGISTRY "https://registry.npmjs.org" CACHE STRING "The npm registry to fetch from")
 

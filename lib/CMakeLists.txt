@@ -2,6 +2,7 @@
 #   core <- moments <- gp <- policy ; moments <- cost ; {gp, policy, cost} <- propagation
 #   core <- plant ; core <- io (yaml-cpp) ; core <- opt (Ipopt) ; {propagation, plant, io} <- scenario
 #   {scenario, opt} <- train (the dynamics model from trajectories) <- learn <- sweep <- report
+#   scenario <- deploy (policies outside pilco)
 
 # DEPS: what the module's public headers expose; PRIVATE_DEPS: what only its sources use.
 # Helpers that are not the module's API live in pilco/<module>/internal/.
@@ -10,15 +11,18 @@ function(pilco_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pilco/${name}/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/pilco/${name}/internal/*.cpp)
   add_library(pilco_${name} STATIC ${sources})
-  target_include_directories(pilco_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  add_library(pilco::${name} ALIAS pilco_${name})
+  target_include_directories(pilco_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(pilco_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS} pilco_options)
   target_compile_features(pilco_${name} PUBLIC cxx_std_20)
-  set_target_properties(pilco_${name} PROPERTIES LINKER_LANGUAGE CXX)
+  set_target_properties(pilco_${name} PROPERTIES LINKER_LANGUAGE CXX EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY PILCO_MODULES pilco_${name})
   # Eigen dominates the compile time of every source file.
   target_precompile_headers(pilco_${name} PRIVATE <Eigen/Dense> <vector> <string>)
 endfunction()
 
-pilco_module(core DEPS Eigen3::Eigen Threads::Threads)
+pilco_module(core DEPS Eigen3::Eigen Threads::Threads pilco_arch)
 # Threads are spent on independent GP output pairs; Eigen's own GEMM threading would only add
 # fork/join overhead on the small products of the chain rule.
 target_compile_definitions(pilco_core PUBLIC EIGEN_DONT_PARALLELIZE)
@@ -27,7 +31,7 @@ pilco_module(gp DEPS pilco_moments)
 pilco_module(policy DEPS pilco_gp pilco_moments)
 pilco_module(cost DEPS pilco_moments)
 pilco_module(propagation DEPS pilco_gp pilco_policy pilco_cost)
-pilco_module(plant DEPS pilco_core PRIVATE_DEPS Boost::headers)
+pilco_module(plant DEPS pilco_core PRIVATE_DEPS Boost::headers PkgConfig::MUPARSER)
 pilco_module(io DEPS pilco_core PRIVATE_DEPS yaml-cpp)
 pilco_module(opt DEPS pilco_core PRIVATE_DEPS PkgConfig::IPOPT ${CMAKE_DL_LIBS})
 pilco_module(scenario DEPS pilco_propagation pilco_plant pilco_io yaml-cpp)
@@ -35,10 +39,11 @@ pilco_module(train DEPS pilco_scenario pilco_opt)
 pilco_module(learn DEPS pilco_train yaml-cpp)
 pilco_module(sweep DEPS pilco_learn PRIVATE_DEPS yaml-cpp)
 pilco_module(report DEPS pilco_sweep PRIVATE_DEPS yaml-cpp)
+pilco_module(deploy DEPS pilco_scenario)
 
 # The report page's charting libraries (pinned npm packages, fetched at configure time) and
 # its own script and style sheet, embedded into pilco_report.
-include(${PROJECT_SOURCE_DIR}/cmake/WebAssets.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/WebAssets.cmake)
 pilco_web_asset(VEGA vega 6.4.0
   ac75c2ab62e911608b3235c1123ee1a1c63d1b4fe2e5319845ac861928f4e954c5e3e976206d99ee87992828d66d487fee14c4fe65616da38f07bdb0084961ea
   build/vega.min.js)
@@ -56,6 +61,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/pilco/report/web_assets.
   OBJECT_DEPENDS "${embedded}"
   COMPILE_DEFINITIONS "PILCO_ASSET_VEGA=\"${VEGA_FILE}\";PILCO_ASSET_VEGA_LICENSE=\"${VEGA_LICENSE}\";PILCO_ASSET_VEGA_VERSION=\"${VEGA_VERSION}\";PILCO_ASSET_VEGA_LITE=\"${VEGA_LITE_FILE}\";PILCO_ASSET_VEGA_LITE_LICENSE=\"${VEGA_LITE_LICENSE}\";PILCO_ASSET_VEGA_LITE_VERSION=\"${VEGA_LITE_VERSION}\";PILCO_ASSET_VEGA_EMBED=\"${VEGA_EMBED_FILE}\";PILCO_ASSET_VEGA_EMBED_LICENSE=\"${VEGA_EMBED_LICENSE}\";PILCO_ASSET_VEGA_EMBED_VERSION=\"${VEGA_EMBED_VERSION}\";PILCO_ASSET_REPORT_JS=\"${report_web}/report.js\";PILCO_ASSET_REPORT_CSS=\"${report_web}/report.css\"")
 
-# Everything, for the application and the tests.
+# Everything, for the application, the tests and other projects (pilco::pilco).
 add_library(pilco_lib INTERFACE)
-target_link_libraries(pilco_lib INTERFACE pilco_report pilco_sweep)
+set_target_properties(pilco_lib PROPERTIES EXPORT_NAME pilco)
+target_link_libraries(pilco_lib INTERFACE pilco_report pilco_sweep pilco_deploy)

@@ -70,6 +70,8 @@ pilco_cli_test("report: a run, an unfinished run and an evaluate folder; bad fol
 pilco_cli_test("sweep: 2 settings x 2 seeds through GNU parallel, the summary, continuing, another sweep refused" sweep-parallel)
 pilco_cli_test("sweep: the same sweep as a Slurm job array on a single-node Slurm started by the test" sweep-slurm)
 pilco_cli_test("sweep: bad sweep files and --set overrides are refused with their field, nothing starts" sweep-bad)
+pilco_cli_test("act and export: a run's controls, the C99 header, linear policies, bad states" export-act)
+pilco_cli_test("ode plant: the pendulum and cart-pole as expressions roll out as the built-in plants; expression errors" ode-plant)
 pilco_cli_test("a run gives the same bytes whatever the BLAS and OpenMP thread variables say" environment-independent)
 pilco_cli_test("run: the run folder, one line per trial, --resume, Ctrl-C" run-resume)
 pilco_cli_test("train and learn reproduce a run's model and policy (fresh starts included)" stages-reproduce-run)
@@ -138,3 +140,13 @@ add_test(NAME "browser: reports of a run, an evaluation and a summary draw every
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties("browser: reports of a run, an evaluation and a summary draw every chart and animate in Chromium"
                      PROPERTIES LABELS browser TIMEOUT 300)
+
+# ------------------------------------------------------------------------------------------------
+# The library as a package (tests/package): install, find_package(pilco) and pkg-config from the
+# example consumer in examples/consumer. Label: package.
+# ------------------------------------------------------------------------------------------------
+add_test(NAME "package: cmake --install, then examples/consumer builds against it (CMake and pkg-config)"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("package: cmake --install, then examples/consumer builds against it (CMake and pkg-config)"
+                     PROPERTIES LABELS package TIMEOUT 600)

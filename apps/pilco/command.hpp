@@ -36,6 +36,8 @@ Command setupRun(CLI::App& parent);
 Command setupReport(CLI::App& parent);
 Command setupSweep(CLI::App& parent);
 Command setupSummary(CLI::App& parent);
+Command setupExport(CLI::App& parent);
+Command setupAct(CLI::App& parent);
 Command setupCheckGradients(CLI::App& parent);
 
 }  // namespace pilco::app

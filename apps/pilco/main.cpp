@@ -95,7 +95,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       setupCheck(app),  setupList(app),  setupSchema(app),   setupRollout(app),
       setupTrain(app),  setupPredict(app), setupLearn(app), setupEvaluate(app), setupRun(app),
-      setupReport(app), setupSweep(app), setupSummary(app), setupCheckGradients(app),
+      setupReport(app), setupSweep(app), setupSummary(app),
+      setupExport(app), setupAct(app), setupCheckGradients(app),
   };
 
   try {

@@ -8,7 +8,7 @@ pilco=$1
 case_name=$2
 arg=${3:-}
 
-available=(check list schema rollout train predict learn evaluate run report sweep summary check-gradients)
+available=(check list schema rollout train predict learn evaluate run report sweep summary export act check-gradients)
 out=$(mktemp)
 err=$(mktemp)
 work=$(mktemp -d)
@@ -854,6 +854,141 @@ PY
     run check configs/pendulum.yaml --set start.mean.1=0.5 --set learning.horizon=12
     expect_code 0
     grep -q "^  mean: \[0, 0.5\]$" "$out" && grep -q "^  horizon: 12$" "$out" || fail "check --set does not print the result"
+    ;;
+  export-act)
+    # pilco act reproduces the controls a run applied; the exported C99 header gives the same
+    # numbers; linear policies and squashed RBF policies; bad state input is refused.
+    sed -e 's/^  horizon: 40 .*/  horizon: 15/' -e 's/^  iterations: 20/  iterations: 2/' \
+      -e 's/^    max_iterations: 75/    max_iterations: 10/' configs/pendulum.yaml >"$work/small.yaml"
+    run run "$work/small.yaml" --seed 3 --out "$work/run"
+    expect_code 0
+    # The trial of policy 2 was driven by u = policy(measured state) at every step.
+    run act "$work/small.yaml" --policy "$work/run/policy_002.yaml" --in "$work/run/trial_002.csv"
+    expect_code 0
+    cp "$out" "$work/act.csv"
+    python3 - "$work/run/trial_002.csv" "$work/act.csv" <<'PY' || fail "pilco act does not give the run's controls"
+import sys
+rows = [l.strip().split(",") for l in open(sys.argv[1]) if not l.startswith("#")]
+header, rows = rows[0], rows[1:]
+applied = [float(r[header.index("u")]) for r in rows]
+acted = [l.strip() for l in open(sys.argv[2])]
+assert acted[0] == "u", acted[0]
+acted = [float(x) for x in acted[1:]]
+assert len(acted) == len(applied), (len(acted), len(applied))
+# The last row's action is not applied (the trial ends there); every other must agree.
+worst = max(abs(a - b) for a, b in zip(applied[:-1], acted[:-1]))
+assert worst <= 1e-12 * 2.5, worst
+PY
+    # The exported header, compiled as C99 with every warning, gives the same controls.
+    run export "$work/small.yaml" --policy "$work/run/policy_002.yaml" --format c --name swing_up --out "$work/swing_up.h"
+    expect_code 0
+    cat >"$work/main.c" <<'C'
+#include <stdio.h>
+#include "swing_up.h"
+int main(void) {
+  double state[SWING_UP_STATE_DIM], control[SWING_UP_CONTROL_DIM];
+  char header[256];
+  if (!fgets(header, sizeof header, stdin)) return 1;
+  while (scanf("%lf,%lf", &state[0], &state[1]) == 2) {
+    swing_up(state, control);
+    printf("%.17g\n", control[0]);
+  }
+  return 0;
+}
+C
+    cc -std=c99 -Wall -Wextra -Wpedantic -Werror -I"$work" "$work/main.c" -lm -o "$work/controller" \
+      || fail "the exported header does not compile as C99"
+    grep -q 'swing_up_state_names\[SWING_UP_STATE_DIM\] = {"dtheta", "theta"}' "$work/swing_up.h" || fail "the header does not name the states"
+    awk -F, '!/^#/ && $1 != "step" { print $3 "," $4 }' "$work/run/trial_002.csv" >"$work/states.csv"
+    sed -i '1i dtheta,theta' "$work/states.csv"
+    "$work/controller" <"$work/states.csv" >"$work/c.out" || fail "the C controller failed"
+    python3 - "$work/act.csv" "$work/c.out" <<'PY' || fail "the C header and pilco act disagree"
+import sys
+acted = [float(x) for x in open(sys.argv[1]).read().split()[1:]]
+c = [float(x) for x in open(sys.argv[2]).read().split()]
+assert len(c) == len(acted) and max(abs(a - b) for a, b in zip(acted, c)) <= 1e-12 * 2.5, (len(c), len(acted))
+PY
+    # A linear policy: exactly w x + b, squashed.
+    cat >"$work/linear.yaml" <<'YAML'
+type: linear
+inputs: [dtheta, sin(theta), cos(theta)]
+max_control: [2.5]
+weights:
+  - [0.1, -0.2, 0.05]
+bias: [0.1]
+YAML
+    printf 'theta,dtheta,t\n0.5,1.5,0\n' | "$pilco" act configs/pendulum.yaml --policy "$work/linear.yaml" >"$work/lin.out" 2>"$err" \
+      || fail "act of a linear policy failed"
+    python3 - "$work/lin.out" <<'PY' || fail "the linear policy's control is not max_u sat(w x + b)"
+import math, sys
+v = 0.1 * 1.5 - 0.2 * math.sin(0.5) + 0.05 * math.cos(0.5) + 0.1
+u = 2.5 * (9 / 8 * math.sin(v) + 1 / 8 * math.sin(3 * v))
+got = float(open(sys.argv[1]).read().split()[1])
+assert abs(got - u) <= 1e-14, (got, u)
+PY
+    run export configs/pendulum.yaml --policy "$work/linear.yaml" --name "bad name"
+    expect_code 2
+    grep -q "'bad name' is not a C identifier" "$err" || fail "a bad C name is not refused"
+    # Bad states: a missing column, a field that is not a number, a short row.
+    printf 'dtheta,t\n0,0\n' | "$pilco" act configs/pendulum.yaml --policy "$work/linear.yaml" >"$out" 2>"$err"
+    code=$?
+    expect_code 2
+    grep -q "stdin:1: the header has no column 'theta'" "$err" || fail "a missing state column is not named"
+    printf 'dtheta,theta\n0,0\n1,abc\n' | "$pilco" act configs/pendulum.yaml --policy "$work/linear.yaml" >"$out" 2>"$err"
+    code=$?
+    expect_code 2
+    grep -q "stdin:3: column 'theta': 'abc' is not a finite number" "$err" || fail "a bad number is not named"
+    [[ $(wc -l <"$out") -eq 2 ]] || fail "the good row before the bad one was not answered"
+    printf 'dtheta,theta\n0\n' | "$pilco" act configs/pendulum.yaml --policy "$work/linear.yaml" >"$out" 2>"$err"
+    code=$?
+    expect_code 2
+    grep -q "stdin:2: 1 fields, expected 2" "$err" || fail "a short row is not refused"
+    ;;
+  ode-plant)
+    # The pendulum and the cart-pole written as expressions (examples/*_ode.yaml) roll out as
+    # the built-in plants do, to 1e-10; expression errors name the file, line and column.
+    for pair in "pendulum pendulum_ode" "cartpole cartpole_ode"; do
+      read -r builtin written <<<"$pair"
+      run rollout "configs/$builtin.yaml" --seed 4 --out "$work/$builtin.csv"
+      expect_code 0
+      run rollout "examples/$written.yaml" --seed 4 --out "$work/$written.csv"
+      expect_code 0
+      python3 - "$work/$builtin.csv" "$work/$written.csv" <<'PY' || fail "$written does not roll out as $builtin"
+import sys
+def table(path):
+    rows = [l.strip().split(",") for l in open(path) if not l.startswith("#")]
+    return rows[0], [[float(x) for x in r] for r in rows[1:]]
+(ha, a), (hb, b) = table(sys.argv[1]), table(sys.argv[2])
+assert ha == hb and len(a) == len(b) and len(a) > 10, (ha, hb, len(a), len(b))
+worst = max(abs(x - y) for ra, rb in zip(a, b) for x, y in zip(ra, rb))
+print(f"{sys.argv[2]}: largest difference {worst:.3g}")
+assert worst <= 1e-10, worst
+PY
+    done
+    # An expression that does not parse: the file, line and column of the character.
+    sed 's|      - dtheta$|      - dtheta * (1 +|' examples/pendulum_ode.yaml >"$work/bad1.yaml"
+    run check "$work/bad1.yaml"
+    expect_code 2
+    line=$(grep -n '      - dtheta \* (1 +' "$work/bad1.yaml" | cut -d: -f1)
+    grep -q "bad1.yaml:$line:.*field 'plant.parameters.derivatives.1': dtheta/dt: " "$err" \
+      || fail "a broken expression is not placed: $(cat "$err")"
+    # An unknown name, in a quoted expression: the column of the name in the file.
+    sed 's|      - dtheta$|      - "dtheta + omega"|' examples/pendulum_ode.yaml >"$work/bad2.yaml"
+    run check "$work/bad2.yaml"
+    expect_code 2
+    line=$(grep -n 'dtheta + omega' "$work/bad2.yaml" | cut -d: -f1)
+    column=$(( $(grep 'dtheta + omega' "$work/bad2.yaml" | awk '{ print index($0, "omega") }') ))
+    grep -q "bad2.yaml:$line:$column: field 'plant.parameters.derivatives.1': dtheta/dt: Unexpected token \"omega\"" "$err" \
+      || fail "an unknown name is not placed at line $line, column $column: $(cat "$err")"
+    # One expression per state; names that clash.
+    sed 's|      - dtheta$||' examples/pendulum_ode.yaml >"$work/bad3.yaml"
+    run check "$work/bad3.yaml"
+    expect_code 2
+    grep -q "1 expressions for 2 states" "$err" || fail "a missing expression is not explained: $(cat "$err")"
+    sed 's|{name: g, value: 9.82}|{name: theta, value: 9.82}|' examples/pendulum_ode.yaml >"$work/bad4.yaml"
+    run check "$work/bad4.yaml"
+    expect_code 2
+    grep -q "constant 'theta' is used twice" "$err" || fail "a constant named like a state is not refused: $(cat "$err")"
     ;;
   *)
     echo "unknown test case '$case_name'" >&2

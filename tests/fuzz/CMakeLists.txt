@@ -37,10 +37,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Odeint (plant)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # opt, below train (model_io)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)  # plant (the ode plant)
 
 set(PILCO_FUZZ_SANITIZERS address,undefined)
 # lib/CMakeLists.txt links every module with pilco_options: here it carries the instrumentation.
 add_library(pilco_options INTERFACE)
+add_library(pilco_arch INTERFACE)  # the instruction set: the compiler's default here
 target_compile_options(pilco_options INTERFACE
   -fsanitize=fuzzer-no-link,${PILCO_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer)

@@ -26,12 +26,27 @@ case $action in
     mkdir -p "$dir/state" "$dir/spool" "$dir/munge"
     host=$(hostname -s)
     cpus=$(nproc)
-    # Ports away from the usual 6817/6818, so that a system Slurm does not answer.
+    # Two free ports of its own, so that no other Slurm (the system's, another test's) answers.
+    free_port() {
+      local port
+      for _ in $(seq 1 100); do
+        port=$(( 20000 + RANDOM % 40000 ))
+        if ! ss -Htln "sport = :$port" 2>/dev/null | grep -q . && [[ $port != "${taken:-}" ]]; then
+          echo "$port"
+          return
+        fi
+      done
+      echo "slurm_cluster.sh: no free port" >&2
+      exit 1
+    }
+    ctld_port=$(free_port)
+    taken=$ctld_port
+    slurmd_port=$(free_port)
     cat >"$conf" <<CONF
 ClusterName=pilco-test
 SlurmctldHost=$host
-SlurmctldPort=16817
-SlurmdPort=16818
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge

@@ -1,5 +1,6 @@
 #include "pilco/io/trajectory_file.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <unordered_set>
@@ -87,6 +88,22 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
+/// A field in double quotes ("x", as R writes names) without them.
+std::string_view unquoted(std::string_view field) {
+  if (field.size() >= 2 && field.front() == '"' && field.back() == '"' &&
+      field.substr(1, field.size() - 2).find('"') == std::string_view::npos)
+    return field.substr(1, field.size() - 2);
+  return field;
+}
+
+/// "+1.5" as "1.5": an explicit sign, as some writers (R's format, printf's %+g) give.
+std::string_view withoutPlus(std::string_view field) {
+  if (field.size() >= 2 && field.front() == '+' &&
+      (std::isdigit(static_cast<unsigned char>(field[1])) || field[1] == '.'))
+    return field.substr(1);
+  return field;
+}
+
 void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
   fields.clear();
   for (;;) {
@@ -123,6 +140,10 @@ TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName, Mis
   std::size_t blankLine = 0;  // the first blank line after the header, 0 if none yet
   std::size_t lineNumber = 0;
   std::size_t position = 0;
+  // What pandas and R write by default: a UTF-8 byte-order mark (Excel, R's fileEncoding
+  // "UTF-8-BOM"), and a first column of row labels without a name (pandas' index, R's row.names).
+  if (text.starts_with("\xEF\xBB\xBF")) position = 3;
+  bool indexColumn = false;
   while (position < text.size()) {
     const std::size_t end = text.find('\n', position);
     std::string_view line = text.substr(position, end == std::string_view::npos ? std::string_view::npos : end - position);
@@ -153,17 +174,25 @@ TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName, Mis
     }
     splitFields(line, fields);
     if (!haveHeader) {
+      for (auto& f : fields) f = unquoted(f);  // names only: data fields stay numbers
+      if (fields.size() > 1 && fields.front().empty()) {
+        indexColumn = true;  // row labels: not data
+        fields.erase(fields.begin());
+      }
       checkColumnNames(fields, where);
       table.columns.assign(fields.begin(), fields.end());
       haveHeader = true;
       continue;
     }
-    if (fields.size() != table.columns.size()) {
+    const std::size_t expected = table.columns.size() + (indexColumn ? 1 : 0);
+    if (fields.size() != expected) {
       throw InvalidArgument(where + strict_yaml::count(fields.size(), "field") + ", expected " +
-                            std::to_string(table.columns.size()) + " (header has " +
-                            strict_yaml::count(table.columns.size(), "column") + ")");
+                            std::to_string(expected) + " (header has " +
+                            strict_yaml::count(expected, "column") + (indexColumn ? ", the first unnamed" : "") + ")");
     }
+    if (indexColumn) fields.erase(fields.begin());
     for (std::size_t j = 0; j < fields.size(); ++j) {
+      fields[j] = withoutPlus(fields[j]);
       const ParsedNumber number = parseNumber(fields[j]);
       if (number.status == NumberStatus::ok) {
         rowMajor.push_back(number.value);

@@ -11,8 +11,10 @@
 // * Numbers are written in the shortest form that reads back as exactly the same double
 //   (number_text.hpp), so a file round-trips bit for bit. NaN and infinities are not allowed.
 // * Reading is strict: every row has one number per column, numbers are decimal (fixed or
-//   scientific notation, no leading '+'). Spaces and tabs around fields, CRLF line ends and
-//   blank lines after the last row are accepted; comment lines after the header are not.
+//   scientific notation, a leading '+' allowed). Spaces and tabs around fields, CRLF line
+//   ends and blank lines after the last row are accepted; comment lines after the header are
+//   not. What pandas and R write by default is read too: a UTF-8 byte-order mark, column names
+//   in double quotes, and a first column without a name (row labels), which is dropped.
 // * A comment line is '#' followed by the comment; one space after '#' is dropped on reading
 //   and added on writing, so comments round-trip.
 #include <filesystem>

@@ -15,6 +15,7 @@
 #include "pilco/plant/cart_double_pendulum.hpp"
 #include "pilco/plant/cart_pole.hpp"
 #include "pilco/plant/double_pendulum.hpp"
+#include "pilco/plant/expression_ode.hpp"
 #include "pilco/plant/linear_system.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/plant/pendulum.hpp"
@@ -162,6 +163,44 @@ void registerLinearSystem(PlantRegistry& r) {
            for (const auto& n : p["state_names"]) stateNames.push_back(n.Scalar());
            return std::make_shared<LinearSystem>(std::move(stateNames), readMatrix(p["A"], "A"),
                                                  readMatrix(p["B"], "B"));
+         }});
+}
+
+void registerExpressionOde(PlantRegistry& r) {
+  const auto names = spec::array("names of the states, in order", spec::string("a variable name"), 1);
+  const auto constant = spec::object("a named constant",
+                                     {spec::required("name", spec::string("its name in the expressions")),
+                                      spec::required("value", spec::number("its value"))});
+  r.add({"ode",
+         "a nonlinear system of your own: dz/dt as one expression per state (muParser syntax: the "
+         "states, the controls u or u1..um, the constants; sin, cos, exp, sqrt, ^ ...), parsed once",
+         spec::object(
+             "",
+             {spec::required(
+                 "parameters",
+                 spec::object("the system",
+                              {spec::required("state_names", names),
+                               spec::optional("controls", spec::integer("number of controls (named u, or u1..um)", {1, 64}, 1)),
+                               spec::optional("angles", spec::array("states that are angles", spec::string("a state name"))),
+                               spec::optional("constants", spec::array("named constants", constant)),
+                               spec::required("derivatives",
+                                              spec::array("d/dt of each state, in state_names order",
+                                                          spec::string("an expression"), 1))}))}),
+         [](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+           const YAML::Node p = b["parameters"];
+           std::vector<std::string> stateNames, angles, derivatives;
+           for (const auto& n : p["state_names"]) stateNames.push_back(n.Scalar());
+           if (p["angles"])
+             for (const auto& n : p["angles"]) angles.push_back(n.Scalar());
+           std::vector<OdeConstant> constants;
+           if (p["constants"])
+             for (const auto& c : p["constants"]) constants.push_back({c["name"].Scalar(), c["value"].as<double>()});
+           for (const auto& d : p["derivatives"]) derivatives.push_back(d.Scalar());
+           const Index controls = p["controls"] ? p["controls"].as<Index>() : 1;
+           // An expression that does not parse is an ExpressionError, which the loader places
+           // in the file.
+           return std::make_shared<ExpressionOde>(std::move(stateNames), controls, std::move(angles),
+                                                  std::move(constants), derivatives);
          }});
 }
 
@@ -504,6 +543,7 @@ const PlantRegistry& plants() {
     PlantRegistry r("plant");
     registerPlants(r);
     registerLinearSystem(r);
+    registerExpressionOde(r);
     return r;
   }();
   return registry;

@@ -13,6 +13,7 @@
 #include "pilco/io/yaml_input.hpp"
 #include "pilco/moments/trig.hpp"
 #include "pilco/scenario/limits.hpp"
+#include "pilco/plant/expression_ode.hpp"
 #include "pilco/scenario/overrides.hpp"
 #include "pilco/scenario/registry.hpp"
 
@@ -440,6 +441,14 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
     sc.dynamics = plants().find(sc.plantType).build(plant, NoContext{});
   } catch (const spec::InputError&) {
     throw;
+  } catch (const ExpressionError& e) {
+    // The character the expression parser stopped at: the scalar's place, plus its column
+    // in the expression (and the opening quote of a quoted scalar).
+    const YAML::Node scalar = raw["plant"]["parameters"]["derivatives"][e.index];
+    YAML::Mark at = check.markOf({"plant", "parameters", "derivatives"}, e.index);
+    at.column += static_cast<int>(e.column) + (scalar.IsDefined() && scalar.Tag() == "!" ? 1 : 0);
+    throw spec::InputError(spec::location(source, at) + ": field 'plant.parameters.derivatives." +
+                           std::to_string(e.index) + "': " + e.what());
   } catch (const InvalidArgument& e) {
     check.fail({"plant", "parameters"}, "plant.parameters", e.what());
   }

@@ -120,7 +120,7 @@ TEST_CASE("the reader names line, column and text of a field that is not a numbe
   const std::string head = "# c\nt,x,theta\n0,1,2\n0.1,2,";
   REQUIRE_THROWS_MATCHES(parseCsv(head + "abc\n", "t.csv"), InvalidArgument,
                          Message("t.csv:4: column 3 ('theta'): 'abc' is not a number"));
-  for (const std::string bad : {"1.5x", "0x10", "+1", "1e", "--1", "1 2", "1e5.5", "\"1\""}) {
+  for (const std::string bad : {"1.5x", "0x10", "+-1", "1e", "--1", "1 2", "1e5.5", "\"1\""}) {
     INFO(bad);
     REQUIRE_THROWS_MATCHES(parseCsv(head + bad + "\n", "t.csv"), InvalidArgument,
                            Message("t.csv:4: column 3 ('theta'): '" + bad + "' is not a number"));
@@ -242,4 +242,25 @@ TEST_CASE("a comment the writer could not write back is not read", "[io]") {
   CHECK_THROWS_WITH(parseCsv("#a\rb\nx\n1\n", "t.csv"), "t.csv:1: a carriage return inside a comment line");
   // Windows line ends are fine.
   CHECK(parseCsv("# a\r\nx\r\n1\r\n", "t.csv").comments == std::vector<std::string>{"a"});
+}
+
+TEST_CASE("the reader takes what pandas and R write: a byte-order mark, quoted names, row labels, '+'", "[io][interop]") {
+  // pandas.DataFrame.to_csv(): an unnamed index column first.
+  const TrajectoryTable pandas = parseCsv(",x,v\n0,1.5,2\n1,+3,-4e-1\n", "p.csv");
+  CHECK(pandas.columns == std::vector<std::string>{"x", "v"});
+  REQUIRE(pandas.values.rows() == 2);
+  CHECK(pandas.values(1, 0) == 3.0);
+  CHECK(pandas.values(1, 1) == -0.4);
+  // R's write.csv(): quoted names, quoted row names, and the byte-order mark of "UTF-8-BOM".
+  const TrajectoryTable r = parseCsv("\xEF\xBB\xBF\"\",\"x\",\"v\"\r\n\"1\",1,2\r\n\"2\",3,4\r\n", "r.csv");
+  CHECK(r.columns == std::vector<std::string>{"x", "v"});
+  CHECK(r.values(1, 1) == 4.0);
+  // Without row labels, quoted names alone.
+  CHECK(parseCsv("\"x\",\"v\"\n1,2\n", "q.csv").columns == std::vector<std::string>{"x", "v"});
+  // A row that lacks its label is still an error, naming the unnamed column.
+  CHECK_THROWS_WITH(parseCsv(",x,v\n1,2\n", "p.csv"),
+                    Catch::Contains("p.csv:2: 2 fields, expected 3 (header has 3 columns, the first unnamed)"));
+  // '+' alone, or twice, is not a number.
+  CHECK_THROWS_WITH(parseCsv("x\n+\n", "a.csv"), Catch::Contains("'+' is not a number"));
+  CHECK_THROWS_WITH(parseCsv("x\n++1\n", "a.csv"), Catch::Contains("'++1' is not a number"));
 }

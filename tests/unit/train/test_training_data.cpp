@@ -114,3 +114,21 @@ TEST_CASE("training data: a trajectory of another plant, or values no plant has,
   huge.values(2, 2) = 1e14;  // large, but a number a plant could report
   CHECK(trainingData(pendulum, huge, "h.csv").inputs.rows() == 2);
 }
+
+TEST_CASE("training data: steps and times must follow the scenario's sampling time", "[training_data][invalid]") {
+  const Scenario pendulum = loadScenario(kRoot + "/configs/pendulum.yaml");  // dt = 0.1
+  TrajectoryTable t;
+  t.columns = {"step", "time", "dtheta", "theta", "u"};
+  t.values = Mat::Zero(3, 5);
+  t.values.col(0) << 0, 1, 2;
+  t.values.col(1) << 0, 0.1, 0.2;
+  CHECK(trainingData(pendulum, t, "ok.csv").inputs.rows() == 2);
+  t.values(2, 1) = 0.25;
+  CHECK_THROWS_WITH(trainingData(pendulum, t, "t.csv"),
+                    Catch::Contains("t.csv: row 3: time 0.25 is 0.15 s after the row before; the scenario samples "
+                                    "every 0.1 s (plant.sampling_time)"));
+  t.values(2, 1) = 0.2;
+  t.values(2, 0) = 3;
+  CHECK_THROWS_WITH(trainingData(pendulum, t, "s.csv"),
+                    Catch::Contains("s.csv: row 3: step 3 does not follow step 1"));
+}
