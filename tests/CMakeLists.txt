@@ -72,6 +72,7 @@ pilco_cli_test("sweep: the same sweep as a Slurm job array on a single-node Slur
 pilco_cli_test("sweep: bad sweep files and --set overrides are refused with their field, nothing starts" sweep-bad)
 pilco_cli_test("act and export: a run's controls, the C99 header, linear policies, bad states" export-act)
 pilco_cli_test("ode plant: the pendulum and cart-pole as expressions roll out as the built-in plants; expression errors" ode-plant)
+pilco_cli_test("external system: a run through the system's command, and by hand with recorded trials" external-system)
 pilco_cli_test("a run gives the same bytes whatever the BLAS and OpenMP thread variables say" environment-independent)
 pilco_cli_test("run: the run folder, one line per trial, --resume, Ctrl-C" run-resume)
 pilco_cli_test("train and learn reproduce a run's model and policy (fresh starts included)" stages-reproduce-run)

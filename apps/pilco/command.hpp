@@ -14,6 +14,7 @@ enum ExitCode : int {
   kSuccess = 0,       ///< the command did what was asked
   kFailure = 1,       ///< a check failed, or an unexpected error
   kUsage = 2,         ///< bad command line or bad input (pilco::InvalidArgument)
+  kWaitingForTrial = 3,  ///< pilco run: an external system's trial is to be recorded by hand
   kNumerical = 4,     ///< a computation failed numerically (pilco::NumericalError)
   kInterrupted = 130, ///< stopped by Ctrl-C after saving (as shells report SIGINT)
 };

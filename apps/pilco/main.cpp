@@ -30,8 +30,8 @@ using namespace pilco::app;
 
 constexpr const char* kExitCodes =
     "Exit codes: 0 success; 1 a check failed or an unexpected error; 2 invalid command line or "
-    "input; 4 numerical failure; 130 interrupted by "
-    "Ctrl-C after saving (pilco run).";
+    "input; 3 waiting for a trial recorded on an external system (pilco run); 4 numerical failure; "
+    "130 interrupted by Ctrl-C after saving (pilco run).";
 
 int runGuarded(const Command& command) {
   try {

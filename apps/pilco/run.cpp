@@ -118,6 +118,10 @@ int finish(const RunSummary& summary, const RunOptions& run, spdlog::logger& log
       log.warn("interrupted after {}, everything finished is saved; continue with `pilco run --resume {}`",
                 counted(summary.trials.size(), "trial"), run.directory.string());
       return kInterrupted;
+    case RunStatus::WaitingForTrial:
+      log.info("waiting for the system: {}; then `pilco run --resume {}`", summary.waitingFor,
+               run.directory.string());
+      return kWaitingForTrial;
     case RunStatus::Solved:
     case RunStatus::Completed:
       break;

@@ -990,6 +990,74 @@ PY
     expect_code 2
     grep -q "constant 'theta' is used twice" "$err" || fail "a constant named like a state is not refused: $(cat "$err")"
     ;;
+  external-system)
+    # A system without equations (plant type external): pilco run applies each policy through
+    # the system's command, or waits for the trial recorded by hand (exit code 3) and resumes
+    # when the file is there. The "robot" here is pilco's own pendulum, driven by a script.
+    cat >"$work/robot.sh" <<ROBOT
+#!/usr/bin/env bash
+# robot.sh POLICY ACTIONS OUT TRIAL HORIZON: apply the policy (or the random actions), record
+set -euo pipefail
+if [[ -n \$1 ]]; then
+  exec "$pilco" rollout "$PWD/configs/pendulum.yaml" --seed "\$4" --horizon "\$5" --policy "\$1" --out "\$3" 2>/dev/null
+else
+  exec "$pilco" rollout "$PWD/configs/pendulum.yaml" --seed "\$4" --horizon "\$5" --actions "\$2" --out "\$3" 2>/dev/null
+fi
+ROBOT
+    chmod +x "$work/robot.sh"
+    python3 - configs/pendulum.yaml "$work" <<'PY'
+import re, sys
+src = open(sys.argv[1]).read()
+plant = """plant:
+  type: external
+  parameters:
+    state_names: [dtheta, theta]
+    angles: [theta]
+    command: %s/robot.sh {policy} {actions} {out} {trial} {horizon}
+  sampling_time: 0.1""" % sys.argv[2]
+out = re.sub(r"plant:\n  type: pendulum\n  parameters: \{[^}]*\}\n  sampling_time: 0.1", plant, src)
+assert out != src
+out = out.replace("  horizon: 40 ", "  horizon: 15 ").replace("  iterations: 20", "  iterations: 2")
+out = out.replace("    max_iterations: 75", "    max_iterations: 10")
+open(sys.argv[2] + "/robot.yaml", "w").write(out)
+open(sys.argv[2] + "/hand.yaml", "w").write("\n".join(l for l in out.split("\n") if "command:" not in l))
+PY
+    # Through the command: the whole run.
+    run run "$work/robot.yaml" --seed 2 --out "$work/r"
+    expect_code 0
+    [[ $(grep -vc '^#' "$work/r/trials.csv") -eq 4 ]] || fail "the run through the command did not record 3 trials"
+    grep -q "actions: recorded on the system" "$work/r/trial_002.csv" || fail "trial 2 is not the recorded one"
+    [[ -f $work/r/incoming/actions_000.csv ]] || fail "no actions file for the random trial"
+    # The recorded trial is what the system did: its states are the rollout's.
+    cmp -s <(grep -v '^#' "$work/r/incoming/trial_001.csv" | cut -d, -f3,4) \
+      <(grep -v '^#' "$work/r/trial_001.csv" | cut -d, -f3,4) || fail "the trial file is not the recorded states"
+    # By hand: exit code 3 naming what to apply and where to record it; resume when it is there.
+    run run "$work/hand.yaml" --seed 2 --out "$work/h"
+    expect_code 3
+    grep -q "waiting for the system: apply the actions of $work/h/incoming/actions_000.csv on the system for 15 steps of 0.1 s and record trial 0 to $work/h/incoming/trial_000.csv; then \`pilco run --resume $work/h\`" "$err" \
+      || fail "the run does not say what to record: $(cat "$err")"
+    "$work/robot.sh" "" "$work/h/incoming/actions_000.csv" "$work/h/incoming/trial_000.csv" 0 15
+    run run --resume "$work/h"
+    expect_code 3
+    grep -q "apply $work/h/policy_001.yaml on the system" "$err" || fail "the resumed run does not ask for trial 1"
+    # A recording at another sampling time is refused, naming the file and row; nothing is lost.
+    sed 's/^1,0.1,/1,0.15,/' "$work/r/incoming/trial_001.csv" >"$work/h/incoming/trial_001.csv"
+    run run --resume "$work/h"
+    expect_code 2
+    grep -q "incoming/trial_001.csv: row 2: time 0.15 is 0.15 s after the row before; the scenario samples every 0.1 s" "$err" \
+      || fail "a recording at another sampling time is not refused: $(cat "$err")"
+    "$work/robot.sh" "$work/h/policy_001.yaml" "" "$work/h/incoming/trial_001.csv" 1 15
+    run run --resume "$work/h"
+    expect_code 3
+    "$work/robot.sh" "$work/h/policy_002.yaml" "" "$work/h/incoming/trial_002.csv" 2 15
+    run run --resume "$work/h"
+    expect_code 0
+    [[ $(grep -vc '^#' "$work/h/trials.csv") -eq 4 ]] || fail "the run by hand did not finish"
+    # A system without equations cannot be simulated.
+    run rollout "$work/hand.yaml" --out "$work/x.csv"
+    expect_code 2
+    grep -q "has an external plant (no equations of motion)" "$err" || fail "rollout of an external system is not refused"
+    ;;
   *)
     echo "unknown test case '$case_name'" >&2
     exit 2

@@ -5,13 +5,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
+#include <sys/wait.h>
 
 #include <yaml-cpp/yaml.h>
 
 #include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/core/shell_quote.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/folder_lock.hpp"
 #include "pilco/io/io_error.hpp"
@@ -23,6 +26,7 @@
 #include "pilco/learn/prediction_table.hpp"
 #include "pilco/learn/stages.hpp"
 #include "pilco/learn/trial_outcome.hpp"
+#include "pilco/plant/external_system.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/spec.hpp"
 #include "pilco/scenario/trajectory.hpp"
@@ -189,6 +193,11 @@ LearningFigures readFigures(const fs::path& path) {
   }
 }
 
+/// Thrown by the apply stage of an external system when its trial is to be recorded by hand.
+struct WaitingForTrial {
+  std::string what;
+};
+
 class Run {
  public:
   Run(Scenario scenario, RunOptions options)
@@ -200,7 +209,12 @@ class Run {
     const auto began = Clock::now();
     records_ = std::move(records);
     RunSummary summary;
-    summary.status = work();
+    try {
+      summary.status = work();
+    } catch (const WaitingForTrial& w) {
+      summary.status = RunStatus::WaitingForTrial;
+      summary.waitingFor = w.what;
+    }
     summary.trials = records_;
     summary.firstSolved = firstSolvedByPolicy();
     summary.seconds = secondsSince(began);
@@ -262,7 +276,64 @@ class Run {
     obs_.trial(record);
   }
 
-  /// Runs the rollout, writes its file and assesses it.
+  /// Trial k of an external system: the recorded file in incoming/ when it is there; else the
+  /// system's command applies the policy (or, for a random trial, the actions pilco drew) and
+  /// records it; without a command the run waits for the file (WaitingForTrial).
+  ScenarioRollout externalTrial(Index k, Index i, const RolloutRequest& request) {
+    const auto& system = dynamic_cast<const ExternalSystem&>(*sc_.dynamics);
+    const fs::path incoming = fs::absolute(file("incoming"));
+    const fs::path recorded = incoming / trialFileName(k);
+    const std::string trialText = "trial " + std::to_string(k);
+    std::error_code ec;
+    if (!fs::exists(recorded, ec)) {
+      fs::create_directories(incoming);
+      fs::path actions;
+      std::string policyPath;
+      if (request.policy) {
+        policyPath = fs::absolute(file(stageFileName("policy", i, "yaml"))).string();
+      } else {
+        actions = incoming / ("actions_" + trialFileName(k).substr(6));
+        TrajectoryTable a;
+        a.comments = {trialText + ": the random actions to apply, one row per step (" +
+                      formatShortest(sc_.simulator.dt) + " s each)"};
+        a.columns = {"step", "time"};
+        a.columns.insert(a.columns.end(), sc_.controls.begin(), sc_.controls.end());
+        const Mat u = randomActions(sc_, request.seed, request.horizon);
+        a.values.resize(u.rows(), 2 + u.cols());
+        for (Index t = 0; t < u.rows(); ++t) {
+          a.values(t, 0) = static_cast<double>(t);
+          a.values(t, 1) = static_cast<double>(t) * sc_.simulator.dt;
+          a.values.row(t).tail(u.cols()) = u.row(t);
+        }
+        writeCsv(actions, a);
+      }
+      const std::string what = (request.policy ? "apply " + policyPath : "apply the actions of " + actions.string()) +
+                               " on the system for " + std::to_string(request.horizon) + " steps of " +
+                               formatShortest(sc_.simulator.dt) + " s and record " + trialText + " to " + recorded.string();
+      if (system.command().empty()) throw WaitingForTrial{what};
+      std::string command = system.command();
+      const std::pair<std::string, std::string> fields[] = {
+          {"{policy}", policyPath.empty() ? std::string() : shellQuoted(policyPath)},
+          {"{actions}", actions.empty() ? std::string() : shellQuoted(actions.string())},
+          {"{out}", shellQuoted(recorded.string())},
+          {"{trial}", std::to_string(k)},
+          {"{horizon}", std::to_string(request.horizon)},
+          {"{dt}", formatShortest(sc_.simulator.dt)}};
+      for (const auto& [key, value] : fields)
+        for (std::size_t at = command.find(key); at != std::string::npos; at = command.find(key, at + value.size()))
+          command.replace(at, key.size(), value.empty() ? std::string("''") : value);
+      obs_.info(trialText + ": " + what + " (" + command + ")");
+      const int status = std::system(command.c_str());
+      if (status != 0)
+        throw IoError(trialText + ": the system's command exited with " +
+                      (WIFEXITED(status) ? "code " + std::to_string(WEXITSTATUS(status)) : std::string("a signal")) +
+                      ": " + command);
+      if (!fs::exists(recorded, ec))
+        throw IoError(trialText + ": the system's command wrote no " + recorded.string() + ": " + command);
+    }
+    return recordedRollout(sc_, readCsv(recorded), recorded.string(), request.horizon);
+  }
+
   /// Runs the rollout of trial k (of iteration i, 0 for random trials), writes its file and
   /// assesses it.
   TrialRecord rolloutTrial(Index k, Index i, std::unique_ptr<Policy> policy, const std::string& source) {
@@ -273,7 +344,8 @@ class Run {
     request.policy = std::move(policy);
     request.policySource = source;
     if (opt_.probe) request.beforeStep = [this, i](Index t) { probe(RunStage::Apply, i, t); };
-    const ScenarioRollout result = runScenarioRollout(sc_, request);
+    const ScenarioRollout result =
+        isExternalSystem(sc_) ? externalTrial(k, i, request) : runScenarioRollout(sc_, request);
     const std::string trialText = "trial " + std::to_string(k);
     if (!result.rollout.failure.empty())
       obs_.warning(trialText + ": the rollout stopped on a numerical failure at " + result.rollout.failure +

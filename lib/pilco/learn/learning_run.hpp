@@ -106,10 +106,13 @@ struct RunOptions {
   StageProbe probe;  ///< optional
 };
 
-enum class RunStatus { Completed, Solved, Interrupted };
+/// WaitingForTrial: an external system's trial is to be applied and recorded by hand
+/// (RunSummary::waitingFor names the file to drop into the folder; then resume).
+enum class RunStatus { Completed, Solved, Interrupted, WaitingForTrial };
 
 struct RunSummary {
   RunStatus status = RunStatus::Completed;
+  std::string waitingFor;  ///< WaitingForTrial: what to apply and where to record it
   std::vector<TrialRecord> trials;
   std::optional<Index> firstSolved;  ///< the first solved trial, if any
   double seconds = 0;                ///< of this invocation

@@ -16,6 +16,7 @@
 #include "pilco/plant/cart_pole.hpp"
 #include "pilco/plant/double_pendulum.hpp"
 #include "pilco/plant/expression_ode.hpp"
+#include "pilco/plant/external_system.hpp"
 #include "pilco/plant/linear_system.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/plant/pendulum.hpp"
@@ -201,6 +202,35 @@ void registerExpressionOde(PlantRegistry& r) {
            // in the file.
            return std::make_shared<ExpressionOde>(std::move(stateNames), controls, std::move(angles),
                                                   std::move(constants), derivatives);
+         }});
+}
+
+void registerExternalSystem(PlantRegistry& r) {
+  const auto names = spec::array("names of the measured states, in order", spec::string("a variable name"), 1);
+  r.add({"external",
+         "a system without equations of motion (a real robot): its trials come from the system, "
+         "through `command` or recorded by hand (see the README, \"Real robots\")",
+         spec::object(
+             "",
+             {spec::required(
+                 "parameters",
+                 spec::object("the system",
+                              {spec::required("state_names", names),
+                               spec::optional("controls", spec::integer("number of controls (named u, or u1..um)", {1, 64}, 1)),
+                               spec::optional("angles", spec::array("states that are angles", spec::string("a state name"))),
+                               spec::optional("command",
+                                              spec::string("shell command that applies a policy and records its trial: "
+                                                           "{policy} {actions} {out} {trial} {horizon} {dt} are "
+                                                           "replaced; empty: wait for the recorded file"))}))}),
+         [](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+           const YAML::Node p = b["parameters"];
+           std::vector<std::string> stateNames, angles;
+           for (const auto& n : p["state_names"]) stateNames.push_back(n.Scalar());
+           if (p["angles"])
+             for (const auto& n : p["angles"]) angles.push_back(n.Scalar());
+           const Index controls = p["controls"] ? p["controls"].as<Index>() : 1;
+           return std::make_shared<ExternalSystem>(std::move(stateNames), controls, angles,
+                                                   p["command"] ? p["command"].Scalar() : std::string());
          }});
 }
 
@@ -544,6 +574,7 @@ const PlantRegistry& plants() {
     registerPlants(r);
     registerLinearSystem(r);
     registerExpressionOde(r);
+    registerExternalSystem(r);
     return r;
   }();
   return registry;

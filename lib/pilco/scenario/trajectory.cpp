@@ -1,8 +1,12 @@
 #include "pilco/scenario/trajectory.hpp"
 
 #include <algorithm>
+#include <cmath>
 
+#include "pilco/core/check.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/io/number_text.hpp"
+#include "pilco/plant/external_system.hpp"
 #include "pilco/scenario/spec.hpp"
 
 namespace pilco {
@@ -24,7 +28,94 @@ Rng streamRng(std::uint64_t seed, std::uint64_t stream) {
   return Rng(splitmix64(splitmix64(seed) ^ splitmix64(stream)));
 }
 
+bool isExternalSystem(const Scenario& sc) {
+  return dynamic_cast<const ExternalSystem*>(sc.dynamics.get()) != nullptr;
+}
+
+Mat randomActions(const Scenario& sc, std::uint64_t seed, Index horizon) {
+  Rng rng = streamRng(seed, kActionStream);
+  const Vec maxU = sc.learning.randomActionScale * sc.maxControl;
+  Mat a(horizon, maxU.size());
+  for (Index t = 0; t < horizon; ++t)
+    for (Index i = 0; i < maxU.size(); ++i) a(t, i) = rng.uniform(-maxU(i), maxU(i));
+  return a;
+}
+
+void requireScenarioTiming(const Scenario& sc, const TrajectoryTable& table, const std::string& source) {
+  const auto find = [&](const char* name) -> Index {
+    const auto it = std::find(table.columns.begin(), table.columns.end(), name);
+    return it == table.columns.end() ? -1 : static_cast<Index>(it - table.columns.begin());
+  };
+  const Index step = find("step"), time = find("time");
+  const double dt = sc.simulator.dt;
+  for (Index r = 1; r < table.values.rows(); ++r) {
+    if (step >= 0 && table.values(r, step) != table.values(r - 1, step) + 1)
+      throw InvalidArgument(source + ": row " + std::to_string(r + 1) + ": step " + formatShortest(table.values(r, step)) +
+                            " does not follow step " + formatShortest(table.values(r - 1, step)) +
+                            " (rows must be consecutive steps)");
+    if (time >= 0) {
+      const double gap = table.values(r, time) - table.values(r - 1, time);
+      if (std::abs(gap - dt) > 1e-6 * dt)
+        throw InvalidArgument(source + ": row " + std::to_string(r + 1) + ": time " + formatShortest(table.values(r, time)) +
+                              " is " + formatShortest(gap) + " s after the row before; the scenario samples every " +
+                              formatShortest(dt) + " s (plant.sampling_time)");
+    }
+  }
+}
+
+ScenarioRollout recordedRollout(const Scenario& sc, const TrajectoryTable& table, const std::string& source,
+                                Index horizon) {
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(table.columns.begin(), table.columns.end(), name);
+    if (it == table.columns.end())
+      throw InvalidArgument(source + ": no column '" + name + "' (a recorded trial has a column per state of "
+                            "plant.parameters.state_names and per control)");
+    return static_cast<Index>(it - table.columns.begin());
+  };
+  const Index rows = table.values.rows();
+  if (rows < 1) throw InvalidArgument(source + ": no rows");
+  if (rows > horizon + 1)
+    throw InvalidArgument(source + ": " + std::to_string(rows) + " rows; a trial of horizon " + std::to_string(horizon) +
+                          " has at most " + std::to_string(horizon + 1) + " (states at t = 0 .. H)");
+  requireScenarioTiming(sc, table, source);
+  const Index nOde = static_cast<Index>(sc.odeStates.size()), nu = sc.controlDim();
+  std::vector<Index> states, controls;
+  for (const auto& n : sc.odeStates) states.push_back(column(n));
+  for (const auto& n : sc.controls) controls.push_back(column(n));
+  for (Index r = 0; r < rows; ++r)
+    for (const Index c : states)
+      if (!(std::abs(table.values(r, c)) <= kMaxDataMagnitude))
+        throw InvalidArgument(source + ": row " + std::to_string(r + 1) + ", column '" + table.columns[static_cast<std::size_t>(c)] +
+                              "': " + formatShortest(table.values(r, c)) + " is beyond +-" + formatShortest(kMaxDataMagnitude));
+  ScenarioRollout result;
+  result.actionSource = "recorded on the system (" + source + ")";
+  Rollout& r = result.rollout;
+  r.steps = rows - 1;
+  const Index nFull = static_cast<Index>(sc.fullStates.size());
+  r.observed.resize(rows, nFull);
+  for (Index t = 0; t < rows; ++t) {
+    Vec z(nOde);
+    for (Index i = 0; i < nOde; ++i) z(i) = table.values(t, states[static_cast<std::size_t>(i)]);
+    r.observed.row(t).head(nOde) = z.transpose();
+    if (nFull > nOde) r.observed.row(t).tail(nFull - nOde) = sc.dynamics->augment(z).transpose();
+  }
+  r.latent = r.observed;
+  r.actions.resize(r.steps, nu);
+  for (Index t = 0; t < r.steps; ++t)
+    for (Index i = 0; i < nu; ++i) r.actions(t, i) = table.values(t, controls[static_cast<std::size_t>(i)]);
+  const StateCost stateCost = buildStateCost(sc, buildCost(sc));
+  r.cost.resize(r.steps);
+  for (Index t = 1; t <= r.steps; ++t) r.cost(t - 1) = stateCost(r.latent.row(t).transpose());
+  result.start = r.latent.row(0).head(nOde).transpose();
+  result.startCost = Vec::Constant(1, stateCost(r.latent.row(0).transpose()));
+  return result;
+}
+
 ScenarioRollout runScenarioRollout(const Scenario& sc, const RolloutRequest& request) {
+  if (isExternalSystem(sc))
+    throw InvalidArgument("scenario '" + sc.name + "' has an external plant (no equations of motion): its trials "
+                          "come from the system; `pilco run` applies the policy through plant.parameters.command or "
+                          "waits for the recorded trial (README, \"Real robots\")");
   const Index nOde = static_cast<Index>(sc.odeStates.size());
   const Index nu = sc.controlDim();
   ScenarioRollout result;

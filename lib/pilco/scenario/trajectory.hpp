@@ -43,6 +43,26 @@ struct ScenarioRollout {
   Vec startCost;             ///< the cost of the latent start state (1 entry)
 };
 
+/// Whether the scenario's plant is an external system (no equations of motion, trials from
+/// the system: plant/external_system.hpp).
+[[nodiscard]] bool isExternalSystem(const Scenario& scenario);
+
+/// The random actions a random trial with this seed applies: `horizon` rows of controls,
+/// uniform in +-learning.random_action_scale x max_control (as runScenarioRollout draws them).
+[[nodiscard]] Mat randomActions(const Scenario& scenario, std::uint64_t seed, Index horizon);
+
+/// Where a trajectory has `step` and `time` columns, its rows must be consecutive steps
+/// plant.sampling_time apart. Throws InvalidArgument naming `source` and the row.
+void requireScenarioTiming(const Scenario& scenario, const TrajectoryTable& table, const std::string& source);
+
+/// A trial recorded on an external system as a rollout: the measured states (the columns
+/// named by plant.parameters.state_names, taken as the latent states too, since nothing else is
+/// known of them), the controls applied (every row but the last) and the costs. Throws
+/// InvalidArgument naming `source` for missing columns, rows beyond the horizon, a timing
+/// that is not the scenario's or values no system reports.
+[[nodiscard]] ScenarioRollout recordedRollout(const Scenario& scenario, const TrajectoryTable& table,
+                                              const std::string& source, Index horizon);
+
 /// Independent random streams of one seed (start state, measurement noise, random actions),
 /// so that e.g. turning noise off does not change the random actions.
 Rng streamRng(std::uint64_t seed, std::uint64_t stream);

@@ -80,18 +80,6 @@ std::string lastKey(const std::string& path) {
 
 }  // namespace
 
-std::string shellQuoted(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
 SweepPlan readSweepPlan(const fs::path& path) {
   SweepPlan plan;
   plan.source = path;

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "pilco/core/shell_quote.hpp"
 #include "pilco/core/types.hpp"
 
 namespace pilco {
@@ -46,9 +47,6 @@ struct SweepPlan {
 /// the field (unknown fields, empty lists, a grid or variant that gives no job, duplicate job
 /// names, scenarios that do not load with their overrides).
 [[nodiscard]] SweepPlan readSweepPlan(const std::filesystem::path& path);
-
-/// `text` quoted for a POSIX shell.
-[[nodiscard]] std::string shellQuoted(const std::string& text);
 
 /// The shell command of a job: `pilco run` into `folder/runs/<name>` with --continue, so that a
 /// job run again resumes (or skips) its run; its output goes to `folder/logs/<name>.{out,err}`.

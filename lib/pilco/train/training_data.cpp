@@ -7,6 +7,7 @@
 #include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/number_text.hpp"
+#include "pilco/scenario/trajectory.hpp"
 
 namespace pilco {
 
@@ -65,33 +66,6 @@ std::vector<std::string> modelInputNames(const Scenario& sc) {
   return names;
 }
 
-namespace {
-
-/// A trajectory's step and time columns, where it has them, must count the rows at the
-/// scenario's sampling time: transitions of another spacing would teach the model other dynamics.
-void requireScenarioTiming(const Scenario& sc, const TrajectoryTable& table, const std::string& source) {
-  const auto find = [&](const char* name) -> Index {
-    const auto it = std::find(table.columns.begin(), table.columns.end(), name);
-    return it == table.columns.end() ? -1 : static_cast<Index>(it - table.columns.begin());
-  };
-  const Index step = find("step"), time = find("time");
-  const double dt = sc.simulator.dt;
-  for (Index r = 0; r < table.values.rows(); ++r) {
-    if (step >= 0 && r > 0 && table.values(r, step) != table.values(r - 1, step) + 1)
-      throw InvalidArgument(source + ": row " + std::to_string(r + 1) + ": step " + formatShortest(table.values(r, step)) +
-                            " does not follow step " + formatShortest(table.values(r - 1, step)) +
-                            " (rows must be consecutive steps)");
-    if (time >= 0 && r > 0) {
-      const double gap = table.values(r, time) - table.values(r - 1, time);
-      if (std::abs(gap - dt) > 1e-6 * dt)
-        throw InvalidArgument(source + ": row " + std::to_string(r + 1) + ": time " + formatShortest(table.values(r, time)) +
-                              " is " + formatShortest(gap) + " s after the row before; the scenario samples every " +
-                              formatShortest(dt) + " s (plant.sampling_time)");
-    }
-  }
-}
-
-}  // namespace
 
 TrainingData trainingData(const Scenario& sc, const TrajectoryTable& table,
                           const std::string& source) {

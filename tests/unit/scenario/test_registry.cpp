@@ -100,7 +100,7 @@ const std::vector<std::string> kOriginalUnicycleState{
 
 TEST_CASE("the registries list the built-in components", "[scenario][registry]") {
   CHECK(typesOf(plants()) == std::vector<std::string>{"pendulum", "cart_pole", "pendubot", "double_pendulum",
-                                                      "cart_double_pendulum", "unicycle", "linear_system", "ode"});
+                                                      "cart_double_pendulum", "unicycle", "linear_system", "ode", "external"});
   CHECK(typesOf(policies()) == std::vector<std::string>{"rbf", "linear"});
   CHECK(typesOf(costs()) ==
         std::vector<std::string>{"pendulum_distance", "cart_pole_distance", "double_pendulum_distance",
@@ -126,9 +126,10 @@ TEST_CASE("the registries list the built-in components", "[scenario][registry]")
 
 TEST_CASE("every plant entry builds the documented plant from its defaults", "[scenario][registry]") {
   const auto documented = documentedPlants();
-  // All but linear_system and ode, whose states come from the file and which have no defaults.
-  REQUIRE(documented.size() + 2 == plants().entries().size());
-  for (const char* type : {"linear_system", "ode"})
+  // All but linear_system, ode and external, whose states come from the file and which have
+  // no defaults.
+  REQUIRE(documented.size() + 3 == plants().entries().size());
+  for (const char* type : {"linear_system", "ode", "external"})
     CHECK_THROWS_MATCHES(defaultPlant(plants().find(type)), spec::InputError,
                          MessageHas("field 'parameters': missing required field"));
   Rng rng(101);

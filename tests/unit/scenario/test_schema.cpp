@@ -268,12 +268,13 @@ TEST_CASE("the schema carries types, bounds and defaults", "[scenario][schema]")
 TEST_CASE("the schema has the per-plant rules", "[scenario][schema]") {
   const YAML::Node root = YAML::Load(scenarioJsonSchema());
   REQUIRE(root["allOf"].IsSequence());
-  // One rule per plant whose variables are fixed in advance: all but linear_system and ode,
-  // whose states the file names.
-  CHECK(root["allOf"].size() + 2 == plants().entries().size());
+  // One rule per plant whose variables are fixed in advance: all but linear_system, ode and
+  // external, whose states the file names.
+  CHECK(root["allOf"].size() + 3 == plants().entries().size());
   for (const auto& entry : plants().entries()) {
     INFO(entry.type);
-    CHECK(plantRuleOf(root, entry.type).IsDefined() == (entry.type != "linear_system" && entry.type != "ode"));
+    const bool named = entry.type == "linear_system" || entry.type == "ode" || entry.type == "external";
+    CHECK(plantRuleOf(root, entry.type).IsDefined() == !named);
   }
 
   SECTION("cart-pole") {

@@ -1,0 +1,29 @@
+#include "pilco/plant/external_system.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "pilco/core/error.hpp"
+
+namespace pilco {
+
+ExternalSystem::ExternalSystem(std::vector<std::string> stateNames, Index controls,
+                               const std::vector<std::string>& angles, std::string command)
+    : names_(std::move(stateNames)), controls_(controls), command_(std::move(command)) {
+  if (names_.empty()) throw InvalidArgument("state_names: at least one state");
+  if (controls_ < 1) throw InvalidArgument("controls: at least 1");
+  std::set<std::string> seen;
+  for (const auto& n : names_)
+    if (n.empty() || !seen.insert(n).second) throw InvalidArgument("state name '" + n + "' is empty or used twice");
+  for (const auto& a : angles) {
+    const auto it = std::find(names_.begin(), names_.end(), a);
+    if (it == names_.end()) throw InvalidArgument("angles: '" + a + "' is not one of the state_names");
+    angles_.push_back(static_cast<Index>(it - names_.begin()));
+  }
+}
+
+void ExternalSystem::doDerivative(const Eigen::Ref<const Vec>&, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec>) const {
+  throw NumericalError("an external system has no equations of motion: its trials come from the system");
+}
+
+}  // namespace pilco
