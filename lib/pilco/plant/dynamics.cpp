@@ -1,5 +1,6 @@
 #include "pilco/plant/dynamics.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "pilco/core/error.hpp"
@@ -51,5 +52,15 @@ Vec Dynamics::augment(const Eigen::Ref<const Vec>& z) const {
 }
 
 Vec Dynamics::doAugment(const Eigen::Ref<const Vec>& /*z*/) const { return Vec(0); }
+
+std::vector<Index> angleIndices(const std::vector<std::string>& stateNames, const std::vector<std::string>& angles) {
+  std::vector<Index> out;
+  for (const auto& a : angles) {
+    const auto it = std::find(stateNames.begin(), stateNames.end(), a);
+    if (it == stateNames.end()) throw InvalidArgument("angles: '" + a + "' is not one of the state_names");
+    out.push_back(static_cast<Index>(it - stateNames.begin()));
+  }
+  return out;
+}
 
 }  // namespace pilco

@@ -48,4 +48,9 @@ class Dynamics {
   [[nodiscard]] virtual Vec doAugment(const Eigen::Ref<const Vec>& z) const;
 };
 
+/// The positions of `angles` among `stateNames`, for plants whose file names their variables.
+/// Throws InvalidArgument for an angle that is not a state.
+[[nodiscard]] std::vector<Index> angleIndices(const std::vector<std::string>& stateNames,
+                                              const std::vector<std::string>& angles);
+
 }  // namespace pilco

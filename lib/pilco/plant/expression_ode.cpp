@@ -52,11 +52,7 @@ ExpressionOde::ExpressionOde(std::vector<std::string> stateNames, Index controls
     claim(c.name, "constant");
     if (!std::isfinite(c.value)) throw InvalidArgument("constant '" + c.name + "' is not finite");
   }
-  for (const auto& a : angles) {
-    const auto it = std::find(names_.begin(), names_.end(), a);
-    if (it == names_.end()) throw InvalidArgument("angles: '" + a + "' is not one of the state_names");
-    angles_.push_back(static_cast<Index>(it - names_.begin()));
-  }
+  angles_ = angleIndices(names_, angles);
   Parsers& p = *parsers_;
   p.state.assign(names_.size(), 0.0);
   p.control.assign(uNames.size(), 0.0);

@@ -15,11 +15,7 @@ ExternalSystem::ExternalSystem(std::vector<std::string> stateNames, Index contro
   std::set<std::string> seen;
   for (const auto& n : names_)
     if (n.empty() || !seen.insert(n).second) throw InvalidArgument("state name '" + n + "' is empty or used twice");
-  for (const auto& a : angles) {
-    const auto it = std::find(names_.begin(), names_.end(), a);
-    if (it == names_.end()) throw InvalidArgument("angles: '" + a + "' is not one of the state_names");
-    angles_.push_back(static_cast<Index>(it - names_.begin()));
-  }
+  angles_ = angleIndices(names_, angles);
 }
 
 void ExternalSystem::doDerivative(const Eigen::Ref<const Vec>&, const Eigen::Ref<const Vec>&, Eigen::Ref<Vec>) const {

@@ -167,8 +167,28 @@ void registerLinearSystem(PlantRegistry& r) {
          }});
 }
 
+/// The variables of a plant whose file names them (ode, external): their properties and values.
+std::vector<spec::Property> declaredVariables(const std::string& states) {
+  return {spec::required("state_names", spec::array(states, spec::string("a variable name"), 1)),
+          spec::optional("controls", spec::integer("number of controls (named u, or u1..um)", {1, 64}, 1)),
+          spec::optional("angles", spec::array("states that are angles", spec::string("a state name")))};
+}
+
+struct DeclaredVariables {
+  std::vector<std::string> states, angles;
+  Index controls = 1;
+};
+
+DeclaredVariables readDeclaredVariables(const YAML::Node& parameters) {
+  DeclaredVariables v;
+  for (const auto& n : parameters["state_names"]) v.states.push_back(n.Scalar());
+  if (parameters["angles"])
+    for (const auto& n : parameters["angles"]) v.angles.push_back(n.Scalar());
+  if (parameters["controls"]) v.controls = parameters["controls"].as<Index>();
+  return v;
+}
+
 void registerExpressionOde(PlantRegistry& r) {
-  const auto names = spec::array("names of the states, in order", spec::string("a variable name"), 1);
   const auto constant = spec::object("a named constant",
                                      {spec::required("name", spec::string("its name in the expressions")),
                                       spec::required("value", spec::number("its value"))});
@@ -180,33 +200,30 @@ void registerExpressionOde(PlantRegistry& r) {
              {spec::required(
                  "parameters",
                  spec::object("the system",
-                              {spec::required("state_names", names),
-                               spec::optional("controls", spec::integer("number of controls (named u, or u1..um)", {1, 64}, 1)),
-                               spec::optional("angles", spec::array("states that are angles", spec::string("a state name"))),
-                               spec::optional("constants", spec::array("named constants", constant)),
-                               spec::required("derivatives",
-                                              spec::array("d/dt of each state, in state_names order",
-                                                          spec::string("an expression"), 1))}))}),
+                              [&] {
+                                auto properties = declaredVariables("names of the states, in order");
+                                properties.push_back(spec::optional("constants", spec::array("named constants", constant)));
+                                properties.push_back(spec::required(
+                                    "derivatives", spec::array("d/dt of each state, in state_names order",
+                                                               spec::string("an expression"), 1)));
+                                return properties;
+                              }()))}),
          [](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
            const YAML::Node p = b["parameters"];
-           std::vector<std::string> stateNames, angles, derivatives;
-           for (const auto& n : p["state_names"]) stateNames.push_back(n.Scalar());
-           if (p["angles"])
-             for (const auto& n : p["angles"]) angles.push_back(n.Scalar());
+           DeclaredVariables v = readDeclaredVariables(p);
            std::vector<OdeConstant> constants;
            if (p["constants"])
              for (const auto& c : p["constants"]) constants.push_back({c["name"].Scalar(), c["value"].as<double>()});
+           std::vector<std::string> derivatives;
            for (const auto& d : p["derivatives"]) derivatives.push_back(d.Scalar());
-           const Index controls = p["controls"] ? p["controls"].as<Index>() : 1;
            // An expression that does not parse is an ExpressionError, which the loader places
            // in the file.
-           return std::make_shared<ExpressionOde>(std::move(stateNames), controls, std::move(angles),
+           return std::make_shared<ExpressionOde>(std::move(v.states), v.controls, std::move(v.angles),
                                                   std::move(constants), derivatives);
          }});
 }
 
 void registerExternalSystem(PlantRegistry& r) {
-  const auto names = spec::array("names of the measured states, in order", spec::string("a variable name"), 1);
   r.add({"external",
          "a system without equations of motion (a real robot): its trials come from the system, "
          "through `command` or recorded by hand (see the README, \"Real robots\")",
@@ -215,21 +232,18 @@ void registerExternalSystem(PlantRegistry& r) {
              {spec::required(
                  "parameters",
                  spec::object("the system",
-                              {spec::required("state_names", names),
-                               spec::optional("controls", spec::integer("number of controls (named u, or u1..um)", {1, 64}, 1)),
-                               spec::optional("angles", spec::array("states that are angles", spec::string("a state name"))),
-                               spec::optional("command",
-                                              spec::string("shell command that applies a policy and records its trial: "
-                                                           "{policy} {actions} {out} {trial} {horizon} {dt} are "
-                                                           "replaced; empty: wait for the recorded file"))}))}),
+                              [] {
+                                auto properties = declaredVariables("names of the measured states, in order");
+                                properties.push_back(spec::optional(
+                                    "command", spec::string("shell command that applies a policy and records its trial: "
+                                                            "{policy} {actions} {out} {trial} {horizon} {dt} are "
+                                                            "replaced; empty: wait for the recorded file")));
+                                return properties;
+                              }()))}),
          [](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
            const YAML::Node p = b["parameters"];
-           std::vector<std::string> stateNames, angles;
-           for (const auto& n : p["state_names"]) stateNames.push_back(n.Scalar());
-           if (p["angles"])
-             for (const auto& n : p["angles"]) angles.push_back(n.Scalar());
-           const Index controls = p["controls"] ? p["controls"].as<Index>() : 1;
-           return std::make_shared<ExternalSystem>(std::move(stateNames), controls, angles,
+           DeclaredVariables v = readDeclaredVariables(p);
+           return std::make_shared<ExternalSystem>(std::move(v.states), v.controls, v.angles,
                                                    p["command"] ? p["command"].Scalar() : std::string());
          }});
 }
