@@ -353,7 +353,9 @@
     // The animation of the trial.
     const card = el('section', { class: 'card wide', 'data-chart': 'animation' },
       el('header', {}, el('h3', { text: 'Animation' })),
-      el('p', { class: 'caption', text: 'The trial as it ran' + (predicted.length ? ', with the 95% ellipse of the predicted tip position' : '') +
+      el('p', { class: 'caption', text: 'The trial as it ran' +
+        (predicted.length && geometries[sc.plant_type] ? ', with the 95% ellipse of the predicted tip position' : '') +
+        (!geometries[sc.plant_type] && sc.plant_type !== 'unicycle' ? ' (one bar per state variable, scaled by its largest value in the trial)' : '') +
         '; the bar below is the control (of its limit), the bar at the right the immediate cost.' }));
     perTrial.append(card);
     if (rows.length) animation = new TrialAnimation(card, k, table, rows, predicted, record);
