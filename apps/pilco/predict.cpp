@@ -35,11 +35,6 @@ struct PredictOptions {
   std::string out;
 };
 
-Index column(const TrajectoryTable& t, const std::string& name, const std::string& source) {
-  const auto it = std::find(t.columns.begin(), t.columns.end(), name);
-  if (it == t.columns.end()) throw InvalidArgument(source + ": no column '" + name + "'");
-  return static_cast<Index>(it - t.columns.begin());
-}
 
 void emit(const TrajectoryTable& table, const std::string& out) {
   if (out.empty() || out == "-") {
@@ -68,7 +63,7 @@ int runPredict(const PredictOptions& options) {
     const TrajectoryTable in = readCsv(options.inputs);
     Mat x(in.values.rows(), static_cast<Index>(names.size()));
     for (std::size_t k = 0; k < names.size(); ++k) {
-      x.col(static_cast<Index>(k)) = in.values.col(column(in, names[k], options.inputs));
+      x.col(static_cast<Index>(k)) = in.values.col(requireColumn(in, names[k], options.inputs));
     }
     const OneStepPrediction p = predictOneStep(model, x);
     TrajectoryTable table;
@@ -112,7 +107,7 @@ int runPredict(const PredictOptions& options) {
   for (std::size_t k = 0; k < tables.size(); ++k) {
     const TrajectoryTable& t = tables[k];
     std::vector<Index> cols;
-    for (const auto& n : sc.predicted) cols.push_back(column(t, n, options.data[k]));
+    for (const auto& n : sc.predicted) cols.push_back(requireColumn(t, n, options.data[k]));
     for (Index s = 0; s + 1 < t.values.rows(); ++s, ++row) {
       table.values(row, 0) = static_cast<double>(k + 1);
       table.values(row, 1) = static_cast<double>(s);

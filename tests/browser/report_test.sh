@@ -12,6 +12,8 @@ chromium=$(command -v chromium || command -v chromium-browser || true)
 node=$(command -v node || true)
 [[ -n $chromium ]] || { echo "FAIL: no chromium on PATH; .ci/install-deps installs it" >&2; exit 1; }
 [[ -n $node ]] || { echo "FAIL: no node on PATH; .ci/install-deps installs it" >&2; exit 1; }
+major=$("$node" -p 'process.versions.node.split(".")[0]')
+(( major >= 20 )) || { echo "FAIL: node $("$node" --version) is too old; playwright-core 1.66 needs Node.js 20 or newer" >&2; exit 1; }
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -1,5 +1,6 @@
 #include "pilco/io/trajectory_file.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -115,6 +116,18 @@ void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
 }
 
 }  // namespace
+
+Index findColumn(const TrajectoryTable& table, std::string_view name) {
+  const auto it = std::find(table.columns.begin(), table.columns.end(), name);
+  return it == table.columns.end() ? -1 : static_cast<Index>(it - table.columns.begin());
+}
+
+Index requireColumn(const TrajectoryTable& table, std::string_view name, const std::string& source,
+                    std::string_view why) {
+  const Index at = findColumn(table, name);
+  if (at < 0) throw InvalidArgument(source + ": no column '" + std::string(name) + "'" + std::string(why));
+  return at;
+}
 
 bool isValidColumnName(std::string_view name) {
   if (name.empty()) return false;

@@ -36,6 +36,14 @@ struct TrajectoryTable {
 /// records where a figure does not apply, such as trials.csv). Trajectories have none.
 enum class MissingValues { Rejected, Empty };
 
+/// The position of the column called `name`, or -1 when the table has none.
+[[nodiscard]] Index findColumn(const TrajectoryTable& table, std::string_view name);
+
+/// The position of the column called `name`. Throws InvalidArgument
+/// "<source>: no column '<name>'<why>" when the table has none.
+[[nodiscard]] Index requireColumn(const TrajectoryTable& table, std::string_view name, const std::string& source,
+                                  std::string_view why = {});
+
 /// The characters allowed in a column name (for messages).
 inline constexpr std::string_view kColumnNameCharacters = "letters, digits and _ . ( ) [ ] -";
 

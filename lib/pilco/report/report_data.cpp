@@ -95,11 +95,6 @@ std::optional<TrajectoryTable> readIfThere(const fs::path& path) {
   return readTable(path);
 }
 
-Index columnOf(const TrajectoryTable& t, const std::string& name, const fs::path& path) {
-  const auto it = std::find(t.columns.begin(), t.columns.end(), name);
-  if (it == t.columns.end()) throw InvalidArgument(path.string() + ": no column '" + name + "'");
-  return static_cast<Index>(it - t.columns.begin());
-}
 
 /// The trial numbers of the trial files in `dir`, in order.
 std::vector<Index> trialFiles(const fs::path& dir) {
@@ -152,8 +147,8 @@ void gatherRun(JsonWriter& w, const fs::path& dir, const Scenario& sc) {
   std::vector<Index> trialNumbers;       // the finished trials, as trials.csv lists them
   std::map<Index, Index> trialOfIteration;  // policy iteration -> its trial
   if (trials) {
-    const Index trialColumn = columnOf(*trials, "trial", trialsPath);
-    const Index iterationColumn = columnOf(*trials, "iteration", trialsPath);
+    const Index trialColumn = requireColumn(*trials, "trial", trialsPath.string());
+    const Index iterationColumn = requireColumn(*trials, "iteration", trialsPath.string());
     for (Index r = 0; r < trials->values.rows(); ++r) {
       const auto k = static_cast<Index>(trials->values(r, trialColumn));
       if (!fs::exists(dir / trialFileName(k), ec))
@@ -256,7 +251,7 @@ std::string summaryData(const std::vector<fs::path>& runFolders) {
     std::error_code ec;
     if (fs::exists(trialsPath, ec)) {
       const TrajectoryTable t = readTable(trialsPath, MissingValues::Empty);
-      const Index real = columnOf(t, "real_cost", trialsPath);
+      const Index real = requireColumn(t, "real_cost", trialsPath.string());
       for (Index r = 0; r < t.values.rows(); ++r) costs.push_back(t.values(r, real));
     }
     realCosts.push_back(std::move(costs));

@@ -42,11 +42,7 @@ Mat randomActions(const Scenario& sc, std::uint64_t seed, Index horizon) {
 }
 
 void requireScenarioTiming(const Scenario& sc, const TrajectoryTable& table, const std::string& source) {
-  const auto find = [&](const char* name) -> Index {
-    const auto it = std::find(table.columns.begin(), table.columns.end(), name);
-    return it == table.columns.end() ? -1 : static_cast<Index>(it - table.columns.begin());
-  };
-  const Index step = find("step"), time = find("time");
+  const Index step = findColumn(table, "step"), time = findColumn(table, "time");
   const double dt = sc.simulator.dt;
   for (Index r = 1; r < table.values.rows(); ++r) {
     if (step >= 0 && table.values(r, step) != table.values(r - 1, step) + 1)
@@ -66,11 +62,8 @@ void requireScenarioTiming(const Scenario& sc, const TrajectoryTable& table, con
 ScenarioRollout recordedRollout(const Scenario& sc, const TrajectoryTable& table, const std::string& source,
                                 Index horizon) {
   const auto column = [&](const std::string& name) {
-    const auto it = std::find(table.columns.begin(), table.columns.end(), name);
-    if (it == table.columns.end())
-      throw InvalidArgument(source + ": no column '" + name + "' (a recorded trial has a column per state of "
-                            "plant.parameters.state_names and per control)");
-    return static_cast<Index>(it - table.columns.begin());
+    return requireColumn(table, name, source,
+                         " (a recorded trial has a column per state of plant.parameters.state_names and per control)");
   };
   const Index rows = table.values.rows();
   if (rows < 1) throw InvalidArgument(source + ": no rows");

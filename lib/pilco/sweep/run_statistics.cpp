@@ -18,11 +18,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Index column(const TrajectoryTable& t, const std::string& name, const fs::path& path) {
-  const auto it = std::find(t.columns.begin(), t.columns.end(), name);
-  if (it == t.columns.end()) throw InvalidArgument(path.string() + ": no column '" + name + "'");
-  return static_cast<Index>(it - t.columns.begin());
-}
 
 std::string csvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -80,11 +75,10 @@ RunOutcome readRunOutcome(const fs::path& folder) {
   std::error_code ec;
   if (!fs::exists(trialsPath, ec)) return o;
   const TrajectoryTable t = readCsv(trialsPath, MissingValues::Empty);
-  const Index trial = column(t, "trial", trialsPath), iteration = column(t, "iteration", trialsPath);
-  const Index steps = column(t, "steps", trialsPath), solved = column(t, "solved", trialsPath);
-  const Index real = column(t, "real_cost", trialsPath);
-  const Index seconds[] = {column(t, "train_seconds", trialsPath), column(t, "learn_seconds", trialsPath),
-                           column(t, "rollout_seconds", trialsPath)};
+  const auto col = [&](const char* name) { return requireColumn(t, name, trialsPath.string()); };
+  const Index trial = col("trial"), iteration = col("iteration"), steps = col("steps"), solved = col("solved");
+  const Index real = col("real_cost");
+  const Index seconds[] = {col("train_seconds"), col("learn_seconds"), col("rollout_seconds")};
   o.trials = t.values.rows();
   double experience = 0;
   Index lastIteration = 0;

@@ -14,12 +14,7 @@ namespace pilco {
 namespace {
 
 Index column(const TrajectoryTable& table, const std::string& name, const std::string& source) {
-  const auto it = std::find(table.columns.begin(), table.columns.end(), name);
-  if (it == table.columns.end()) {
-    throw InvalidArgument(source + ": no column '" + name +
-                          "' (a trajectory needs the observed variables and the controls)");
-  }
-  return static_cast<Index>(it - table.columns.begin());
+  return requireColumn(table, name, source, " (a trajectory needs the observed variables and the controls)");
 }
 
 /// Refuses a table with a column the scenario does not know: a trajectory of another scenario
