@@ -16,6 +16,7 @@
 #include "pilco/deploy/policy_export.hpp"
 #include "pilco/io/number_text.hpp"
 #include "pilco/io/policy_file.hpp"
+#include "pilco/io/trajectory_file.hpp"
 #include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/scenario.hpp"
 
@@ -32,19 +33,6 @@ struct ActOptions {
   std::string in = "-";
 };
 
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    std::string f = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto first = f.find_first_not_of(" \t\r");
-    const auto last = f.find_last_not_of(" \t\r");
-    out.push_back(first == std::string::npos ? std::string() : f.substr(first, last - first + 1));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
 
 int runAct(const ActOptions& options) {
   const Scenario scenario = loadScenario(options.scenario, options.overrides);
@@ -62,8 +50,10 @@ int runAct(const ActOptions& options) {
   std::size_t width = 0;
   while (std::getline(in, line)) {
     ++lineNumber;
-    if (line.empty() || line == "\r" || line[0] == '#') continue;
-    const auto f = fields(line);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string_view> f;
+    splitCsvFields(line, f);
     if (columns.empty()) {
       for (const auto& name : scenario.predicted) {
         const auto it = std::find(f.begin(), f.end(), name);
@@ -85,7 +75,7 @@ int runAct(const ActOptions& options) {
                             " columns)");
     Vec state(static_cast<Index>(columns.size()));
     for (std::size_t k = 0; k < columns.size(); ++k) {
-      const std::string& text = f[static_cast<std::size_t>(columns[k])];
+      const std::string text(f[static_cast<std::size_t>(columns[k])]);
       const ParsedNumber n = parseNumber(text);
       if (n.status != NumberStatus::ok)
         throw InvalidArgument(source + ":" + std::to_string(lineNumber) + ": column '" + scenario.predicted[k] +

@@ -105,7 +105,9 @@ std::string_view withoutPlus(std::string_view field) {
   return field;
 }
 
-void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
+}  // namespace
+
+void splitCsvFields(std::string_view line, std::vector<std::string_view>& fields) {
   fields.clear();
   for (;;) {
     const std::size_t comma = line.find(',');
@@ -114,8 +116,6 @@ void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
     line.remove_prefix(comma + 1);
   }
 }
-
-}  // namespace
 
 Index findColumn(const TrajectoryTable& table, std::string_view name) {
   const auto it = std::find(table.columns.begin(), table.columns.end(), name);
@@ -185,7 +185,7 @@ TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName, Mis
                             ": blank line inside the data (more rows follow on line " + std::to_string(lineNumber) +
                             ")");
     }
-    splitFields(line, fields);
+    splitCsvFields(line, fields);
     if (!haveHeader) {
       for (auto& f : fields) f = unquoted(f);  // names only: data fields stay numbers
       if (fields.size() > 1 && fields.front().empty()) {

@@ -36,6 +36,10 @@ struct TrajectoryTable {
 /// records where a figure does not apply, such as trials.csv). Trajectories have none.
 enum class MissingValues { Rejected, Empty };
 
+/// The comma-separated fields of one CSV line, spaces and tabs around each trimmed (the
+/// reader's own splitting, for programs that read a table line by line).
+void splitCsvFields(std::string_view line, std::vector<std::string_view>& fields);
+
 /// The position of the column called `name`, or -1 when the table has none.
 [[nodiscard]] Index findColumn(const TrajectoryTable& table, std::string_view name);
 
