@@ -203,12 +203,13 @@ void benchTraining() {
 /// One policy optimisation per training-set size and quasi-Newton memory, on a GP trained on
 /// cart-pole rollouts: the time in evaluations of J and dJ/dp against the whole, and the
 /// optimiser's own work per iteration against one evaluation.
-void benchLearning() {
+void benchLearning(Index onlyN) {
   std::printf("policy optimisation (Ipopt L-BFGS, at most 150 iterations), cart-pole, H = 40,\n"
               "squashed RBF policy with 10 basis functions, GP trained on random-action rollouts\n\n");
   std::printf("%6s %6s %10s %12s %10s %10s %10s %10s %12s %12s\n", "n", "memory", "iterations", "evaluations",
               "J start", "J end", "time [s]", "in evals", "ms/eval", "overhead/it");
   for (const Index n : {Index{40}, Index{120}, Index{300}}) {
+    if (onlyN > 0 && n != onlyN) continue;
     Rng rng(static_cast<std::uint64_t>(7 * n));
     Problem p = cartPoleProblem(n, 10, rng);
     const GpModel model = trainDynamicsModel(cartPoleTrainingData(n, rng), GpTrainingSettings{}).model;
@@ -340,7 +341,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (onlyCall == "learn") {
-    benchLearning();
+    benchLearning(onlyN);
     return 0;
   }
   if (onlyCall == "scenarios") {

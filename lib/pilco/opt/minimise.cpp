@@ -404,6 +404,11 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   // MUMPS's fixed cost per solve dominated Ipopt's own time (with 100 pairs, 1.4 evaluations'
   // worth per iteration at cart-pole sizes with 40 training points; 0.5 this way).
   setOption(options, "limited_memory_aug_solver", std::string("extended"));
+  // MUMPS reserves its estimated workspace plus this percentage and clears all of it at every
+  // factorisation. Ipopt's default of 1000 made that clearing (and the page faults of getting the
+  // memory) half of Ipopt's time per iteration with 1408 parameters and 100 pairs; the factors
+  // are the same, and Ipopt enlarges the workspace and refactorises if MUMPS runs short.
+  setOption(options, "mumps_mem_percent", Index{20});
   setOption(options, "limited_memory_initialization",
             std::string(settings.initialScaling == QuasiNewtonScaling::GradientCurvature ? "scalar2" : "scalar1"));
   setOption(options, "max_iter", settings.maxIterations);

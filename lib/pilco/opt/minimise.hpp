@@ -9,6 +9,8 @@
 //   limited_memory_max_history settings.memory
 //   limited_memory_initialization  settings.initialScaling: scalar1 or scalar2
 //   limited_memory_aug_solver  extended (the quasi-Newton pairs as rows of one linear system)
+//   mumps_mem_percent          20 (the workspace MUMPS reserves beyond its estimate; Ipopt's
+//                              default is 1000, and MUMPS clears all of it at every factorisation)
 //   max_iter, tol              settings.maxIterations, settings.tolerance; acceptable_tol is set to
 //                              the same tolerance, so "Solved_To_Acceptable_Level" means the same
 //                              bar was met by Ipopt's acceptable-point heuristic
