@@ -1,6 +1,7 @@
 #include "pilco/plant/cart_double_pendulum.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "pilco/core/error.hpp"
@@ -17,6 +18,16 @@ std::span<const PhysicalParameter<CartDoublePendulumParams>> cartDoublePendulumP
       {"friction", &CartDoublePendulumParams::friction, "viscous friction between cart and track [N s/m]", ParameterBound::NonNegative},
       {"gravity", &CartDoublePendulumParams::gravity, "acceleration of gravity [m/s^2]", ParameterBound::Positive}};
   return table;
+}
+
+PhysicalPlantType<CartDoublePendulumParams> cartDoublePendulumType() {
+  return {"cart_double_pendulum",
+          "cart pushed by a force, carrying a double pendulum; state x, v, dtheta1, dtheta2, "
+          "theta1, theta2 (from upright)",
+          cartDoublePendulumParameters(),
+          [](const CartDoublePendulumParams& p, const std::string&) -> std::shared_ptr<const Dynamics> {
+            return std::make_shared<CartDoublePendulum>(p);
+          }};
 }
 
 CartDoublePendulum::CartDoublePendulum(CartDoublePendulumParams params) : params_(params) {

@@ -48,6 +48,8 @@ struct CartDoublePendulumParams {
 /// The parameters' names, meanings and bounds, declared once: the constructor checks them and
 /// the scenario registry makes the plant block of them.
 std::span<const PhysicalParameter<CartDoublePendulumParams>> cartDoublePendulumParameters();
+/// The plant type `cart_double_pendulum` of scenario files.
+PhysicalPlantType<CartDoublePendulumParams> cartDoublePendulumType();
 
 class CartDoublePendulum final : public Dynamics {
  public:

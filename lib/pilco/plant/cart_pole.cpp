@@ -1,6 +1,7 @@
 #include "pilco/plant/cart_pole.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "pilco/core/error.hpp"
@@ -15,6 +16,15 @@ std::span<const PhysicalParameter<CartPoleParams>> cartPoleParameters() {
       {"friction", &CartPoleParams::friction, "viscous friction between cart and track [N s/m]", ParameterBound::NonNegative},
       {"gravity", &CartPoleParams::gravity, "acceleration of gravity [m/s^2]", ParameterBound::Positive}};
   return table;
+}
+
+PhysicalPlantType<CartPoleParams> cartPoleType() {
+  return {"cart_pole",
+          "cart on a track pushed by a force, with a freely swinging pole; state x, v, dtheta, "
+          "theta (from hanging down)",
+          cartPoleParameters(), [](const CartPoleParams& p, const std::string&) -> std::shared_ptr<const Dynamics> {
+            return std::make_shared<CartPole>(p);
+          }};
 }
 
 CartPole::CartPole(CartPoleParams params) : params_(params) {

@@ -38,6 +38,8 @@ struct CartPoleParams {
 /// The parameters' names, meanings and bounds, declared once: the constructor checks them and
 /// the scenario registry makes the plant block of them.
 std::span<const PhysicalParameter<CartPoleParams>> cartPoleParameters();
+/// The plant type `cart_pole` of scenario files.
+PhysicalPlantType<CartPoleParams> cartPoleType();
 
 class CartPole final : public Dynamics {
  public:

@@ -1,6 +1,7 @@
 #include "pilco/plant/double_pendulum.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "pilco/core/error.hpp"
@@ -17,6 +18,26 @@ std::span<const PhysicalParameter<DoublePendulumParams>> doublePendulumParameter
       {"friction2", &DoublePendulumParams::friction2, "viscous friction at the elbow [N m s]", ParameterBound::NonNegative},
       {"gravity", &DoublePendulumParams::gravity, "acceleration of gravity [m/s^2]", ParameterBound::Positive}};
   return table;
+}
+
+PhysicalPlantType<DoublePendulumParams> pendubotType() {
+  return {"pendubot",
+          "double pendulum with a torque at the shoulder only; state dtheta1, dtheta2, theta1, "
+          "theta2 (from upright)",
+          doublePendulumParameters(),
+          [](const DoublePendulumParams& p, const std::string&) -> std::shared_ptr<const Dynamics> {
+            return std::make_shared<DoublePendulum>(p, 1);
+          }};
+}
+
+PhysicalPlantType<DoublePendulumParams> doublePendulumType() {
+  return {"double_pendulum",
+          "double pendulum with torques at the shoulder and the elbow; state dtheta1, dtheta2, "
+          "theta1, theta2 (from upright)",
+          doublePendulumParameters(),
+          [](const DoublePendulumParams& p, const std::string&) -> std::shared_ptr<const Dynamics> {
+            return std::make_shared<DoublePendulum>(p, 2);
+          }};
 }
 
 DoublePendulum::DoublePendulum(DoublePendulumParams params, int actuators)

@@ -47,6 +47,9 @@ struct DoublePendulumParams {
 /// The parameters' names, meanings and bounds, declared once: the constructor checks them and
 /// the scenario registry makes the plant block of them.
 std::span<const PhysicalParameter<DoublePendulumParams>> doublePendulumParameters();
+/// The plant types `pendubot` (one actuator) and `double_pendulum` (two) of scenario files.
+PhysicalPlantType<DoublePendulumParams> pendubotType();
+PhysicalPlantType<DoublePendulumParams> doublePendulumType();
 
 class DoublePendulum final : public Dynamics {
  public:

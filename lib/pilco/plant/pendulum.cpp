@@ -1,6 +1,7 @@
 #include "pilco/plant/pendulum.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "pilco/core/error.hpp"
@@ -14,6 +15,13 @@ std::span<const PhysicalParameter<PendulumParams>> pendulumParameters() {
       {"friction", &PendulumParams::friction, "viscous friction b at the joint [N m s]", ParameterBound::NonNegative},
       {"gravity", &PendulumParams::gravity, "acceleration of gravity g [m/s^2]", ParameterBound::Positive}};
   return table;
+}
+
+PhysicalPlantType<PendulumParams> pendulumType() {
+  return {"pendulum", "pendulum driven by a torque at its joint; state dtheta, theta (from hanging down)",
+          pendulumParameters(), [](const PendulumParams& p, const std::string&) -> std::shared_ptr<const Dynamics> {
+            return std::make_shared<Pendulum>(p);
+          }};
 }
 
 Pendulum::Pendulum(PendulumParams params) : params_(params) {

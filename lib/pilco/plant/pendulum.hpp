@@ -33,6 +33,8 @@ struct PendulumParams {
 /// The parameters' names, meanings and bounds, declared once: the constructor checks them and
 /// the scenario registry makes the plant block of them.
 std::span<const PhysicalParameter<PendulumParams>> pendulumParameters();
+/// The plant type `pendulum` of scenario files.
+PhysicalPlantType<PendulumParams> pendulumType();
 
 class Pendulum final : public Dynamics {
  public:

@@ -3,8 +3,14 @@
 // meaning and bound. The plant's constructor checks its parameters against the table, and the
 // scenario registry makes the plant block's spec of it (keys, defaults, bounds: `pilco list`,
 // the JSON Schema and the loader's checks).
+//
+// A plant made from such parameters alone describes itself as a PhysicalPlantType in its own
+// files (its `type:` name, what it is, the table and how to build it); the scenario registry
+// adds it with one line.
+#include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace pilco {
 
@@ -19,6 +25,27 @@ struct PhysicalParameter {
   double Params::*member;
   const char* description;
   ParameterBound bound;
+};
+
+class Dynamics;
+
+/// One key of a plant block that selects a variant of the plant's equations (e.g. the
+/// unicycle's `equations`). The first value is the default.
+struct PlantVariant {
+  const char* key = nullptr;  ///< nullptr: the plant has no variants
+  const char* description = "";
+  std::vector<std::string> values;
+};
+
+/// A plant type built from its physical parameters (and at most one variant key).
+template <class Params>
+struct PhysicalPlantType {
+  const char* name;         ///< the plant block's `type:`
+  const char* description;  ///< one line for `pilco list` and the schema
+  std::span<const PhysicalParameter<Params>> parameters;
+  /// Builds the plant; `variant` is one of variant.values (empty when there is no variant).
+  std::shared_ptr<const Dynamics> (*build)(const Params& params, const std::string& variant);
+  PlantVariant variant{};
 };
 
 /// Whether a value satisfies the bound.

@@ -1,6 +1,7 @@
 #include "pilco/plant/unicycle.hpp"
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -167,6 +168,22 @@ std::span<const PhysicalParameter<UnicycleParams>> unicycleParameters() {
       {"turntable_inertia_spin", &UnicycleParams::turntable_inertia_spin, "turntable moment of inertia about its axis C_t [kg m^2]", ParameterBound::Positive},
       {"gravity", &UnicycleParams::gravity, "acceleration of gravity [m/s^2]", ParameterBound::Positive}};
   return table;
+}
+
+PhysicalPlantType<UnicycleParams> unicycleType() {
+  return {"unicycle",
+          "robotic unicycle (wheel, frame, turntable) with turntable and wheel torques ut, uw; "
+          "12 ODE states and 6 derived ones (seed, section 5.6)",
+          unicycleParameters(),
+          [](const UnicycleParams& p, const std::string& equations) -> std::shared_ptr<const Dynamics> {
+            return std::make_shared<Unicycle>(p, equations == "original" ? UnicycleModel::Original
+                                                                          : UnicycleModel::Physical);
+          },
+          {"equations",
+           "physical: the rigid-body equations (5.17)-(5.19), which conserve energy; original: as "
+           "the original package's dynamics_unicycle.m, which uses the wheel's inertia C_w in place "
+           "of the frame's C_f in one term of the frame's angular momentum",
+           {"physical", "original"}}};
 }
 
 Unicycle::Unicycle(UnicycleParams p, UnicycleModel model) : p_(p), model_(model) {

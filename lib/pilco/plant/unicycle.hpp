@@ -99,6 +99,9 @@ struct UnicycleParams {
 /// The parameters' names, meanings and bounds, declared once: the constructor checks them and
 /// the scenario registry makes the plant block of them.
 std::span<const PhysicalParameter<UnicycleParams>> unicycleParameters();
+/// The plant type `unicycle` of scenario files, with its `equations` variant (physical,
+/// original).
+PhysicalPlantType<UnicycleParams> unicycleType();
 
 /// Which equations of motion (see the header comment): the rigid-body model, or those of the
 /// original dynamics_unicycle.m, which use C_w for C_f in one term and do not conserve energy.

@@ -73,78 +73,34 @@ spec::NodePtr plantBlock(std::span<const PhysicalParameter<Params>> fields, cons
                                                                 std::move(props)))});
 }
 
+/// A plant type declared in its own files (PhysicalPlantType), as a registry entry.
+template <class Params>
+void addPhysicalPlant(PlantRegistry& r, const PhysicalPlantType<Params>& type) {
+  spec::NodePtr block = plantBlock(type.parameters, Params{});
+  if (type.variant.key != nullptr) {
+    auto withVariant = std::make_shared<spec::Node>(*block);
+    withVariant->properties.push_back(spec::optional(
+        type.variant.key, spec::string(type.variant.description, type.variant.values, type.variant.values.front())));
+    block = withVariant;
+  }
+  r.add({type.name, type.description, block,
+         [type](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
+           std::string variant;
+           if (type.variant.key != nullptr) {
+             const YAML::Node chosen = b[type.variant.key];
+             variant = chosen ? chosen.Scalar() : type.variant.values.front();
+           }
+           return type.build(readParameters(b, type.parameters, Params{}), variant);
+         }});
+}
+
 void registerPlants(PlantRegistry& r) {
-  {
-    const auto fields = pendulumParameters();
-    r.add({"pendulum",
-           "pendulum driven by a torque at its joint; state dtheta, theta (from hanging down)",
-           plantBlock(fields, PendulumParams{}),
-           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
-             return std::make_shared<Pendulum>(readParameters(b, fields, PendulumParams{}));
-           }});
-  }
-  {
-    const auto fields = cartPoleParameters();
-    r.add({"cart_pole",
-           "cart on a track pushed by a force, with a freely swinging pole; state x, v, dtheta, "
-           "theta (from hanging down)",
-           plantBlock(fields, CartPoleParams{}),
-           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
-             return std::make_shared<CartPole>(readParameters(b, fields, CartPoleParams{}));
-           }});
-  }
-  {
-    const auto fields = doublePendulumParameters();
-    r.add({"pendubot",
-           "double pendulum with a torque at the shoulder only; state dtheta1, dtheta2, theta1, "
-           "theta2 (from upright)",
-           plantBlock(fields, DoublePendulumParams{}),
-           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
-             return std::make_shared<DoublePendulum>(
-                 readParameters(b, fields, DoublePendulumParams{}), 1);
-           }});
-    r.add({"double_pendulum",
-           "double pendulum with torques at the shoulder and the elbow; state dtheta1, dtheta2, "
-           "theta1, theta2 (from upright)",
-           plantBlock(fields, DoublePendulumParams{}),
-           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
-             return std::make_shared<DoublePendulum>(
-                 readParameters(b, fields, DoublePendulumParams{}), 2);
-           }});
-  }
-  {
-    using P = CartDoublePendulumParams;
-    const auto fields = cartDoublePendulumParameters();
-    r.add({"cart_double_pendulum",
-           "cart pushed by a force, carrying a double pendulum; state x, v, dtheta1, dtheta2, "
-           "theta1, theta2 (from upright)",
-           plantBlock(fields, P{}),
-           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
-             return std::make_shared<CartDoublePendulum>(readParameters(b, fields, P{}));
-           }});
-  }
-  {
-    using P = UnicycleParams;
-    const auto fields = unicycleParameters();
-    auto block = std::make_shared<spec::Node>(*plantBlock(fields, P{}));
-    block->properties.push_back(spec::optional(
-        "equations",
-        spec::string("physical: the rigid-body equations (5.17)-(5.19), which conserve energy; "
-                     "original: as the original package's dynamics_unicycle.m, which uses the "
-                     "wheel's inertia C_w in place of the frame's C_f in one term of the frame's "
-                     "angular momentum",
-                     {"physical", "original"}, std::string("physical"))));
-    r.add({"unicycle",
-           "robotic unicycle (wheel, frame, turntable) with turntable and wheel torques ut, uw; "
-           "12 ODE states and 6 derived ones (seed, section 5.6)",
-           block,
-           [fields](const YAML::Node& b, const NoContext&) -> std::shared_ptr<const Dynamics> {
-             const UnicycleModel model = b["equations"].Scalar() == "original"
-                                             ? UnicycleModel::Original
-                                             : UnicycleModel::Physical;
-             return std::make_shared<Unicycle>(readParameters(b, fields, P{}), model);
-           }});
-  }
+  addPhysicalPlant(r, pendulumType());
+  addPhysicalPlant(r, cartPoleType());
+  addPhysicalPlant(r, pendubotType());
+  addPhysicalPlant(r, doublePendulumType());
+  addPhysicalPlant(r, cartDoublePendulumType());
+  addPhysicalPlant(r, unicycleType());
 }
 
 void registerLinearSystem(PlantRegistry& r) {
