@@ -55,9 +55,14 @@ learning:
   random_rollouts: 10
   random_action_scale: 0.2            # the original's random actions within u_max / 5
   iterations: 40
-  success:                            # solved: upright near the origin at the end, and it
-    cost_below: 0.2                   #   never fell over (a fall ends the rollout: a failure)
-    over_last: 1.0                    # the last second of the 10 s horizon
+  success:                            # solved: it balances for the whole 10 s (a fall, |roll| or
+    cost_below: 1                     #   |pitch| beyond pi/2, ends the rollout: a failure) and is
+    over_last: 1.0                    #   upright over the last second: roll and pitch within
+    states:                           #   pi/10 (18 deg; the rod's top at >= 90% of its height).
+      - {state: theta, min: -0.3141592653589793, max: 0.3141592653589793}   # roll
+      - {state: psif, min: -0.3141592653589793, max: 0.3141592653589793}    # pitch
+                                      # cost_below 1: the saturating cost is below 1 anywhere, so
+                                      # the distance from the origin (in the cost) is not tested
   optimiser:
     max_iterations: 150
     max_evaluations: 150              # the original's opt.length = -150: 150 evaluations

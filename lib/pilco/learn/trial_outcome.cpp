@@ -33,7 +33,12 @@ TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial)
     discount *= gamma;
     const double c = costs(t);
     out.realCost += discount * c;
-    if (static_cast<double>(t) * dt >= firstTime && !(c < success.costBelow)) below = false;
+    if (static_cast<double>(t) * dt < firstTime || !below) continue;
+    if (!(c < success.costBelow)) below = false;
+    for (const StateBound& b : success.states) {
+      const double x = r.latent(t, b.state);
+      if (!(x >= b.lower && x <= b.upper)) below = false;
+    }
   }
   out.solved = below;
   return out;

@@ -193,12 +193,25 @@ spec::NodePtr buildScenarioSpec() {
                                       required("max", spec::number("upper bound"))})),
                optional("success",
                         spec::defaultedObject(
-                            "when a trial counts as solved: the immediate cost of the noise-free "
-                            "(latent) state stays below cost_below over the last over_last "
-                            "seconds of the horizon, and no state constraint ended the rollout",
-                            {optional("cost_below", spec::number("cost threshold", kPositive, 0.2)),
+                            "when a trial counts as solved: no state constraint ended the rollout, "
+                            "and over the last over_last seconds of the horizon the immediate cost "
+                            "of the noise-free (latent) state stays below cost_below and every "
+                            "variable named in states within its bounds",
+                            {optional("cost_below",
+                                      spec::number("cost threshold (1 for a saturating cost: any "
+                                                   "state passes)",
+                                                   kPositive, 0.2)),
                              optional("over_last", spec::number("seconds at the end of the "
-                                                                "horizon", kPositive, 1.0))}))}))};
+                                                                "horizon", kPositive, 1.0)),
+                             optional("states",
+                                      spec::array("bounds that variables of the noise-free state "
+                                                  "keep over the last over_last seconds (e.g. a "
+                                                  "unicycle's roll and pitch: upright)",
+                                                  spec::object("a bound on one variable",
+                                                               {required("state", spec::string("a variable of the plant")),
+                                                                required("min", spec::number("lower bound")),
+                                                                required("max", spec::number("upper bound"))}),
+                                                  std::nullopt, std::nullopt, emptyList()))}))}))};
   return spec::object("a pilco scenario file", properties);
 }
 
@@ -619,8 +632,22 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
       check.fail({"learning", "parameter_bounds", "max"}, "learning.parameter_bounds.max",
                  "must be greater than min");
   }
-  sc.learning.success.costBelow = learning["success"]["cost_below"].as<double>();
-  sc.learning.success.overLast = learning["success"]["over_last"].as<double>();
+  const YAML::Node success = learning["success"];
+  const YAML::Node successStates = success["states"];
+  for (std::size_t i = 0; i < successStates.size(); ++i) {
+    const std::string field = "learning.success.states[" + std::to_string(i) + "]";
+    const std::string name = successStates[i]["state"].Scalar();
+    const Index p = indexOf(sc.fullStates, name);
+    if (p < 0) {
+      check.fail({"learning", "success", "states"}, field + ".state",
+                 "unknown variable '" + name + "'; expected one of: " + spec::joinNames(sc.fullStates), i);
+    }
+    const double lo = successStates[i]["min"].as<double>(), hi = successStates[i]["max"].as<double>();
+    if (!(lo < hi)) check.fail({"learning", "success", "states"}, field, "min must be below max", i);
+    sc.learning.success.states.push_back({p, lo, hi});
+  }
+  sc.learning.success.costBelow = success["cost_below"].as<double>();
+  sc.learning.success.overLast = success["over_last"].as<double>();
   sc.effective = eff;
 
   // The cost must fit the state it is given: build it once to check.

@@ -55,9 +55,13 @@ struct OptimiserSettings {
 
 /// A trial is solved when the cost of its latent state stays below costBelow at every step in
 /// the last overLast seconds of the horizon and no constraint stopped it.
+/// When a trial counts as solved: it ran the whole horizon (no state constraint or failure
+/// ended it), and over the last `overLast` seconds the immediate cost of the noise-free state
+/// stayed below `costBelow` and every bounded variable within its bounds.
 struct SuccessCriterion {
   double costBelow = 0.2;
   double overLast = 1.0;
+  std::vector<StateBound> states;  ///< bounds on variables of the full (noise-free) state
 };
 
 /// The keys every cost block has (registry.hpp's commonCostKeys).

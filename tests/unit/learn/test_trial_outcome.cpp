@@ -1,12 +1,15 @@
 // Real cost and success of a trial, and the start distribution of policy evaluation.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <regex>
 
 #include "pilco/core/random.hpp"
 #include "pilco/learn/start_state.hpp"
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/scenario/scenario.hpp"
+#include "../scenario/scenario_testing.hpp"
 
 using namespace pilco;
 
@@ -115,4 +118,56 @@ TEST_CASE("start distribution: extra start means give one column each", "[learn]
   // indices.state is [x, v, dtheta, theta], the ODE order is [x, v, dtheta, theta].
   CHECK(s.means(0, 1) == 0.5);
   CHECK(s.means(3, 1) == 0.1);
+}
+
+TEST_CASE("trial outcome: bounds on states over the last second (the unicycle upright)", "[learn]") {
+  const Scenario sc = loadScenario(kRoot + "/configs/unicycle.yaml");
+  const SuccessCriterion& success = sc.learning.success;
+  REQUIRE(success.states.size() == 2);
+  REQUIRE(success.costBelow == 1.0);
+  const Index H = sc.learning.horizon;  // 67 steps of 0.15 s: the last second is steps 61..67
+  REQUIRE(H == 67);
+  const auto column = [&](const std::string& name) {
+    return static_cast<Index>(std::find(sc.fullStates.begin(), sc.fullStates.end(), name) - sc.fullStates.begin());
+  };
+  const Index roll = column("theta"), pitch = column("psif");
+  REQUIRE(success.states[0].state == roll);
+  REQUIRE(success.states[1].state == pitch);
+
+  // Far from the origin (cost 0.9 throughout), but upright over the last second: solved.
+  ScenarioRollout t = trialWithCosts(Vec::Constant(H, 0.9));
+  t.rollout.latent = Mat::Zero(H + 1, static_cast<Index>(sc.fullStates.size()));
+  t.rollout.latent.col(roll).head(60).setConstant(1.2);  // leaning far before the last second
+  CHECK(assessTrial(sc, t).solved);
+  t.rollout.latent(61, pitch) = -0.32;  // step 61 at 9.15 s: inside the last second
+  CHECK_FALSE(assessTrial(sc, t).solved);
+  t.rollout.latent(61, pitch) = -0.31;
+  CHECK(assessTrial(sc, t).solved);
+  t.rollout.latent(H, roll) = std::nan("");
+  CHECK_FALSE(assessTrial(sc, t).solved);
+  t.rollout.latent(H, roll) = 0.0;
+  // A fall ends the rollout, which fails it however upright the steps before.
+  ScenarioRollout fell = trialWithCosts(Vec::Constant(30, 0.1), true);
+  fell.rollout.latent = Mat::Zero(31, static_cast<Index>(sc.fullStates.size()));
+  CHECK_FALSE(assessTrial(sc, fell).solved);
+}
+
+TEST_CASE("success bounds name variables of the plant", "[learn][scenario]") {
+  const std::string text = test::readText(kRoot + "/configs/unicycle.yaml");
+  const std::string bad = std::regex_replace(text, std::regex("\\{state: psif, min: -0.314"), "{state: pitch, min: -0.314");
+  REQUIRE(bad != text);
+  try {
+    (void)parseScenario(bad, "uni.yaml");
+    FAIL("an unknown variable in learning.success.states was accepted");
+  } catch (const InvalidArgument& e) {
+    const std::string message = e.what();
+    CHECK_THAT(message, Catch::Contains("learning.success.states[1].state"));
+    CHECK_THAT(message, Catch::Contains("unknown variable 'pitch'"));
+    CHECK_THAT(message, Catch::Contains("uni.yaml:"));
+  }
+  const std::string reversed =
+      std::regex_replace(text, std::regex("\\{state: theta, min: -0.3141592653589793, max: 0.3141592653589793\\}"),
+                         "{state: theta, min: 0.3, max: -0.3}");
+  REQUIRE(reversed != text);
+  CHECK_THROWS_WITH(parseScenario(reversed, "uni.yaml"), Catch::Contains("min must be below max"));
 }
