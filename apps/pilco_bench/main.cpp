@@ -3,7 +3,7 @@
 // horizon value with its gradient. Prints the median wall-clock time per call.
 //
 //   pilco_bench [--quick] [--threads N] [--n N] [--basis B]
-//               [--call gp|step|value|plain|train|learn|scenarios] [--csv FILE] [--configs DIR]
+//               [--call gp|step|value|plain|train|learn|optimiser|scenarios] [--csv FILE] [--configs DIR]
 //
 // The GP has n training points, 6 inputs (x, v, dtheta, sin theta, cos theta, u) and 4
 // outputs; the policy is a squashed RBF network on 5 inputs with 10 or 100 basis functions.
@@ -11,6 +11,9 @@
 // random-action cart-pole rollouts, and the FITC GP on n = 1000 points with 300 inducing inputs.
 // `--call learn` times one policy optimisation (Ipopt, 150 iterations, the cart-pole
 // settings) per n on a GP trained on random-action cart-pole rollouts.
+// `--call optimiser` times Ipopt alone: 150 iterations on an objective that costs next to
+// nothing, with as many parameters as the cart-pole, pendubot and cart-double-pendulum
+// policies, and 10 or 100 quasi-Newton pairs: the optimiser's own time per iteration.
 // `--call scenarios` times, for each of the six configs at its own sizes with n = 300 (or --n)
 // training points from random rollouts, one GP training, J and J with dJ/dp (min, median,
 // max), and writes them as CSV with --csv.
@@ -39,6 +42,7 @@
 #include "pilco/policy/policy.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/learn/learning_run.hpp"
+#include "pilco/opt/minimise.hpp"
 #include "pilco/propagation/value.hpp"
 #include "pilco/scenario/trajectory.hpp"
 #include "pilco/train/model_io.hpp"
@@ -238,6 +242,42 @@ void benchLearning(Index onlyN) {
               "time per iteration (everything but the evaluations) relative to one evaluation\n");
 }
 
+/// Ipopt's own work per iteration: 150 iterations on a separable objective whose evaluation
+/// costs microseconds, so nearly all the time is the optimiser's (the quasi-Newton update, the
+/// step's linear system through MUMPS, the line search, Ipopt's bookkeeping).
+void benchOptimiser() {
+  std::printf("Ipopt alone (limited-memory quasi-Newton, 150 iterations, the policy search's options) on an\n"
+              "objective of negligible cost: the optimiser's own time per iteration\n\n");
+  std::printf("%10s %7s %11s %12s %10s %14s\n", "parameters", "memory", "iterations", "evaluations", "time [s]",
+              "ms/iteration");
+  for (const Index P : {Index{67}, Index{1408}, Index{1810}}) {
+    for (const Index memory : {Index{10}, Index{100}}) {
+      // sum_i a_i (1 - cos x_i) + x_i^4 / 100: smooth, non-quadratic, its curvature spread over
+      // two orders of magnitude, so the quasi-Newton pairs keep changing.
+      const ObjectiveFunction f = [](const Vec& x, Vec* gradient) {
+        double value = 0;
+        for (Index i = 0; i < x.size(); ++i) {
+          const double a = 1.0 + 0.5 * static_cast<double>(i % 200);
+          value += a * (1.0 - std::cos(x(i))) + 0.01 * std::pow(x(i), 4);
+          if (gradient != nullptr) (*gradient)(i) = a * std::sin(x(i)) + 0.04 * std::pow(x(i), 3);
+        }
+        return value;
+      };
+      MinimiseSettings settings;
+      settings.maxIterations = 150;
+      settings.tolerance = 1e-30;  // never converged: every run takes its 150 iterations
+      settings.memory = memory;
+      settings.initialScaling = QuasiNewtonScaling::GradientCurvature;
+      const auto t0 = std::chrono::steady_clock::now();
+      const MinimiseResult r = minimise(f, Vec::Constant(P, 2.0), settings);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%10ld %7ld %11ld %12ld %10.3f %14.3f\n", static_cast<long>(P), static_cast<long>(memory),
+                  static_cast<long>(r.iterations), static_cast<long>(r.evaluations), seconds,
+                  1e3 * seconds / static_cast<double>(std::max<Index>(1, r.iterations)));
+    }
+  }
+}
+
 /// For each config at its own sizes, with n training points from random-action rollouts of its
 /// plant: one GP training, J alone and J with dJ/dp of the scenario's initial policy.
 void benchScenarios(const std::string& configDir, Index n, const std::string& csvPath, bool quick) {
@@ -325,8 +365,9 @@ int main(int argc, char** argv) {
   app.add_option("--call", onlyCall,
                  "What to time: gp (GP prediction with derivatives), step (one propagation step), value "
                  "(J with dJ/dp), plain (J alone), train (GP training), learn (one policy optimisation), "
+                 "optimiser (Ipopt's own time per iteration), "
                  "scenarios (each config at its own sizes); default: gp, step, value and plain")
-      ->check(CLI::IsMember({"gp", "step", "value", "plain", "train", "learn", "scenarios"}));
+      ->check(CLI::IsMember({"gp", "step", "value", "plain", "train", "learn", "optimiser", "scenarios"}));
   app.add_option("--csv", csvPath, "With --call scenarios: also write the table as CSV to this file");
   app.add_option("--configs", configDir, "Folder of the six configs (--call scenarios)")->capture_default_str();
   try {
@@ -342,6 +383,10 @@ int main(int argc, char** argv) {
   }
   if (onlyCall == "learn") {
     benchLearning(onlyN);
+    return 0;
+  }
+  if (onlyCall == "optimiser") {
+    benchOptimiser();
     return 0;
   }
   if (onlyCall == "scenarios") {
