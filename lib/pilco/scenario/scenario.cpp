@@ -255,6 +255,26 @@ Index indexOf(const std::vector<std::string>& list, const std::string& name) {
 }
 
 
+/// A list of {state, min, max} bounds on variables of `names` (a `kind` in messages) at `path`.
+std::vector<StateBound> readBounds(const Checker& check, const YAML::Node& list,
+                                   std::initializer_list<std::string> path, const std::string& field,
+                                   const std::vector<std::string>& names, const std::string& kind) {
+  std::vector<StateBound> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string item = field + "[" + std::to_string(i) + "]";
+    const std::string name = list[i]["state"].Scalar();
+    const Index p = indexOf(names, name);
+    if (p < 0) {
+      check.fail(path, item + ".state",
+                 "unknown " + kind + " '" + name + "'; expected one of: " + spec::joinNames(names), i);
+    }
+    const double lo = list[i]["min"].as<double>(), hi = list[i]["max"].as<double>();
+    if (!(lo < hi)) check.fail(path, item, "min must be below max", i);
+    out.push_back({p, lo, hi});
+  }
+  return out;
+}
+
 /// Resolves a list of names against `universe`; every name must be there, none twice.
 std::vector<Index> resolve(const Checker& check, const std::vector<std::string>& list,
                            const std::vector<std::string>& universe, const std::string& key,
@@ -519,20 +539,8 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
                "has " + std::to_string(sc.noiseStd.size()) + " entries, but the " + sc.plantType +
                    " plant has " + std::to_string(nOde) + " ODE states (" + spec::joinNames(sc.odeStates) + ")");
   }
-  const YAML::Node constraints = plant["constraints"];
-  for (std::size_t i = 0; i < constraints.size(); ++i) {
-    const std::string field = "plant.constraints[" + std::to_string(i) + "]";
-    const Index p = indexOf(sc.odeStates, constraints[i]["state"].Scalar());
-    if (p < 0) {
-      check.fail({"plant", "constraints"}, field + ".state",
-                 "unknown ODE state '" + constraints[i]["state"].Scalar() + "'; expected one of: " +
-                     spec::joinNames(sc.odeStates),
-                 i);
-    }
-    const double lo = constraints[i]["min"].as<double>(), hi = constraints[i]["max"].as<double>();
-    if (!(lo < hi)) check.fail({"plant", "constraints"}, field, "min must be below max", i);
-    sc.constraints.push_back({p, lo, hi});
-  }
+  sc.constraints = readBounds(check, plant["constraints"], {"plant", "constraints"}, "plant.constraints",
+                              sc.odeStates, "ODE state");
 
   // Indices.
   const YAML::Node idx = eff["indices"];
@@ -633,19 +641,8 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
                  "must be greater than min");
   }
   const YAML::Node success = learning["success"];
-  const YAML::Node successStates = success["states"];
-  for (std::size_t i = 0; i < successStates.size(); ++i) {
-    const std::string field = "learning.success.states[" + std::to_string(i) + "]";
-    const std::string name = successStates[i]["state"].Scalar();
-    const Index p = indexOf(sc.fullStates, name);
-    if (p < 0) {
-      check.fail({"learning", "success", "states"}, field + ".state",
-                 "unknown variable '" + name + "'; expected one of: " + spec::joinNames(sc.fullStates), i);
-    }
-    const double lo = successStates[i]["min"].as<double>(), hi = successStates[i]["max"].as<double>();
-    if (!(lo < hi)) check.fail({"learning", "success", "states"}, field, "min must be below max", i);
-    sc.learning.success.states.push_back({p, lo, hi});
-  }
+  sc.learning.success.states = readBounds(check, success["states"], {"learning", "success", "states"},
+                                          "learning.success.states", sc.fullStates, "variable");
   sc.learning.success.costBelow = success["cost_below"].as<double>();
   sc.learning.success.overLast = success["over_last"].as<double>();
   sc.effective = eff;
