@@ -80,7 +80,7 @@ int runLearn(const LearnOptions& options) {
 
   // The search of iteration `iteration` of a run with this seed: the same fresh starts, and the
   // run's initial policy as the fallback for a start the model cannot evaluate.
-  PolicySearchRequest request;
+  PolicySearchRequest request = policySearchRequest(scenario);
   request.previous = start.get();
   request.seed = scenario.seed;
   request.firstFreshStream = freshStartStream(options.iteration);
@@ -92,7 +92,7 @@ int runLearn(const LearnOptions& options) {
   const StageReport report{[&](const std::string& m) { log->info("{}", m); },
                            [&](const std::string& m) { log->warn("{}", m); },
                            [&](const PolicyLearningProgress& p) { progress.report(p); }};
-  PolicySearchOutcome search = policySearchStage(scenario, problem, request, std::move(settings), report, "");
+  PolicySearchOutcome search = policySearchStage(problem, request, std::move(settings), report, "");
   const PolicyLearningResult& r = search.result;
   logLearningResult(*log, r);
   if (search.interrupted) {

@@ -508,7 +508,7 @@ class Run {
       if (++failures <= 3)
         obs_.warning(iterationText(i) + ": evaluation failed, step cut back: " + message);
     };
-    PolicySearchRequest request;
+    PolicySearchRequest request = policySearchRequest(sc_);
     request.previous = &start;
     request.seed = opt_.seed;
     request.firstFreshStream = freshStartStream(i);
@@ -519,7 +519,7 @@ class Run {
       request.fallback = initial.get();
     }
     PolicySearchOutcome search =
-        policySearchStage(sc_, problem, request, std::move(settings), report(), iterationText(i) + ": ");
+        policySearchStage(problem, request, std::move(settings), report(), iterationText(i) + ": ");
     if (search.interrupted) return false;
     f.start = search.start;
     f.otherStarts = std::move(search.otherStarts);

@@ -56,8 +56,15 @@ GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSetti
   return result;
 }
 
-PolicySearchOutcome policySearchStage(const Scenario& scenario,
-                                      const PolicyEvaluationProblem& problem,
+PolicySearchRequest policySearchRequest(const Scenario& scenario) {
+  PolicySearchRequest request;
+  request.freshStarts = scenario.learning.optimiser.freshStarts;
+  request.restartWhenStuck = scenario.learning.optimiser.restartWhenStuck;
+  request.drawPolicy = [&scenario](Rng& rng) { return buildInitialPolicy(scenario, rng); };
+  return request;
+}
+
+PolicySearchOutcome policySearchStage(const PolicyEvaluationProblem& problem,
                                       const PolicySearchRequest& request,
                                       PolicyLearningSettings settings, const StageReport& report,
                                       const std::string& label) {
@@ -65,10 +72,12 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
     throw InvalidArgument("policySearchStage: no policy to start from");
   const Policy& previous = *request.previous;
   if (report.progress) settings.progress = report.progress;
-  const Index fresh = scenario.learning.optimiser.freshStarts;
+  const Index fresh = request.freshStarts;
+  if ((fresh > 0 || request.restartWhenStuck) && !request.drawPolicy)
+    throw InvalidArgument("policySearchStage: fresh starts asked for, but no way to draw a policy");
   const auto freshPolicy = [&](Index k) {
     Rng rng = streamRng(request.seed, request.firstFreshStream + static_cast<std::uint64_t>(k));
-    return buildInitialPolicy(scenario, rng);
+    return request.drawPolicy(rng);
   };
   report.say(label + "optimising " + std::to_string(previous.numParams()) + " policy parameters" +
              (fresh > 0 ? " from the previous policy and " + std::to_string(fresh) + " fresh random " +
@@ -123,7 +132,7 @@ PolicySearchOutcome policySearchStage(const Scenario& scenario,
   // stuck, not converged: one more search from a fresh random policy.
   const bool stuck = !startFailed(r) && std::isfinite(r.initialValue) &&
                      r.initialValue - r.value <= kStuckTolerance * std::abs(r.initialValue);
-  if (stuck && scenario.learning.optimiser.restartWhenStuck) {
+  if (stuck && request.restartWhenStuck) {
     const auto k = static_cast<std::size_t>(fresh) + 1;
     report.say(label + "the search from the " + out.start + " policy made no progress (J " +
                shortNumber(r.initialValue) + " -> " + shortNumber(r.value) +

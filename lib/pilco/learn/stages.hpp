@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pilco/core/random.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/scenario/trajectory.hpp"
@@ -67,7 +68,16 @@ struct PolicySearchRequest {
   /// search made no progress (learning.optimiser.restart_when_stuck).
   std::uint64_t seed = 1;
   std::uint64_t firstFreshStream = 0;
+  Index freshStarts = 0;         ///< fresh random starts searched beside `previous`
+  bool restartWhenStuck = true;  ///< one more search from a fresh policy when there was no progress
+  /// Draws a fresh random policy from `rng`; required when freshStarts > 0 or restartWhenStuck.
+  std::function<std::unique_ptr<Policy>(Rng&)> drawPolicy;
 };
+
+/// A request with the scenario's settings (learning.optimiser.fresh_starts,
+/// restart_when_stuck) and its initial policy as the fresh draw; the caller sets `previous`,
+/// `fallback`, `seed` and `firstFreshStream`. The scenario must outlive the request.
+PolicySearchRequest policySearchRequest(const Scenario& scenario);
 
 /// The per-iteration trace of one search of a policy search stage.
 struct SearchTrace {
@@ -84,13 +94,12 @@ struct PolicySearchOutcome {
   bool interrupted = false;
 };
 
-/// The policy search of the learning loop: from the previous policy and the scenario's fresh
+/// The policy search of the learning loop: from the previous policy and the request's fresh
 /// random starts (in parallel), keeping the lowest J; from the fallback when the previous
 /// policy cannot be evaluated; once more from a fresh policy when it made no progress. Reports
 /// each start's outcome, and warns when the kept start cannot be evaluated or when evaluations
 /// failed.
-PolicySearchOutcome policySearchStage(const Scenario& scenario,
-                                      const PolicyEvaluationProblem& problem,
+PolicySearchOutcome policySearchStage(const PolicyEvaluationProblem& problem,
                                       const PolicySearchRequest& request,
                                       PolicyLearningSettings settings, const StageReport& report,
                                       const std::string& label);
