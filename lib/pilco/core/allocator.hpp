@@ -11,7 +11,8 @@ namespace pilco {
 
 /// Tells the C library's allocator to keep freed memory for reuse (glibc: mmap threshold
 /// 32 MB, trim threshold 1 GB, top pad 64 MB). Call once, at the start of main(); a no-op for
-/// other C libraries. Returns whether the settings were applied.
+/// other C libraries and under AddressSanitizer, whose allocator replaces glibc's. Returns
+/// whether the settings were applied.
 bool keepFreedMemoryForReuse();
 
 }  // namespace pilco

@@ -9,8 +9,22 @@
 #include <malloc.h>
 #endif
 
+// Under AddressSanitizer the allocator is the sanitizer's, which takes no glibc settings.
+#if defined(__SANITIZE_ADDRESS__)
+#define PILCO_GLIBC_ALLOCATOR 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PILCO_GLIBC_ALLOCATOR 0
+#endif
+#endif
+#if !defined(PILCO_GLIBC_ALLOCATOR) && defined(__GLIBC__)
+#define PILCO_GLIBC_ALLOCATOR 1
+#elif !defined(PILCO_GLIBC_ALLOCATOR)
+#define PILCO_GLIBC_ALLOCATOR 0
+#endif
+
 TEST_CASE("freed memory stays in the process for reuse", "[core]") {
-#if defined(__GLIBC__)
+#if PILCO_GLIBC_ALLOCATOR
   REQUIRE(pilco::keepFreedMemoryForReuse());
   // A block below the 32 MB threshold comes from the heap, and once freed it stays there:
   // the bytes the allocator holds for reuse grow by about its size instead of going back.

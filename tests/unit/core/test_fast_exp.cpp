@@ -30,7 +30,10 @@ TEST_CASE("expInPlace handles the extremes and NaN", "[core]") {
                            -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   expInPlace(x.data(), static_cast<Index>(x.size()));
   CHECK(x[0] == 0.0);
-  CHECK(x[1] == 0.0);
+  // exp(-709) = 1.2e-308 is subnormal: flushed to zero by the vector kernel, kept by std::exp
+  // (builds without AVX2); either is within DBL_MIN of it.
+  CHECK(x[1] >= 0.0);
+  CHECK(x[1] <= std::numeric_limits<double>::min());
   CHECK(std::isinf(x[2]));
   CHECK(std::isinf(x[3]));
   CHECK(std::isnan(x[4]));
