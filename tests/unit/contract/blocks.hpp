@@ -15,7 +15,7 @@ struct BlockCase {
   Vec m;
   Mat s;
   Vec p;               ///< empty when the block has no parameters
-  double tolerance = 1e-6;  ///< max scaled error allowed (central differences, step 1e-5)
+  double tolerance = 1e-6;  ///< max scaled error allowed (central differences, step 3e-5)
 };
 
 // One list per module, each defined in blocks_<module>.cpp next to this file.

@@ -15,6 +15,11 @@ BlockCase gpBlock(const std::string& name, const GpModel& model, GpKind kind, Rn
   b.name = name;
   b.m = rng.normalVector(model.inputDim()) * 0.5;
   b.s = rng.spdMatrix(model.inputDim(), 0.2);
+  // S = E[f f'] - M M' cancels, and its rounding noise over the step bounds what a central
+  // difference of S can resolve: 3.3e-7 of dS/ds in the D = 3 block with AVX2/FMA, 2.4e-6 in a
+  // build without them (std::exp, no fused multiply-add; measured). A wrong derivative term
+  // shows as 1e-3 and more.
+  b.tolerance = 1e-5;
   b.eval = [gp](const Vec& m, const Mat& s, const Vec&, bool d) {
     return gp->predict(m, s, d ? Derivatives::Input : Derivatives::None);
   };
