@@ -29,17 +29,19 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)  # the ode plant's
 # Warnings and optimisation flags shared by every target of the project.
 add_library(pilco_options INTERFACE)
 target_compile_options(pilco_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
-# The instruction set is part of the library's interface: Eigen's fixed-size types are laid out
-# for it, so code that links the library must be compiled for the same one (pilco_core links
-# this publicly, and the installed package carries it).
+# The instruction set and the sanitizers are part of the library's interface: Eigen's
+# fixed-size types are laid out for the instruction set, and under AddressSanitizer Eigen
+# allocates its aligned blocks itself (a block the library allocates cannot be freed by code
+# compiled without it), so code that links the library must be compiled the same way
+# (pilco_core links this publicly, and the installed package carries it).
 add_library(pilco_arch INTERFACE)
 if(PILCO_NATIVE)
   # AVX2/FMA; AVX-512 stays off: it gains little here and GCC 12 warns inside its intrinsics.
   target_compile_options(pilco_arch INTERFACE -march=native -mno-avx512f)
 endif()
 if(PILCO_SANITIZE)
-  target_compile_options(pilco_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(pilco_options INTERFACE -fsanitize=address,undefined)
+  target_compile_options(pilco_arch INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(pilco_arch INTERFACE -fsanitize=address,undefined)
 endif()
 
 include(GNUInstallDirs)
