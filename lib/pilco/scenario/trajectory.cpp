@@ -126,7 +126,6 @@ ScenarioRollout runScenarioRollout(const Scenario& sc, const RolloutRequest& req
   }
 
   Controller controller;
-  auto actionRng = std::make_shared<Rng>(streamRng(request.seed, kActionStream));
   if (request.actions) {
     if (request.actions->cols() != nu || request.actions->rows() < request.horizon) {
       throw InvalidArgument("the action sequence must have " + std::to_string(request.horizon) +
@@ -142,12 +141,9 @@ ScenarioRollout runScenarioRollout(const Scenario& sc, const RolloutRequest& req
     };
     result.actionSource = "policy " + request.policySource;
   } else {
-    const Vec maxU = sc.learning.randomActionScale * sc.maxControl;
-    controller = [maxU, actionRng](const Vec&, Index) -> Vec {
-      Vec u(maxU.size());
-      for (Index i = 0; i < u.size(); ++i) u(i) = actionRng->uniform(-maxU(i), maxU(i));
-      return u;
-    };
+    // The same draws an external system is handed as its actions file (randomActions).
+    const Mat actions = randomActions(sc, request.seed, request.horizon);
+    controller = [actions](const Vec&, Index t) -> Vec { return actions.row(t).transpose(); };
     result.actionSource = "random";
   }
 
