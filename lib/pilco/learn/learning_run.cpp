@@ -358,7 +358,7 @@ class Run {
     r.steps = result.rollout.steps;
     try {
       probe(RunStage::TrialOutcome, i);
-      const TrialOutcome outcome = assessTrial(sc_, result);
+      const TrialOutcome outcome = assessTrial(trialScoring(sc_), result);
       r.realCost = outcome.realCost;
       r.finalCost = outcome.finalCost;
       r.steps = outcome.steps;

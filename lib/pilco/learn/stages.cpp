@@ -168,6 +168,7 @@ PolicyAssessment evaluatePolicyStage(const Scenario& scenario, const PolicyEvalu
                                      const Policy& policy, bool gradient, Index rollouts,
                                      const std::string& policySource) {
   PolicyAssessment out;
+  const TrialScoring scoring = trialScoring(scenario);
   out.value = evaluatePolicy(problem, policy, gradient);
   out.prediction = predictTrajectory(problem.startMeans.col(0), problem.startCovariance, problem.layout,
                                      *problem.dynamics, policy, *problem.cost, problem.horizon);
@@ -178,8 +179,8 @@ PolicyAssessment evaluatePolicyStage(const Scenario& scenario, const PolicyEvalu
     request.policy = policy.clone();
     request.policySource = policySource;
     out.rollouts.push_back(runScenarioRollout(scenario, request));
-    out.outcomes.push_back(assessTrial(scenario, out.rollouts.back()));
-    out.realCosts.push_back(stepCosts(scenario, out.rollouts.back()));
+    out.outcomes.push_back(assessTrial(scoring, out.rollouts.back()));
+    out.realCosts.push_back(stepCosts(scoring.horizon, out.rollouts.back()));
   }
   return out;
 }

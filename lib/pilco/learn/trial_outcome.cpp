@@ -5,22 +5,26 @@
 
 namespace pilco {
 
-Vec stepCosts(const Scenario& scenario, const ScenarioRollout& trial) {
+TrialScoring trialScoring(const Scenario& scenario) {
+  return {scenario.learning.horizon, scenario.cost.discount, scenario.simulator.dt, scenario.learning.success};
+}
+
+Vec stepCosts(Index horizon, const ScenarioRollout& trial) {
   const Rollout& r = trial.rollout;
-  const Index H = scenario.learning.horizon;
+  const Index H = horizon;
   Vec c(H + 1);
   c(0) = trial.startCost(0);
   for (Index t = 1; t <= H; ++t) c(t) = t <= r.steps ? r.cost(t - 1) : c(t - 1);
   return c;
 }
 
-TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial) {
+TrialOutcome assessTrial(const TrialScoring& scoring, const ScenarioRollout& trial) {
   const Rollout& r = trial.rollout;
-  const Index H = scenario.learning.horizon;
-  const double gamma = scenario.cost.discount;
-  const double dt = scenario.simulator.dt;
-  const SuccessCriterion& success = scenario.learning.success;
-  const Vec costs = stepCosts(scenario, trial);
+  const Index H = scoring.horizon;
+  const double gamma = scoring.discount;
+  const double dt = scoring.dt;
+  const SuccessCriterion& success = scoring.success;
+  const Vec costs = stepCosts(H, trial);
 
   TrialOutcome out;
   out.steps = r.steps;

@@ -18,10 +18,21 @@ struct TrialOutcome {
   bool solved = false;
 };
 
-TrialOutcome assessTrial(const Scenario& scenario, const ScenarioRollout& trial);
+/// What judging a trial needs from a scenario.
+struct TrialScoring {
+  Index horizon = 0;    ///< H, learning.horizon
+  double discount = 1;  ///< gamma, cost.discount
+  double dt = 0;        ///< the sampling interval, simulator.dt
+  SuccessCriterion success;
+};
 
-/// The cost of the latent state at every step t = 0..H (H = learning.horizon): c(z_0) .. c(z_T),
-/// then c(z_T) again for the steps a constraint cut off.
-Vec stepCosts(const Scenario& scenario, const ScenarioRollout& trial);
+/// The scenario's learning.horizon, cost.discount, simulator.dt and learning.success.
+[[nodiscard]] TrialScoring trialScoring(const Scenario& scenario);
+
+[[nodiscard]] TrialOutcome assessTrial(const TrialScoring& scoring, const ScenarioRollout& trial);
+
+/// The cost of the latent state at every step t = 0..H: c(z_0) .. c(z_T), then c(z_T) again for
+/// the steps a constraint cut off.
+[[nodiscard]] Vec stepCosts(Index horizon, const ScenarioRollout& trial);
 
 }  // namespace pilco

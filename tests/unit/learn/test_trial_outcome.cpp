@@ -36,27 +36,27 @@ TEST_CASE("trial outcome: real cost and the success criterion of the last second
   REQUIRE(sc.learning.success.overLast == 1.0);
   Vec costs = Vec::Constant(40, 0.1);
   costs.head(29).setConstant(0.9);  // steps 1..29 high, 30..40 (the last second) low
-  TrialOutcome o = assessTrial(sc, trialWithCosts(costs));
+  TrialOutcome o = assessTrial(trialScoring(sc), trialWithCosts(costs));
   CHECK(o.realCost == Approx(29 * 0.9 + 11 * 0.1));
   CHECK(o.solved);
   CHECK(o.finalCost == 0.1);
   costs(29) = 0.25;  // step 30, at t = 3.0 s: inside the last second
-  CHECK_FALSE(assessTrial(sc, trialWithCosts(costs)).solved);
+  CHECK_FALSE(assessTrial(trialScoring(sc), trialWithCosts(costs)).solved);
   costs(29) = 0.1;
   costs(28) = 0.25;  // step 29, at t = 2.9 s: before it
-  CHECK(assessTrial(sc, trialWithCosts(costs)).solved);
+  CHECK(assessTrial(trialScoring(sc), trialWithCosts(costs)).solved);
   // A constraint that ends the rollout fails it; the missing steps cost what the last did.
   const Vec shortCosts = Vec::Constant(10, 0.05);
-  o = assessTrial(sc, trialWithCosts(shortCosts, true));
+  o = assessTrial(trialScoring(sc), trialWithCosts(shortCosts, true));
   CHECK_FALSE(o.solved);
   CHECK(o.realCost == Approx(40 * 0.05));
-  const Vec perStep = stepCosts(sc, trialWithCosts(shortCosts, true));
+  const Vec perStep = stepCosts(sc.learning.horizon, trialWithCosts(shortCosts, true));
   REQUIRE(perStep.size() == 41);
   CHECK(perStep(0) == 1.0);  // the start state's cost
   CHECK(perStep.tail(40).isApprox(Vec::Constant(40, 0.05)));
   // Discounting.
   sc.cost.discount = 0.5;
-  o = assessTrial(sc, trialWithCosts(Vec::Constant(40, 1.0)));
+  o = assessTrial(trialScoring(sc), trialWithCosts(Vec::Constant(40, 1.0)));
   CHECK(o.realCost == Approx(1.0 - std::pow(0.5, 40)));
 }
 
@@ -138,18 +138,18 @@ TEST_CASE("trial outcome: bounds on states over the last second (the unicycle up
   ScenarioRollout t = trialWithCosts(Vec::Constant(H, 0.9));
   t.rollout.latent = Mat::Zero(H + 1, static_cast<Index>(sc.fullStates.size()));
   t.rollout.latent.col(roll).head(60).setConstant(1.2);  // leaning far before the last second
-  CHECK(assessTrial(sc, t).solved);
+  CHECK(assessTrial(trialScoring(sc), t).solved);
   t.rollout.latent(61, pitch) = -0.32;  // step 61 at 9.15 s: inside the last second
-  CHECK_FALSE(assessTrial(sc, t).solved);
+  CHECK_FALSE(assessTrial(trialScoring(sc), t).solved);
   t.rollout.latent(61, pitch) = -0.31;
-  CHECK(assessTrial(sc, t).solved);
+  CHECK(assessTrial(trialScoring(sc), t).solved);
   t.rollout.latent(H, roll) = std::nan("");
-  CHECK_FALSE(assessTrial(sc, t).solved);
+  CHECK_FALSE(assessTrial(trialScoring(sc), t).solved);
   t.rollout.latent(H, roll) = 0.0;
   // A fall ends the rollout, which fails it however upright the steps before.
   ScenarioRollout fell = trialWithCosts(Vec::Constant(30, 0.1), true);
   fell.rollout.latent = Mat::Zero(31, static_cast<Index>(sc.fullStates.size()));
-  CHECK_FALSE(assessTrial(sc, fell).solved);
+  CHECK_FALSE(assessTrial(trialScoring(sc), fell).solved);
 }
 
 TEST_CASE("success bounds name variables of the plant", "[learn][scenario]") {
