@@ -503,6 +503,20 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
               spec::optional("full_iterations",
                              spec::integer("maximum optimiser iterations when training the full GP",
                                            Range{1.0, limits::kMaxTrainingIterations}, 300)),
+              spec::optional("full_stall_iterations",
+                             spec::integer("stop training a full GP output once its objective "
+                                           "improved by less than full_stall_tolerance of itself "
+                                           "over this many iterations (0: never)",
+                                           Range{0.0, limits::kMaxTrainingIterations}, 0)),
+              spec::optional("full_stall_tolerance",
+                             spec::number("relative improvement of a full GP output's objective "
+                                          "over full_stall_iterations below which its training stops",
+                                          Range{0.0, std::nullopt}, 1e-6)),
+              spec::optional("full_line_search_evaluations",
+                             spec::integer("evaluations allowed in one line search of a full GP "
+                                           "output's training; one that needs more ends it (0: no "
+                                           "limit)",
+                                           Range{0.0, limits::kMaxEvaluationsPerIteration}, 0)),
               spec::optional("sparse_iterations",
                              spec::integer("maximum optimiser iterations when training the sparse GP",
                                            Range{1.0, limits::kMaxTrainingIterations}, 500)),
@@ -519,6 +533,9 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
            s.inducingPoints = b["inducing_points"].as<Index>();
            s.sharedInducing = b["shared_inducing"].as<bool>();
            s.fullIterations = b["full_iterations"].as<Index>();
+           s.fullStallIterations = b["full_stall_iterations"].as<Index>();
+           s.fullStallTolerance = b["full_stall_tolerance"].as<double>();
+           s.fullLineSearchEvaluations = b["full_line_search_evaluations"].as<Index>();
            s.sparseIterations = b["sparse_iterations"].as<Index>();
            s.signalToNoise = b["signal_to_noise"].as<double>();
            s.lengthScaleRatio = b["length_scale_ratio"].as<double>();

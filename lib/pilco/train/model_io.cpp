@@ -15,6 +15,9 @@ GpTrainingSettings trainingSettings(const Scenario& sc) {
   s.inducingPoints = m.inducingPoints;
   s.sharedInducing = m.sharedInducing;
   s.fullIterations = m.fullIterations;
+  s.fullStallIterations = m.fullStallIterations;
+  s.fullStallTolerance = m.fullStallTolerance;
+  s.fullLineSearchEvaluations = m.fullLineSearchEvaluations;
   s.sparseIterations = m.sparseIterations;
   s.signalToNoise = m.signalToNoise;
   s.lengthScaleRatio = m.lengthScaleRatio;

@@ -9,6 +9,7 @@
 #include "pilco/core/random.hpp"
 #include "pilco/gp/evidence.hpp"
 #include "pilco/train/gp_training.hpp"
+#include "pilco/train/model_io.hpp"
 #include "support/reference.hpp"
 
 using namespace pilco;
@@ -73,4 +74,42 @@ TEST_CASE("GP training: a stop request ends the optimisations and marks the resu
   stop = false;
   const GpTrainingResult whole = trainDynamicsModel(data, settings);
   CHECK_FALSE(whole.interrupted);
+}
+
+TEST_CASE("GP training: the full GP's stall rule ends an output once its objective stops moving",
+          "[gp_training]") {
+  const TrainingData data = referenceData();
+  GpTrainingSettings settings;
+  const GpTrainingResult whole = trainDynamicsModel(data, settings);
+  // Loose enough that every output's progress falls below it within the 300 iterations.
+  settings.fullStallIterations = 3;
+  settings.fullStallTolerance = 1e-2;
+  const GpTrainingResult stalled = trainDynamicsModel(data, settings);
+  REQUIRE(stalled.outputs.size() == whole.outputs.size());
+  bool anyStalled = false;
+  for (std::size_t a = 0; a < whole.outputs.size(); ++a) {
+    const OutputTraining& w = whole.outputs[a];
+    const OutputTraining& s = stalled.outputs[a];
+    INFO("output " << a << ": " << s.iterations << " iterations (" << s.status << ") against " << w.iterations);
+    CHECK(s.iterations <= w.iterations);
+    CHECK(s.objectiveAfter < s.objectiveBefore);
+    if (s.status == OptimiserStatus::Stalled) {
+      anyStalled = true;
+      CHECK(s.iterations < w.iterations);
+    }
+  }
+  CHECK(anyStalled);
+}
+
+TEST_CASE("GP training: the scenario's dynmodel block sets the full GP's stopping rules", "[gp_training]") {
+  DynamicsModelSettings m;
+  m.fullStallIterations = 7;
+  m.fullStallTolerance = 1e-5;
+  m.fullLineSearchEvaluations = 15;
+  Scenario sc;
+  sc.dynamicsModel = m;
+  const GpTrainingSettings s = trainingSettings(sc);
+  CHECK(s.fullStallIterations == 7);
+  CHECK(s.fullStallTolerance == 1e-5);
+  CHECK(s.fullLineSearchEvaluations == 15);
 }
