@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     request.horizon = scenario.learning.horizon;
     request.policy = pilco::initialPolicy(scenario, scenario.seed);
     const pilco::ScenarioRollout trial = pilco::runScenarioRollout(scenario, request);
-    const pilco::TrialOutcome outcome = pilco::assessTrial(scenario, trial);
+    const pilco::TrialOutcome outcome = pilco::assessTrial(pilco::trialScoring(scenario), trial);
     std::printf("%s: %zu state variables; the initial policy's trial: real cost %.6g over %ld steps, %s\n",
                 scenario.name.c_str(), scenario.predicted.size(), outcome.realCost,
                 static_cast<long>(outcome.steps), outcome.solved ? "solved" : "not solved");

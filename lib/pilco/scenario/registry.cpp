@@ -507,7 +507,7 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
                              spec::integer("stop training a full GP output once its objective "
                                            "improved by less than full_stall_tolerance of itself "
                                            "over this many iterations (0: never)",
-                                           Range{0.0, limits::kMaxTrainingIterations}, 0)),
+                                           Range{0.0, limits::kMaxTrainingIterations}, 10)),
               spec::optional("full_stall_tolerance",
                              spec::number("relative improvement of a full GP output's objective "
                                           "over full_stall_iterations below which its training stops",
@@ -515,8 +515,8 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
               spec::optional("full_line_search_evaluations",
                              spec::integer("evaluations allowed in one line search of a full GP "
                                            "output's training; one that needs more ends it (0: no "
-                                           "limit)",
-                                           Range{0.0, limits::kMaxEvaluationsPerIteration}, 0)),
+                                           "limit; 20: the original's minimize)",
+                                           Range{0.0, limits::kMaxEvaluationsPerIteration}, 20)),
               spec::optional("sparse_iterations",
                              spec::integer("maximum optimiser iterations when training the sparse GP",
                                            Range{1.0, limits::kMaxTrainingIterations}, 500)),

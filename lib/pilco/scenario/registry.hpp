@@ -95,9 +95,9 @@ struct DynamicsModelSettings {
   Index inducingPoints = 300;   ///< FITC once the training set is larger
   bool sharedInducing = true;   ///< one inducing set for all outputs
   Index fullIterations = 300;   ///< optimiser iterations, full GP
-  Index fullStallIterations = 0;  ///< full GP: stop after this many iterations of little progress (0: never)
+  Index fullStallIterations = 10;  ///< full GP: stop after this many iterations of little progress (0: never)
   double fullStallTolerance = 1e-6;  ///< full GP: relative progress that counts as little
-  Index fullLineSearchEvaluations = 0;  ///< full GP: evaluations per line search (0: no limit)
+  Index fullLineSearchEvaluations = 20;  ///< full GP: evaluations per line search (0: no limit)
   Index sparseIterations = 500; ///< optimiser iterations, FITC inducing inputs
   double signalToNoise = 1000;  ///< hypCurb's snr
   double lengthScaleRatio = 100;  ///< hypCurb's ls

@@ -64,7 +64,7 @@ OutputTraining trainOutput(const Mat& inputs, const Vec& targets, Vec& start, co
   ms.objectiveChangeTolerance = 1e-10;
   // The evidence of hundreds of points can creep down by 1e-7 of itself per iteration for
   // hundreds of iterations (a pendulum output at n = 640: 300 iterations, 234 s, for 3e-5):
-  // optionally stop once it stalls, and end line searches lost in its rounding noise.
+  // stop once it stalls, and end line searches lost in its rounding noise (both by default).
   ms.maxEvaluationsPerIteration = settings.fullLineSearchEvaluations;
   bool stalled = false;
   StallRule stall(settings.fullStallIterations, settings.fullStallTolerance);

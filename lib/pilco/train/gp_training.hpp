@@ -39,12 +39,14 @@ struct GpTrainingSettings {
   Index fullIterations = 300;    ///< optimiser iterations per output, full GP
   /// A full GP output's optimisation stops once its objective improved by less than
   /// fullStallTolerance of itself over fullStallIterations iterations (0: never), or when one
-  /// line search needs more than fullLineSearchEvaluations evaluations (0: no limit). Off by
-  /// default: with 10 iterations, 1e-6 and 20, two of three cart-pole seeds stayed in the
-  /// J = 27 plateau that the runs without them left by trial 5.
-  Index fullStallIterations = 0;
+  /// line search needs more than fullLineSearchEvaluations evaluations (0: no limit; 20 is the
+  /// cap of the original's minimize). Without them an output's evidence at 800 pendulum points
+  /// crept on for all 300 iterations (184 s) without changing in its first eight digits; with
+  /// them, pendulum and cart-pole seeds 1 to 10 were each solved by trial 5 (README, "Learning
+  /// results").
+  Index fullStallIterations = 10;
   double fullStallTolerance = 1e-6;
-  Index fullLineSearchEvaluations = 0;
+  Index fullLineSearchEvaluations = 20;
   Index sparseIterations = 500;  ///< optimiser iterations, inducing inputs
   /// The inducing inputs' optimisation stops once the FITC objective improved by less than
   /// sparseStallTolerance of itself over sparseStallIterations iterations (0: never).

@@ -80,6 +80,8 @@ TEST_CASE("GP training: the full GP's stall rule ends an output once its objecti
           "[gp_training]") {
   const TrainingData data = referenceData();
   GpTrainingSettings settings;
+  settings.fullStallIterations = 0;  // every output to its iteration limit or convergence
+  settings.fullLineSearchEvaluations = 0;
   const GpTrainingResult whole = trainDynamicsModel(data, settings);
   // Loose enough that every output's progress falls below it within the 300 iterations.
   settings.fullStallIterations = 3;
