@@ -41,13 +41,36 @@ pilco_module_tests(sweep pilco_sweep)
 pilco_module_tests(contract pilco_lib)
 
 # ------------------------------------------------------------------------------------------------
+# The tests' Python: one that imports jsonschema and yaml. .ci/install-deps puts them into
+# Debian's python3 (python3-jsonschema, python3-yaml); a python3 found earlier on PATH (pyenv, a
+# virtual environment) is taken only when it has them too. The shell tests find it first on PATH.
+# ------------------------------------------------------------------------------------------------
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(PILCO_TEST_PYTHON "")
+foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+  execute_process(COMMAND ${candidate} -c "import jsonschema, yaml" RESULT_VARIABLE status
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(status EQUAL 0)
+    set(PILCO_TEST_PYTHON ${candidate})
+    break()
+  endif()
+endforeach()
+if(NOT PILCO_TEST_PYTHON)
+  message(WARNING "No python3 imports jsonschema and yaml (run .ci/install-deps): the schema, cli "
+                  "and harness tests will fail")
+  set(PILCO_TEST_PYTHON ${Python3_EXECUTABLE})
+endif()
+get_filename_component(pilco_test_python_dir ${PILCO_TEST_PYTHON} DIRECTORY)
+set(PILCO_TEST_PATH "PATH=path_list_prepend:${pilco_test_python_dir}")
+
+# ------------------------------------------------------------------------------------------------
 # Command-line tests of the pilco program (tests/cli): exit codes and messages. Label: cli.
 # ------------------------------------------------------------------------------------------------
 set(PILCO_CLI_TEST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh)
 function(pilco_cli_test title)
   add_test(NAME "cli: ${title}" COMMAND bash ${PILCO_CLI_TEST_SCRIPT} $<TARGET_FILE:pilco> ${ARGN}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties("cli: ${title}" PROPERTIES LABELS cli)
+  set_tests_properties("cli: ${title}" PROPERTIES LABELS cli ENVIRONMENT_MODIFICATION "${PILCO_TEST_PATH}")
 endfunction()
 
 pilco_cli_test("--help lists every subcommand" help)
@@ -90,12 +113,11 @@ endif()
 # ------------------------------------------------------------------------------------------------
 # Scenario files against the JSON Schema, with a real validator (python3-jsonschema). Label: schema.
 # ------------------------------------------------------------------------------------------------
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 block()
   file(GLOB pilco_scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/*.yaml
        ${PROJECT_SOURCE_DIR}/examples/*.yaml)
   add_test(NAME "schema: every config and example validates"
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
                    ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json ${pilco_scenario_files})
   # The broken files a schema can see (their "# schema: rejects" line); the others break
   # cross-field rules that only the loader checks (see each file's second line).
@@ -108,7 +130,7 @@ block()
     endif()
   endforeach()
   add_test(NAME "schema: the broken files it can see are rejected"
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
                    ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json --expect-invalid
                    ${pilco_schema_broken})
   set_tests_properties("schema: every config and example validates"
@@ -124,7 +146,7 @@ add_test(NAME "harness: learning_runs.sh runs seeds in parallel jobs and summari
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/learning/test_learning_runs.sh $<TARGET_FILE:pilco>)
 set_tests_properties("harness: run statistics are right on hand-made run folders"
                      "harness: learning_runs.sh runs seeds in parallel jobs and summarises them"
-                     PROPERTIES LABELS harness)
+                     PROPERTIES LABELS harness ENVIRONMENT_MODIFICATION "${PILCO_TEST_PATH}")
 
 # ------------------------------------------------------------------------------------------------
 # The report in a real browser (tests/browser): headless Chromium driven by playwright-core,
