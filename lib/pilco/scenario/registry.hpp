@@ -14,6 +14,7 @@
 #include "pilco/core/random.hpp"
 #include "pilco/core/types.hpp"
 #include "pilco/cost/cost.hpp"
+#include "pilco/gp/training_options.hpp"
 #include "pilco/plant/dynamics.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/scenario/spec.hpp"
@@ -91,17 +92,7 @@ using PlantRegistry = Registry<std::shared_ptr<const Dynamics>, NoContext>;
 using PolicyRegistry = Registry<std::unique_ptr<Policy>, PolicyContext>;
 using CostRegistry = Registry<std::unique_ptr<Cost>, CostContext>;
 /// The dynamics model's settings, from its block; the training stage builds the model.
-struct DynamicsModelSettings {
-  Index inducingPoints = 300;   ///< FITC once the training set is larger
-  bool sharedInducing = true;   ///< one inducing set for all outputs
-  Index fullIterations = 300;   ///< optimiser iterations, full GP
-  Index fullStallIterations = 10;  ///< full GP: stop after this many iterations of little progress (0: never)
-  double fullStallTolerance = 1e-6;  ///< full GP: relative progress that counts as little
-  Index fullLineSearchEvaluations = 20;  ///< full GP: evaluations per line search (0: no limit)
-  Index sparseIterations = 500; ///< optimiser iterations, FITC inducing inputs
-  double signalToNoise = 1000;  ///< hypCurb's snr
-  double lengthScaleRatio = 100;  ///< hypCurb's ls
-};
+using DynamicsModelSettings = GpTrainingOptions;
 using DynamicsModelRegistry = Registry<DynamicsModelSettings, NoContext>;
 
 /// The keys every cost block has besides its type's own (UCB exploration, discount),

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "pilco/gp/gp_model.hpp"
+#include "pilco/gp/training_options.hpp"
 #include "pilco/opt/optimiser_status.hpp"
 #include "pilco/train/training_data.hpp"
 
@@ -35,27 +36,12 @@ struct TrainingProgress {
   double seconds = 0;    ///< since the stage began
 };
 
-struct GpTrainingSettings {
-  Index fullIterations = 300;    ///< optimiser iterations per output, full GP
-  /// A full GP output's optimisation stops once its objective improved by less than
-  /// fullStallTolerance of itself over fullStallIterations iterations (0: never), or when one
-  /// line search needs more than fullLineSearchEvaluations evaluations (0: no limit; 20 is the
-  /// cap of the original's minimize). Without them an output's evidence at 800 pendulum points
-  /// crept on for all 300 iterations (184 s) without changing in its first eight digits; with
-  /// them, pendulum and cart-pole seeds 1 to 10 were each solved by trial 5 (README, "Learning
-  /// results").
-  Index fullStallIterations = 10;
-  double fullStallTolerance = 1e-6;
-  Index fullLineSearchEvaluations = 20;
-  Index sparseIterations = 500;  ///< optimiser iterations, inducing inputs
+/// The scenario's options (GpTrainingOptions) and what only the caller sets.
+struct GpTrainingSettings : GpTrainingOptions {
   /// The inducing inputs' optimisation stops once the FITC objective improved by less than
   /// sparseStallTolerance of itself over sparseStallIterations iterations (0: never).
   Index sparseStallIterations = 20;
   double sparseStallTolerance = 1e-4;
-  Index inducingPoints = 300;    ///< FITC when there are more training points than this
-  bool sharedInducing = true;    ///< one set of inducing inputs for all outputs
-  double signalToNoise = 1000;   ///< hypCurb's snr
-  double lengthScaleRatio = 100; ///< hypCurb's ls
   double tolerance = 1e-8;       ///< optimiser convergence tolerance
   std::uint64_t seed = 1;        ///< k-means initialisation of the inducing inputs
   /// When set and it becomes true, every optimisation stops at its next iteration and the

@@ -10,17 +10,8 @@
 namespace pilco {
 
 GpTrainingSettings trainingSettings(const Scenario& sc) {
-  const DynamicsModelSettings& m = sc.dynamicsModel;
   GpTrainingSettings s;
-  s.inducingPoints = m.inducingPoints;
-  s.sharedInducing = m.sharedInducing;
-  s.fullIterations = m.fullIterations;
-  s.fullStallIterations = m.fullStallIterations;
-  s.fullStallTolerance = m.fullStallTolerance;
-  s.fullLineSearchEvaluations = m.fullLineSearchEvaluations;
-  s.sparseIterations = m.sparseIterations;
-  s.signalToNoise = m.signalToNoise;
-  s.lengthScaleRatio = m.lengthScaleRatio;
+  static_cast<GpTrainingOptions&>(s) = sc.dynamicsModel;
   s.seed = sc.seed;
   return s;
 }
