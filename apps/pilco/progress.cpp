@@ -69,8 +69,8 @@ void OptimisationProgressLog::failure(const std::string& message) {
 }
 
 void logLearningResult(spdlog::logger& log, const PolicyLearningResult& r) {
-  log.info("J {:.8g} -> {:.8g} in {}, {}{}{} ({}), {:.2f} s", r.initialValue, r.value,
-           counted(r.iterations, "iteration"), counted(r.evaluations, "evaluation"),
+  log.info("J {:.8g} -> {:.8g} in {}, {} ({} with dJ/dp){}{} ({}), {:.2f} s", r.initialValue, r.value,
+           counted(r.iterations, "iteration"), counted(r.evaluations, "evaluation"), r.gradientEvaluations,
            r.failedEvaluations > 0 ? " of which " + std::to_string(r.failedEvaluations) + " failed" : std::string(),
            r.limitedSteps > 0 ? ", " + counted(r.limitedSteps, "step") + " cut back to max_step" : std::string(),
            statusName(r.status), r.seconds);

@@ -149,6 +149,7 @@ struct LearningFigures {
   double trainSeconds = 0;
   double initialCost = 0, predictedCost = 0;
   Index iterations = 0, evaluations = 0, failedEvaluations = 0;
+  Index gradientEvaluations = 0;  ///< of the evaluations, those with dJ/dp
   Index limitedSteps = 0;  ///< trial points refused for lying beyond max_step
   std::string status;
   double seconds = 0;
@@ -160,6 +161,7 @@ std::string formatFigures(const LearningFigures& f) {
   w.integer("data_points", f.dataPoints).number("train_seconds", f.trainSeconds);
   w.number("initial_cost", f.initialCost).number("predicted_cost", f.predictedCost);
   w.integer("iterations", f.iterations).integer("evaluations", f.evaluations);
+  w.integer("gradient_evaluations", f.gradientEvaluations);
   w.integer("failed_evaluations", f.failedEvaluations).integer("limited_steps", f.limitedSteps);
   w.text("status", f.status).number("seconds", f.seconds).text("start", f.start);
   if (!f.otherStarts.empty()) {
@@ -184,6 +186,7 @@ LearningFigures readFigures(const fs::path& path) {
     f.iterations = n["iterations"].as<Index>();
     f.evaluations = n["evaluations"].as<Index>();
     f.failedEvaluations = n["failed_evaluations"].as<Index>();
+    if (n["gradient_evaluations"]) f.gradientEvaluations = n["gradient_evaluations"].as<Index>();  // older run folders
     if (n["limited_steps"]) f.limitedSteps = n["limited_steps"].as<Index>();  // older run folders
     f.status = n["status"].as<std::string>();
     f.seconds = n["seconds"].as<double>();
@@ -541,6 +544,7 @@ class Run {
     f.iterations = r.iterations;
     f.evaluations = r.evaluations;
     f.failedEvaluations = r.failedEvaluations;
+    f.gradientEvaluations = r.gradientEvaluations;
     f.limitedSteps = r.limitedSteps;
     f.status = statusText(r.status);
     f.seconds = r.seconds;

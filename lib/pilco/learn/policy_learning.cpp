@@ -71,6 +71,9 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   ms.memory = settings.memory;
   ms.initialScaling = settings.initialScaling;
   ms.maxStep = settings.maxStep;
+  // J alone costs about 0.4 of J with dJ/dp, and Ipopt's line searches try 2-4 points per
+  // iteration: the gradient is computed only at the points Ipopt accepts.
+  ms.lazyGradient = true;
   Vec x0 = start.params();
   if (std::isfinite(settings.parameterMin) || std::isfinite(settings.parameterMax)) {
     ms.lower = Vec::Constant(x0.size(), settings.parameterMin);
@@ -105,6 +108,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     result.value = r.value;
     result.iterations = r.iterations;
     result.evaluations = r.evaluations;
+    result.gradientEvaluations = r.gradientEvaluations;
     result.failedEvaluations = r.failedEvaluations;
     result.limitedSteps = r.limitedSteps;
     result.status = r.status == OptimiserStatus::StoppedByCaller && ownStop ? *ownStop : r.status;

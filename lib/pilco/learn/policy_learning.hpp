@@ -75,6 +75,7 @@ struct PolicyLearningResult {
   double initialValue = 0;         ///< J at the start (NaN when it could not be evaluated)
   double value = 0;                ///< J of `policy`
   Index iterations = 0, evaluations = 0, failedEvaluations = 0;
+  Index gradientEvaluations = 0;   ///< of the evaluations, those with dJ/dp (minimise's)
   Index limitedSteps = 0;          ///< trial points refused for lying beyond maxStep
   OptimiserStatus status = OptimiserStatus::UnknownStatus;  ///< minimise's, or Stalled, TimeLimit, StartPointFailed
   bool interrupted = false;        ///< stopped through settings.stop

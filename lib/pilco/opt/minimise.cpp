@@ -72,22 +72,23 @@ OptimiserStatus optimiserStatus(Ipopt::ApplicationReturnStatus status) {
   return S::UnknownStatus;
 }
 
-/// One evaluation of the objective: value and gradient at one point.
+/// One evaluation of the objective: its value and, when asked for, its gradient at one point.
 struct Evaluation {
   Vec x;
-  Vec gradient;
+  Vec gradient;  ///< empty until computed
   double value = 0;
   bool ok = false;
 };
 
-/// Calls f at x with the Ipopt mutex released (when a lock is given), so that the objectives of
-/// concurrent minimise calls run in parallel. NumericalError and non-finite results mark the
-/// evaluation failed; any other exception is left to the caller.
+/// Calls f at x, with its gradient when `withGradient`, with the Ipopt mutex released (when a
+/// lock is given), so that the objectives of concurrent minimise calls run in parallel.
+/// NumericalError and non-finite results mark the evaluation failed; any other exception is
+/// left to the caller.
 Evaluation evaluate(const ObjectiveFunction& f, const Vec& x,
-                    std::unique_lock<std::mutex>* lock) {
+                    std::unique_lock<std::mutex>* lock, bool withGradient = true) {
   Evaluation e;
   e.x = x;
-  e.gradient = Vec::Zero(x.size());
+  if (withGradient) e.gradient = Vec::Zero(x.size());
   struct Unlocked {
     std::unique_lock<std::mutex>* lock;
     explicit Unlocked(std::unique_lock<std::mutex>* l) : lock(l) {
@@ -101,12 +102,12 @@ Evaluation evaluate(const ObjectiveFunction& f, const Vec& x,
   };
   try {
     const Unlocked unlocked(lock);
-    e.value = f(e.x, &e.gradient);
+    e.value = f(e.x, withGradient ? &e.gradient : nullptr);
   } catch (const NumericalError&) {
     e.ok = false;
     return e;
   }
-  if (e.gradient.size() != x.size())
+  if (withGradient && e.gradient.size() != x.size())
     throw InvalidArgument("minimise: the objective changed the size of the gradient to " +
                           std::to_string(e.gradient.size()) + " (expected " +
                           std::to_string(x.size()) + ")");
@@ -154,14 +155,14 @@ class ObjectiveNlp final : public Ipopt::TNLP {
 
   bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool /*newX*/,
               Ipopt::Number& value) override {
-    if (!at(n, x)) return false;
+    if (!at(n, x, !settings_.lazyGradient)) return false;
     value = last_.value;
     return true;
   }
 
   bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*newX*/,
                    Ipopt::Number* gradient) override {
-    if (!at(n, x)) return false;
+    if (!at(n, x, true)) return false;
     for (Ipopt::Index i = 0; i < n; ++i) gradient[i] = last_.gradient(i);
     return true;
   }
@@ -218,6 +219,7 @@ class ObjectiveNlp final : public Ipopt::TNLP {
 
   const Evaluation& best() const { return best_; }
   Index evaluations() const { return evaluations_; }
+  Index gradientEvaluations() const { return gradientEvaluations_; }
   Index failedEvaluations() const { return failed_; }
   Index limitedSteps() const { return limitedSteps_; }
   Index iterations() const { return iterations_; }
@@ -227,12 +229,13 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   const std::exception_ptr& error() const { return error_; }
 
  private:
-  /// Makes last_ the evaluation at x (from the cache when x is the last point) and says whether
-  /// it succeeded. Exceptions never cross Ipopt: a non-numerical one is kept for minimise to
-  /// rethrow, and every later request fails at once so that Ipopt stops.
-  bool at(Ipopt::Index n, const Ipopt::Number* x) {
+  /// Makes last_ the evaluation at x (from the cache when x is the last point), with the
+  /// gradient when `withGradient`, and says whether it succeeded. Exceptions never cross Ipopt:
+  /// a non-numerical one is kept for minimise to rethrow, and every later request fails at once
+  /// so that Ipopt stops.
+  bool at(Ipopt::Index n, const Ipopt::Number* x, bool withGradient) {
     const Eigen::Map<const Vec> point(x, n);
-    if (point == last_.x) return last_.ok;
+    if (point == last_.x) return last_.ok && (!withGradient || addGradient());
     if (error_ || exhausted_ || lineSearchStalled_) return false;
     if (settings_.maxEvaluations > 0 && evaluations_ >= settings_.maxEvaluations) {
       exhausted_ = true;  // the iteration callback then stops Ipopt
@@ -250,19 +253,43 @@ class ObjectiveNlp final : public Ipopt::TNLP {
       return false;  // not evaluated: Ipopt cuts the step back, as after a failed evaluation
     }
     try {
-      last_ = evaluate(f_, point, &lock_);
+      last_ = evaluate(f_, point, &lock_, withGradient);
     } catch (...) {
       error_ = std::current_exception();
       last_.ok = false;
       return false;
     }
     ++evaluations_;
+    if (withGradient) ++gradientEvaluations_;
     if (!last_.ok) {
       ++failed_;
     } else if (last_.value < best_.value) {
       best_ = last_;
     }
     return last_.ok;
+  }
+
+  /// The gradient at last_ (evaluated without it), by a second call of f. Its value is not
+  /// used: Ipopt has already compared the first. A failure fails the point.
+  bool addGradient() {
+    if (last_.gradient.size() == last_.x.size()) return true;
+    if (error_) return false;
+    Evaluation e;
+    try {
+      e = evaluate(f_, last_.x, &lock_, true);
+    } catch (...) {
+      error_ = std::current_exception();
+      last_.ok = false;
+      return false;
+    }
+    ++gradientEvaluations_;
+    if (!e.ok) {
+      ++failed_;
+      last_.ok = false;
+      return false;
+    }
+    last_.gradient = std::move(e.gradient);
+    return true;
   }
 
   const ObjectiveFunction& f_;
@@ -275,6 +302,7 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   Vec iterate_;      // Ipopt's current iterate, from which maxStep is measured
   Index limitedSteps_ = 0;
   Index evaluations_ = 1;  // the start point, evaluated before Ipopt runs
+  Index gradientEvaluations_ = 1;
   Index failed_ = 0;
   Index iterations_ = 0;
   bool exhausted_ = false;
@@ -439,6 +467,7 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   result.value = nlp->best().value;
   result.initialValue = initialValue;
   result.evaluations = nlp->evaluations();
+  result.gradientEvaluations = nlp->gradientEvaluations();
   result.failedEvaluations = nlp->failedEvaluations();
   result.limitedSteps = nlp->limitedSteps();
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();

@@ -138,6 +138,12 @@ struct MinimiseSettings {
   /// the Ipopt mutex: keep it short). Returning false stops the optimisation with status
   /// "Stopped_By_Caller"; the best point so far is the result, as always.
   std::function<bool(const MinimiseProgress&)> progress;
+  /// Trial points of the line search are evaluated without the gradient; it is computed (by a
+  /// second call of f, with the gradient) only where Ipopt asks for it, at the accepted
+  /// points. Pays off when f alone costs well under f with its gradient and line searches
+  /// often backtrack (a policy's J: about 0.4 of the cost, 2-4 trial points per iteration);
+  /// for objectives whose gradient comes almost free with the value, it doubles the work.
+  bool lazyGradient = false;
 };
 
 struct MinimiseResult {
@@ -152,6 +158,8 @@ struct MinimiseResult {
   double initialValue = 0;  ///< f(x0)
   Index iterations = 0;     ///< Ipopt iterations
   Index evaluations = 0;    ///< calls of f (distinct points), the start point included
+  Index gradientEvaluations = 0;  ///< of the calls of f, those with the gradient (the start
+                                  ///< included; with lazyGradient, a point's second call)
   Index failedEvaluations = 0;  ///< of which failed (NumericalError or non-finite result)
   Index limitedSteps = 0;  ///< trial points refused unevaluated for lying beyond maxStep
   /// Ipopt's return status (SolveSucceeded, MaximumIterationsExceeded, RestorationFailed, ...)

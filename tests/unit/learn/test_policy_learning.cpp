@@ -359,16 +359,19 @@ namespace {
 /// A back end that counts its evaluations and delegates to the CPU evaluator.
 class CountingEvaluator final : public PolicyEvaluator {
  public:
-  CountingEvaluator(const PolicyEvaluationProblem& problem, std::atomic<long>& calls)
-      : cpu_(makePolicyEvaluator(problem, "cpu")), calls_(calls) {}
+  CountingEvaluator(const PolicyEvaluationProblem& problem, std::atomic<long>& calls,
+                    std::atomic<long>& gradientCalls)
+      : cpu_(makePolicyEvaluator(problem, "cpu")), calls_(calls), gradientCalls_(gradientCalls) {}
   [[nodiscard]] ValueResult evaluate(const Policy& policy, bool gradient) const override {
     ++calls_;
+    if (gradient) ++gradientCalls_;
     return cpu_->evaluate(policy, gradient);
   }
 
  private:
   std::unique_ptr<PolicyEvaluator> cpu_;
   std::atomic<long>& calls_;
+  std::atomic<long>& gradientCalls_;
 };
 
 }  // namespace
@@ -376,9 +379,9 @@ class CountingEvaluator final : public PolicyEvaluator {
 TEST_CASE("policy optimisation evaluates J through the policy evaluator it names", "[learn][evaluator]") {
   const Pipeline p = pipeline();
   const auto start = referencePolicy(p, "initial_policy");
-  std::atomic<long> calls{0};
+  std::atomic<long> calls{0}, gradientCalls{0};
   registerPolicyEvaluator("counting", [&](const PolicyEvaluationProblem& problem) {
-    return std::make_unique<CountingEvaluator>(problem, calls);
+    return std::make_unique<CountingEvaluator>(problem, calls, gradientCalls);
   });
   const std::vector<std::string> names = policyEvaluatorNames();
   CHECK(std::find(names.begin(), names.end(), "cpu") != names.end());
@@ -390,7 +393,10 @@ TEST_CASE("policy optimisation evaluates J through the policy evaluator it names
   CHECK(calls == 0);
   settings.evaluator = "counting";
   const PolicyLearningResult counted = learnPolicy(p.problem, *start, settings);
-  CHECK(calls == counted.evaluations);
+  // One call per point without dJ/dp, except the start; one with it at the start and at each
+  // point the line search accepted.
+  CHECK(calls - gradientCalls + 1 == counted.evaluations);
+  CHECK(gradientCalls == counted.gradientEvaluations);
   // The same numbers, so the same search.
   CHECK(counted.value == cpu.value);
   CHECK(counted.policy->params() == cpu.policy->params());

@@ -362,6 +362,62 @@ TEST_CASE("value and gradient are computed once per point", "[opt]") {
   for (std::size_t i = 1; i < rec.points.size(); ++i) CHECK(rec.points[i] != rec.points[i - 1]);
 }
 
+TEST_CASE("with lazyGradient, trial points are evaluated without the gradient and the path is the same",
+          "[opt]") {
+  // Rosenbrock's value is the same with and without the gradient, so the lazy search must visit
+  // exactly the eager search's points, ask for the gradient only at the points it accepts, and
+  // end at the same result.
+  Recorder eager{rosenbrock};
+  const MinimiseResult e = minimise(eager.objective(), rosenbrockStart(6));
+  std::vector<Vec> valueOnly, withGradient;
+  const ObjectiveFunction lazyObjective = [&](const Vec& x, Vec* g) {
+    (g ? withGradient : valueOnly).push_back(x);
+    return rosenbrock(x, g);
+  };
+  MinimiseSettings settings;
+  settings.lazyGradient = true;
+  const MinimiseResult l = minimise(lazyObjective, rosenbrockStart(6), settings);
+  CHECK(l.x == e.x);
+  CHECK(l.value == e.value);
+  CHECK(l.iterations == e.iterations);
+  CHECK(l.evaluations == e.evaluations);
+  CHECK(e.gradientEvaluations == e.evaluations);
+  // The start with its gradient, then each accepted point once more with it.
+  CHECK(static_cast<Index>(withGradient.size()) == l.gradientEvaluations);
+  CHECK(static_cast<Index>(valueOnly.size()) + 1 == l.evaluations);
+  CHECK(l.gradientEvaluations < l.evaluations);  // some line searches backtracked
+  CHECK(l.gradientEvaluations <= l.iterations + 2);
+  for (std::size_t i = 1; i < withGradient.size(); ++i) {
+    // every gradient is asked at a point whose value was computed just before
+    CHECK(std::find(valueOnly.begin(), valueOnly.end(), withGradient[i]) != valueOnly.end());
+  }
+  // The distinct points, in order, are the eager search's.
+  std::vector<Vec> lazyPoints{withGradient.front()};
+  for (const Vec& x : valueOnly) lazyPoints.push_back(x);
+  REQUIRE(lazyPoints.size() == eager.points.size());
+  for (std::size_t i = 0; i < lazyPoints.size(); ++i) CHECK(lazyPoints[i] == eager.points[i]);
+}
+
+TEST_CASE("with lazyGradient, a point whose gradient fails is a failed evaluation", "[opt]") {
+  // The gradient is not finite right of x0 = 0.5 while the value is: the search must not
+  // accept a point there without failing it, and still end at the best point it could use.
+  const ObjectiveFunction f = [](const Vec& x, Vec* g) {
+    const double v = (x(0) - 2.0) * (x(0) - 2.0) + x(1) * x(1);
+    if (g) {
+      *g << 2.0 * (x(0) - 2.0), 2.0 * x(1);
+      if (x(0) > 0.5) (*g)(0) = std::numeric_limits<double>::quiet_NaN();
+    }
+    return v;
+  };
+  MinimiseSettings settings;
+  settings.lazyGradient = true;
+  settings.maxIterations = 50;
+  const MinimiseResult r = minimise(f, Vec::Zero(2), settings);
+  CHECK(r.failedEvaluations >= 1);
+  CHECK(r.value <= r.initialValue);
+  CHECK(std::isfinite(r.value));
+}
+
 TEST_CASE("an exception other than NumericalError is rethrown and stops the optimisation",
           "[opt]") {
   Index calls = 0;
