@@ -86,14 +86,31 @@ TEST_CASE("policy evaluation: the scenario's start, J and dJ/dp of the reference
   requireClose(p.problem.startCovariance, matrix(p.inputs["S0Sim"]), 1e-15, 1e-15, "S0Sim");
   REQUIRE(p.problem.horizon == static_cast<int>(number(p.settings["H"])));
   REQUIRE(p.problem.discount == number(p.settings["cost"]["gamma"]));
-  // The pipeline is ill-conditioned (see test_propagation_reference.cpp): the gradient is
-  // compared at 1e-7 of its scale.
+  // The pipeline is ill-conditioned (see test_propagation_reference.cpp): rounding alone moves
+  // the gradient by about 1e-7 of its scale, by an amount that depends on the CPU the code was
+  // compiled for (-march=native picks other instructions and summation orders). That amount is
+  // measured here: the model's training targets moved by one ulp each (the size of one
+  // rounding) move dJ/dp by `sensitivity` of its scale; the gradient is compared at 1e-7 of its
+  // scale or at ten times that sensitivity, whichever is larger.
+  Pipeline nudged = pipeline();
+  for (Index i = 0; i < nudged.model.targets.size(); ++i) {
+    double& y = nudged.model.targets.data()[i];
+    y = std::nextafter(y, i % 2 == 0 ? -1e300 : 1e300);
+  }
+  nudged.gp = std::make_unique<GpPredictor>(nudged.model, GpKind::Full);
+  nudged.problem.dynamics = nudged.gp.get();
   for (const char* which : {"initial_policy", "optimised_policy"}) {
     const auto policy = referencePolicy(p, which);
     const ValueResult r = evaluatePolicy(p.problem, *policy, true);
     requireClose(Mat::Constant(1, 1, r.J), matrix(p.out[which]["J"]), 1e-8, 1e-10, std::string(which) + " J");
     const Mat ref = matrix(p.out[which]["dJdp_unwrapped"]);
-    requireClose(r.dJdp, ref, 1e-7, 1e-7 * ref.cwiseAbs().maxCoeff(), std::string(which) + " dJdp");
+    const double scale = ref.cwiseAbs().maxCoeff();
+    const ValueResult moved = evaluatePolicy(nudged.problem, *policy, true);
+    const double sensitivity = (moved.dJdp - r.dJdp).cwiseAbs().maxCoeff() / scale;
+    REQUIRE(sensitivity < 1e-6);  // rounding-sized, not a broken perturbation
+    const double tolerance = std::max(1e-7, 10 * sensitivity);
+    WARN(which << ": dJ/dp moves by " << sensitivity << " of its scale under one-ulp changes of the targets");
+    requireClose(r.dJdp, ref, tolerance, tolerance * scale, std::string(which) + " dJdp");
     requireClose(policy->params(), matrix(p.out[which]["p_unwrapped"]), 0, 1e-15, std::string(which) + " p");
   }
 }
