@@ -73,7 +73,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   ms.maxStep = settings.maxStep;
   // J alone costs about 0.4 of J with dJ/dp, and Ipopt's line searches try 2-4 points per
   // iteration: the gradient is computed only at the points Ipopt accepts.
-  ms.lazyGradient = true;
+  ms.lazyGradient = settings.lazyGradient;
   Vec x0 = start.params();
   if (std::isfinite(settings.parameterMin) || std::isfinite(settings.parameterMax)) {
     ms.lower = Vec::Constant(x0.size(), settings.parameterMin);

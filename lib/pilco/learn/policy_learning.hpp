@@ -52,6 +52,10 @@ struct PolicyLearningSettings {
   /// Largest change of any parameter in one iteration (0: none); longer quasi-Newton steps
   /// are cut back (MinimiseSettings::maxStep).
   double maxStep = 0;
+  /// Trial points of the line search get J alone, dJ/dp only the points Ipopt accepts
+  /// (MinimiseSettings::lazyGradient). The same J either way, so the same search; false
+  /// computes dJ/dp at every point (for comparison).
+  bool lazyGradient = true;
   /// Wall-time cap in seconds (status "Time_Limit"; 0: none).
   double maxSeconds = 0;
   /// Box bounds on every parameter (infinite: none). A start outside is moved into the box.

@@ -118,11 +118,14 @@ Evaluation evaluate(const ObjectiveFunction& f, const Vec& x,
 /// The NLP seen by Ipopt: min f(x), lower <= x <= upper, no constraints.
 class ObjectiveNlp final : public Ipopt::TNLP {
  public:
+  /// `start` has its gradient. The offsets: the iterations and evaluations of earlier runs of
+  /// the same minimisation, added to what the progress callback sees.
   ObjectiveNlp(const ObjectiveFunction& f, Evaluation start, const MinimiseSettings& settings,
-               std::unique_lock<std::mutex>& lock)
+               std::unique_lock<std::mutex>& lock, Index iterationOffset = 0, Index evaluationOffset = 0)
       : f_(f), settings_(settings), lower_(settings.lower), upper_(settings.upper), lock_(lock),
-        last_(std::move(start)) {
+        last_(std::move(start)), iterationOffset_(iterationOffset), evaluationOffset_(evaluationOffset) {
     best_ = last_;
+    bestWithGradient_ = last_;
   }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnzJacobian,
@@ -191,8 +194,10 @@ class ObjectiveNlp final : public Ipopt::TNLP {
     // The accepted trial point is the last one evaluated (the start at iteration 0).
     if (last_.ok) iterate_ = last_.x;
     if (error_ || exhausted_ || lineSearchStalled_) return false;  // false stops Ipopt (User_Requested_Stop)
-    if (settings_.progress) {
-      const MinimiseProgress progress{iteration, evaluations_, objective, best_.value};
+    // A later run's iteration 0 is the earlier run's last iterate, already reported.
+    if (settings_.progress && (iteration > 0 || iterationOffset_ == 0)) {
+      const MinimiseProgress progress{iterationOffset_ + iteration, evaluationOffset_ + evaluations_, objective,
+                                      best_.value};
       bool goOn = true;
       try {
         goOn = settings_.progress(progress);
@@ -218,6 +223,11 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   }
 
   const Evaluation& best() const { return best_; }
+  /// The lowest point whose gradient was computed and finite.
+  const Evaluation& bestWithGradient() const { return bestWithGradient_; }
+  /// With lazyGradient: the gradient failed at a point Ipopt had accepted on its value alone,
+  /// which ended this run (Ipopt cannot cut back a point it has accepted).
+  bool gradientFailed() const { return gradientFailed_; }
   Index evaluations() const { return evaluations_; }
   Index gradientEvaluations() const { return gradientEvaluations_; }
   Index failedEvaluations() const { return failed_; }
@@ -263,10 +273,11 @@ class ObjectiveNlp final : public Ipopt::TNLP {
     if (withGradient) ++gradientEvaluations_;
     if (!last_.ok) {
       ++failed_;
-    } else if (last_.value < best_.value) {
-      best_ = last_;
+      return false;
     }
-    return last_.ok;
+    if (last_.value < best_.value) best_ = last_;
+    if (withGradient && last_.value < bestWithGradient_.value) bestWithGradient_ = last_;
+    return true;
   }
 
   /// The gradient at last_ (evaluated without it), by a second call of f. Its value is not
@@ -286,9 +297,12 @@ class ObjectiveNlp final : public Ipopt::TNLP {
     if (!e.ok) {
       ++failed_;
       last_.ok = false;
+      gradientFailed_ = true;
       return false;
     }
     last_.gradient = std::move(e.gradient);
+    if (last_.value < bestWithGradient_.value) bestWithGradient_ = last_;
+    if (best_.x == last_.x) best_.gradient = last_.gradient;
     return true;
   }
 
@@ -299,6 +313,9 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   std::unique_lock<std::mutex>& lock_;
   Evaluation last_;  // the cache: value and gradient at the last point asked for
   Evaluation best_;  // lowest finite value so far
+  Evaluation bestWithGradient_;
+  Index iterationOffset_ = 0, evaluationOffset_ = 0;
+  bool gradientFailed_ = false;
   Vec iterate_;      // Ipopt's current iterate, from which maxStep is measured
   Index limitedSteps_ = 0;
   Index evaluations_ = 1;  // the start point, evaluated before Ipopt runs
@@ -397,20 +414,17 @@ bool StallRule::stalled(double bestValue) {
   return before - bestValue <= tolerance_ * std::abs(bestValue);
 }
 
-MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
-                        const MinimiseSettings& settings) {
-  validate(x0, settings);
-  if (!f) throw InvalidArgument("minimise: the objective is empty");
-  limitBlasThreads();
+namespace {
 
-  // The start point, outside Ipopt: its failure is the caller's problem, not a step to cut back.
-  Evaluation start = evaluate(f, x0, nullptr);
-  if (!start.ok) throw NumericalError("minimise: the objective is not finite at the start point");
-  const double initialValue = start.value;
+/// One run of Ipopt from `start` (evaluated, with its gradient), under the Ipopt mutex `lock`.
+struct IpoptRun {
+  Ipopt::SmartPtr<ObjectiveNlp> nlp;
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  Index iterations = 0;
+};
 
-  // Declared before everything Ipopt owns, so that those are destroyed with the lock still held.
-  std::unique_lock<std::mutex> lock(ipoptMutex());
-
+IpoptRun runIpopt(const ObjectiveFunction& f, Evaluation start, const MinimiseSettings& settings,
+                  Index iterationOffset, Index evaluationOffset, std::unique_lock<std::mutex>& lock) {
   // No console journal: Ipopt never writes to stdout, whatever its print level.
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   if (settings.log != nullptr) {
@@ -457,26 +471,72 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
   if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded)
     throw InvalidArgument("minimise: Ipopt rejected its options");
 
-  Ipopt::SmartPtr<ObjectiveNlp> nlp =
-      new ObjectiveNlp(f, std::move(start), settings, lock);
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
-  if (nlp->error()) std::rethrow_exception(nlp->error());
+  IpoptRun run;
+  run.nlp = new ObjectiveNlp(f, std::move(start), settings, lock, iterationOffset, evaluationOffset);
+  run.status = app->OptimizeTNLP(Ipopt::GetRawPtr(run.nlp));
+  if (run.nlp->error()) std::rethrow_exception(run.nlp->error());
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
+  run.iterations = Ipopt::IsValid(statistics) ? statistics->IterationCount() : run.nlp->iterations();
+  return run;
+}
+
+}  // namespace
+
+MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
+                        const MinimiseSettings& settings) {
+  validate(x0, settings);
+  if (!f) throw InvalidArgument("minimise: the objective is empty");
+  limitBlasThreads();
+
+  // The start point, outside Ipopt: its failure is the caller's problem, not a step to cut back.
+  Evaluation start = evaluate(f, x0, nullptr);
+  if (!start.ok) throw NumericalError("minimise: the objective is not finite at the start point");
+
+  // Declared before everything Ipopt owns, so that those are destroyed with the lock still held.
+  std::unique_lock<std::mutex> lock(ipoptMutex());
 
   MinimiseResult result;
-  result.x = nlp->best().x;
-  result.value = nlp->best().value;
-  result.initialValue = initialValue;
-  result.evaluations = nlp->evaluations();
-  result.gradientEvaluations = nlp->gradientEvaluations();
-  result.failedEvaluations = nlp->failedEvaluations();
-  result.limitedSteps = nlp->limitedSteps();
-  const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
-  result.iterations = Ipopt::IsValid(statistics) ? statistics->IterationCount() : nlp->iterations();
-  result.status = nlp->exhausted()           ? OptimiserStatus::MaximumEvaluationsExceeded
-                  : nlp->lineSearchStalled() ? OptimiserStatus::LineSearchStalled
-                  : nlp->stoppedByCaller() ? OptimiserStatus::StoppedByCaller
-                                           : optimiserStatus(status);
-  result.converged = converged(optimiserStatus(status));
+  result.initialValue = start.value;
+  IpoptRun run = runIpopt(f, std::move(start), settings, 0, 0, lock);
+  const auto add = [&](const IpoptRun& r, Index reusedStart) {
+    const ObjectiveNlp& nlp = *r.nlp;
+    if (result.x.size() == 0 || nlp.best().value < result.value) {
+      result.x = nlp.best().x;
+      result.value = nlp.best().value;
+    }
+    // A later run starts from an evaluated point: it is not counted twice.
+    result.evaluations += nlp.evaluations() - reusedStart;
+    result.gradientEvaluations += nlp.gradientEvaluations() - reusedStart;
+    result.failedEvaluations += nlp.failedEvaluations();
+    result.limitedSteps += nlp.limitedSteps();
+    result.iterations += r.iterations;
+  };
+  add(run, 0);
+  // A lazy run ends when the gradient fails at a point Ipopt accepted on its value: the search
+  // goes on, with the gradient at every point (where such a point is cut back), from the lowest
+  // point whose gradient is known, for the iterations and evaluations left.
+  const Ipopt::SmartPtr<ObjectiveNlp> firstNlp = run.nlp;  // kept alive past a second run
+  const ObjectiveNlp& first = *firstNlp;
+  const Index iterationsLeft = settings.maxIterations - result.iterations;
+  const Index evaluationsLeft = settings.maxEvaluations > 0 ? settings.maxEvaluations - result.evaluations : 1;
+  MinimiseSettings eager = settings;  // outlives the run that refers to it
+  if (settings.lazyGradient && first.gradientFailed() && run.status == Ipopt::Invalid_Number_Detected &&
+      !first.stoppedByCaller() && !first.exhausted() &&
+      !first.lineSearchStalled() && iterationsLeft > 0 && evaluationsLeft > 0) {
+    eager.lazyGradient = false;
+    eager.derivativeTest = false;
+    eager.maxIterations = iterationsLeft;
+    if (settings.maxEvaluations > 0) eager.maxEvaluations = evaluationsLeft + 1;  // + the start
+    Evaluation restart = first.bestWithGradient();
+    run = runIpopt(f, std::move(restart), eager, result.iterations, result.evaluations - 1, lock);
+    add(run, 1);
+  }
+  const ObjectiveNlp& last = *run.nlp;
+  result.status = last.exhausted()           ? OptimiserStatus::MaximumEvaluationsExceeded
+                  : last.lineSearchStalled() ? OptimiserStatus::LineSearchStalled
+                  : last.stoppedByCaller() ? OptimiserStatus::StoppedByCaller
+                                           : optimiserStatus(run.status);
+  result.converged = converged(optimiserStatus(run.status));
   return result;
 }
 

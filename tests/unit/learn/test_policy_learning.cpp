@@ -139,6 +139,31 @@ TEST_CASE("policy optimisation: 20 Ipopt iterations lower J at least as far as t
                                  << " evaluations, " << r.seconds << " s");
 }
 
+TEST_CASE("policy optimisation: computing dJ/dp only at accepted points takes the same search", "[learn]") {
+  const Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  PolicyLearningSettings settings;
+  settings.maxIterations = 30;
+  settings.lazyGradient = false;
+  std::vector<PolicyLearningProgress> eagerTrace, lazyTrace;
+  settings.progress = [&](const PolicyLearningProgress& pr) { eagerTrace.push_back(pr); };
+  const PolicyLearningResult eager = learnPolicy(p.problem, *start, settings);
+  settings.lazyGradient = true;
+  settings.progress = [&](const PolicyLearningProgress& pr) { lazyTrace.push_back(pr); };
+  const PolicyLearningResult lazy = learnPolicy(p.problem, *start, settings);
+  CHECK(lazy.policy->params() == eager.policy->params());
+  CHECK(lazy.value == eager.value);
+  CHECK(lazy.iterations == eager.iterations);
+  CHECK(lazy.evaluations == eager.evaluations);
+  CHECK(eager.gradientEvaluations == eager.evaluations);
+  CHECK(lazy.gradientEvaluations < lazy.evaluations);
+  REQUIRE(lazyTrace.size() == eagerTrace.size());
+  for (std::size_t i = 0; i < lazyTrace.size(); ++i) {
+    CHECK(lazyTrace[i].value == eagerTrace[i].value);
+    CHECK(lazyTrace[i].evaluations == eagerTrace[i].evaluations);
+  }
+}
+
 TEST_CASE("policy optimisation: failed evaluations (Cholesky failure, NaN) are cut back and reported",
           "[learn]") {
   Pipeline p = pipeline();

@@ -398,6 +398,42 @@ TEST_CASE("with lazyGradient, trial points are evaluated without the gradient an
   for (std::size_t i = 0; i < lazyPoints.size(); ++i) CHECK(lazyPoints[i] == eager.points[i]);
 }
 
+TEST_CASE("with lazyGradient, a search whose gradient fails at an accepted point goes on to the minimum",
+          "[opt]") {
+  // Ipopt accepts trial points on their value; when the gradient then fails there, the search
+  // must go on (with the gradient at every point, from the last point whose gradient it has)
+  // instead of ending with Ipopt's Invalid_Number_Detected.
+  std::vector<Vec> accepted;
+  const ObjectiveFunction record = [&](const Vec& x, Vec* g) {
+    if (g) accepted.push_back(x);
+    return rosenbrock(x, g);
+  };
+  MinimiseSettings settings;
+  settings.lazyGradient = true;
+  settings.maxIterations = 500;
+  minimise(record, rosenbrockStart(4), settings);
+  REQUIRE(accepted.size() > 10);
+  const Vec trap = accepted[6];  // the gradient fails there, the value does not
+  const ObjectiveFunction trapped = [&](const Vec& x, Vec* g) {
+    const double v = rosenbrock(x, g);
+    if (g && (x - trap).norm() < 1e-12) (*g)(0) = std::numeric_limits<double>::quiet_NaN();
+    return v;
+  };
+  std::vector<Index> iterations;
+  settings.progress = [&](const MinimiseProgress& p) {
+    iterations.push_back(p.iteration);
+    return true;
+  };
+  const MinimiseResult r = minimise(trapped, rosenbrockStart(4), settings);
+  CHECK(r.failedEvaluations == 1);
+  CHECK(r.converged);
+  CHECK((r.x - Vec::Ones(4)).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(r.iterations > 6);
+  CHECK(r.iterations <= settings.maxIterations);
+  // The iterations of the second run continue the first's numbering.
+  for (std::size_t i = 1; i < iterations.size(); ++i) CHECK(iterations[i] > iterations[i - 1]);
+}
+
 TEST_CASE("with lazyGradient, a point whose gradient fails is a failed evaluation", "[opt]") {
   // The gradient is not finite right of x0 = 0.5 while the value is: the search must not
   // accept a point there without failing it, and still end at the best point it could use.

@@ -99,6 +99,22 @@ TEST_CASE("value: the reverse-mode gradient equals the forward-mode one", "[prop
   }
 }
 
+TEST_CASE("value: J alone is J of the evaluation with dJ/dp, bit for bit", "[propagation][adjoint]") {
+  // The policy search evaluates its line search's trial points without dJ/dp and the accepted
+  // ones with it: the same J either way keeps the search's comparisons, and so its path, the
+  // same as if every point had had its gradient.
+  for (const Problem& p : problems()) {
+    SECTION(p.name) {
+      const ValueResult reverse = value(p.m0, p.S0, p.layout, *p.dynamics, *p.policy, *p.cost, p.horizon,
+                                        p.gamma, true, GradientMode::Reverse);
+      const ValueResult plain =
+          value(p.m0, p.S0, p.layout, *p.dynamics, *p.policy, *p.cost, p.horizon, p.gamma, false);
+      INFO("J = " << reverse.J << ", difference " << reverse.J - plain.J);
+      CHECK(reverse.J == plain.J);
+    }
+  }
+}
+
 TEST_CASE("value: the reverse-mode gradient passes central differences", "[propagation][adjoint][fd]") {
   for (const Problem& p : problems()) {
     SECTION(p.name) {
