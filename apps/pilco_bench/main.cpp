@@ -210,8 +210,8 @@ void benchTraining() {
 void benchLearning(Index onlyN) {
   std::printf("policy optimisation (Ipopt L-BFGS, at most 150 iterations), cart-pole, H = 40,\n"
               "squashed RBF policy with 10 basis functions, GP trained on random-action rollouts\n\n");
-  std::printf("%6s %6s %10s %12s %10s %10s %10s %10s %12s %12s\n", "n", "memory", "iterations", "evaluations",
-              "J start", "J end", "time [s]", "in evals", "ms/eval", "overhead/it");
+  std::printf("%6s %6s %10s %12s %10s %10s %10s %10s %10s %12s %12s\n", "n", "memory", "iterations", "evaluations",
+              "with dJ/dp", "J start", "J end", "time [s]", "in evals", "ms/eval", "overhead/it");
   for (const Index n : {Index{40}, Index{120}, Index{300}}) {
     if (onlyN > 0 && n != onlyN) continue;
     Rng rng(static_cast<std::uint64_t>(7 * n));
@@ -232,14 +232,17 @@ void benchLearning(Index onlyN) {
       const double perEval = r.evaluationSeconds / static_cast<double>(r.evaluations);
       const double overheadPerIteration =
           (r.seconds - r.evaluationSeconds) / static_cast<double>(std::max<Index>(1, r.iterations));
-      std::printf("%6ld %6ld %10ld %12ld %10.4f %10.4f %10.2f %9.1f%% %12.2f %11.1f%%\n", static_cast<long>(n),
+      std::printf("%6ld %6ld %10ld %12ld %10ld %10.4f %10.4f %10.2f %9.1f%% %12.2f %11.1f%%\n", static_cast<long>(n),
                   static_cast<long>(memory), static_cast<long>(r.iterations), static_cast<long>(r.evaluations),
-                  r.initialValue, r.value, r.seconds, 100.0 * r.evaluationSeconds / r.seconds, 1e3 * perEval,
+                  static_cast<long>(r.gradientEvaluations), r.initialValue, r.value, r.seconds, 100.0 * r.evaluationSeconds / r.seconds, 1e3 * perEval,
                   100.0 * overheadPerIteration / perEval);
     }
   }
-  std::printf("\nin evals: share of the time spent evaluating J and dJ/dp; overhead/it: the optimiser's own\n"
-              "time per iteration (everything but the evaluations) relative to one evaluation\n");
+  std::printf("\nevaluations: points where J was computed; with dJ/dp: of them, those where dJ/dp was too (a\n"
+              "second evaluation, at the start and the points the line search accepted); in evals: share of the\n"
+              "time spent evaluating; ms/eval: that time per point (J, and dJ/dp where it was computed);\n"
+              "overhead/it: the optimiser's own time per iteration (everything but the evaluations) relative\n"
+              "to one evaluation\n");
 }
 
 /// Ipopt's own work per iteration: 150 iterations on a separable objective whose evaluation
