@@ -83,7 +83,9 @@ int runEvaluate(const EvaluateOptions& options) {
   // Everything is computed (real rollouts included) before anything is written.
   const PolicyAssessment assessment = [&] {
     try {
-      return evaluatePolicyStage(scenario, problem, *policy, options.gradient, options.rollouts, options.policy);
+      return evaluatePolicyStage(problem, *policy,
+                                 policyAssessmentRequest(scenario, options.gradient, options.rollouts, options.policy),
+                                 trialScoring(scenario), scenarioPlant(scenario));
     } catch (const NumericalError& e) {
       throw NumericalError("the policy " + options.policy + " cannot be evaluated on the model " + options.model +
                            ": " + e.what());

@@ -164,21 +164,35 @@ PolicySearchOutcome policySearchStage(const PolicyEvaluationProblem& problem,
   return out;
 }
 
-PolicyAssessment evaluatePolicyStage(const Scenario& scenario, const PolicyEvaluationProblem& problem,
-                                     const Policy& policy, bool gradient, Index rollouts,
-                                     const std::string& policySource) {
+PolicyAssessmentRequest policyAssessmentRequest(const Scenario& scenario, bool gradient, Index rollouts,
+                                                std::string policySource) {
+  PolicyAssessmentRequest r;
+  r.gradient = gradient;
+  r.rollouts = rollouts;
+  r.seed = scenario.seed;
+  r.horizon = scenario.learning.horizon;
+  r.policySource = std::move(policySource);
+  return r;
+}
+
+ApplyPolicy scenarioPlant(const Scenario& scenario) {
+  return [&scenario](const RolloutRequest& request) { return runScenarioRollout(scenario, request); };
+}
+
+PolicyAssessment evaluatePolicyStage(const PolicyEvaluationProblem& problem, const Policy& policy,
+                                     const PolicyAssessmentRequest& request, const TrialScoring& scoring,
+                                     const ApplyPolicy& apply) {
   PolicyAssessment out;
-  const TrialScoring scoring = trialScoring(scenario);
-  out.value = evaluatePolicy(problem, policy, gradient);
+  out.value = evaluatePolicy(problem, policy, request.gradient);
   out.prediction = predictTrajectory(problem.startMeans.col(0), problem.startCovariance, problem.layout,
                                      *problem.dynamics, policy, *problem.cost, problem.horizon);
-  for (Index k = 0; k < rollouts; ++k) {
-    RolloutRequest request;
-    request.seed = trialSeed(scenario.seed, k);
-    request.horizon = scenario.learning.horizon;
-    request.policy = policy.clone();
-    request.policySource = policySource;
-    out.rollouts.push_back(runScenarioRollout(scenario, request));
+  for (Index k = 0; k < request.rollouts; ++k) {
+    RolloutRequest rollout;
+    rollout.seed = trialSeed(request.seed, k);
+    rollout.horizon = request.horizon;
+    rollout.policy = policy.clone();
+    rollout.policySource = request.policySource;
+    out.rollouts.push_back(apply(rollout));
     out.outcomes.push_back(assessTrial(scoring, out.rollouts.back()));
     out.realCosts.push_back(stepCosts(scoring.horizon, out.rollouts.back()));
   }

@@ -113,11 +113,31 @@ struct PolicyAssessment {
   std::vector<Vec> realCosts;             ///< per rollout, the immediate cost at t = 0..H
 };
 
-/// Evaluates `policy` on the problem's model (with dJ/dp when `gradient`) and applies it
-/// `rollouts` times to the scenario's plant. Numerical failures propagate.
-PolicyAssessment evaluatePolicyStage(const Scenario& scenario, const PolicyEvaluationProblem& problem,
-                                     const Policy& policy, bool gradient, Index rollouts,
-                                     const std::string& policySource);
+/// Applies a policy to the system once: the stage's link to a plant (or a robot).
+using ApplyPolicy = std::function<ScenarioRollout(const RolloutRequest&)>;
+
+/// What `evaluatePolicyStage` computes besides J on the model.
+struct PolicyAssessmentRequest {
+  bool gradient = false;   ///< dJ/dp as well
+  Index rollouts = 0;      ///< real rollouts
+  std::uint64_t seed = 1;  ///< rollout k uses trialSeed(seed, k), the seed a run gives trial k
+  Index horizon = 1;       ///< steps per rollout
+  std::string policySource;  ///< for the rollouts' file comments
+};
+
+/// The scenario's request: its seed and horizon.
+PolicyAssessmentRequest policyAssessmentRequest(const Scenario& scenario, bool gradient, Index rollouts,
+                                                std::string policySource);
+
+/// The scenario's plant as the stage's system (the scenario must outlive it).
+ApplyPolicy scenarioPlant(const Scenario& scenario);
+
+/// Evaluates `policy` on the problem's model (with dJ/dp when asked for) and applies it
+/// `request.rollouts` times through `apply`, each rollout judged by `scoring`. Numerical
+/// failures propagate.
+PolicyAssessment evaluatePolicyStage(const PolicyEvaluationProblem& problem, const Policy& policy,
+                                     const PolicyAssessmentRequest& request, const TrialScoring& scoring,
+                                     const ApplyPolicy& apply);
 
 /// Whether a policy search ended without evaluating its start.
 bool startFailed(const PolicyLearningResult& r);

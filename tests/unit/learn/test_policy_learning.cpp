@@ -455,7 +455,8 @@ TEST_CASE("the evaluation stage gives the model's J, the prediction and rollouts
   const Pipeline p = pipeline();
   const Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
   const auto policy = referencePolicy(p, "initial_policy");
-  const PolicyAssessment a = evaluatePolicyStage(sc, p.problem, *policy, true, 2, "reference policy");
+  const PolicyAssessment a = evaluatePolicyStage(p.problem, *policy, policyAssessmentRequest(sc, true, 2, "reference policy"),
+                                                 trialScoring(sc), scenarioPlant(sc));
   CHECK(a.value.J == Approx(evaluatePolicy(p.problem, *policy, false).J).epsilon(1e-12));
   CHECK(a.value.dJdp.size() == policy->numParams());
   const auto H = static_cast<std::size_t>(sc.learning.horizon);
@@ -468,4 +469,33 @@ TEST_CASE("the evaluation stage gives the model's J, the prediction and rollouts
     CHECK(a.realCosts[k].size() == sc.learning.horizon + 1);
     CHECK(a.outcomes[k].realCost == Approx(a.realCosts[k].tail(sc.learning.horizon).sum()).epsilon(1e-12));
   }
+}
+
+TEST_CASE("the evaluation stage applies the policy through the system it is given", "[learn][stages]") {
+  // The stage knows no scenario: a system that is not the scenario's plant (here: the plant,
+  // with the requests recorded) gets every rollout with its seed, horizon and policy.
+  const Pipeline p = pipeline();
+  const Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  const auto policy = referencePolicy(p, "initial_policy");
+  std::vector<std::uint64_t> seeds;
+  std::vector<Index> horizons;
+  const ApplyPolicy plant = scenarioPlant(sc);
+  const ApplyPolicy recorded = [&](const RolloutRequest& r) {
+    seeds.push_back(r.seed);
+    horizons.push_back(r.horizon);
+    REQUIRE(r.policy);
+    CHECK(r.policy->params() == policy->params());
+    return plant(r);
+  };
+  PolicyAssessmentRequest request = policyAssessmentRequest(sc, false, 3, "reference policy");
+  request.seed = 77;
+  request.horizon = 12;
+  const PolicyAssessment a = evaluatePolicyStage(p.problem, *policy, request, trialScoring(sc), recorded);
+  REQUIRE(seeds.size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(seeds[k] == trialSeed(77, static_cast<Index>(k)));
+    CHECK(horizons[k] == 12);
+  }
+  CHECK(a.value.dJdp.size() == 0);
+  REQUIRE(a.rollouts.size() == 3);
 }
