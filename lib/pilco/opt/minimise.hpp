@@ -143,6 +143,9 @@ struct MinimiseSettings {
   /// points. Pays off when f alone costs well under f with its gradient and line searches
   /// often backtrack (a policy's J: about 0.4 of the cost, 2-4 trial points per iteration);
   /// for objectives whose gradient comes almost free with the value, it doubles the work.
+  /// Ipopt cannot cut back a point it has accepted: where the gradient fails at one whose value
+  /// was finite, the search goes on from the lowest point with a gradient, computing the
+  /// gradient at every point from there, for the iterations and evaluations left.
   bool lazyGradient = false;
 };
 
