@@ -50,8 +50,3 @@ learning:
   optimiser:
     max_iterations: 150
     evaluations_per_iteration: 20     # the original's MFEPLS for this scenario
-    # No stopping on small improvements: the pendubot's J sits near its maximum (58 of 60) for
-    # several iterations while the links are not yet swung up, and there a search improves J by
-    # about 1e-3 per 20 iterations, below the default rule (1e-4 of |J|), which ended every
-    # search of seed 1 after 20 iterations from trial 8 on.
-    stall_iterations: 0
