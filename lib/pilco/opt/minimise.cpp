@@ -302,7 +302,6 @@ class ObjectiveNlp final : public Ipopt::TNLP {
     }
     last_.gradient = std::move(e.gradient);
     if (last_.value < bestWithGradient_.value) bestWithGradient_ = last_;
-    if (best_.x == last_.x) best_.gradient = last_.gradient;
     return true;
   }
 
