@@ -883,6 +883,7 @@ PY
     run export "$work/small.yaml" --policy "$work/run/policy_002.yaml" --format c --name swing_up --out "$work/swing_up.h"
     expect_code 0
     cat >"$work/main.c" <<'C'
+#include <math.h>
 #include <stdio.h>
 #include "swing_up.h"
 int main(void) {
@@ -891,7 +892,19 @@ int main(void) {
   if (!fgets(header, sizeof header, stdin)) return 1;
   while (scanf("%lf,%lf", &state[0], &state[1]) == 2) {
     swing_up(state, control);
-    printf("%.17g\n", control[0]);
+    /* The size of the terms the control sums, sf^2 sum_i |beta_i| k_i: what the rounding of
+       two evaluations (here with the C library's exp, pilco's own in pilco act) scales with. */
+    const double input[3] = {state[0], sin(state[1]), cos(state[1])};
+    double scale = 0.0;
+    for (int i = 0; i < (int)(sizeof swing_up_centres / sizeof swing_up_centres[0]); ++i) {
+      double r2 = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const double z = input[d] - swing_up_centres[i][d];
+        r2 += z * z * swing_up_inverse_squared_lengths[0][d];
+      }
+      scale += fabs(swing_up_beta[0][i]) * exp(-0.5 * r2);
+    }
+    printf("%.17g,%.17g\n", control[0], scale * swing_up_signal_variance[0]);
   }
   return 0;
 }
@@ -905,8 +918,11 @@ C
     python3 - "$work/act.csv" "$work/c.out" <<'PY' || fail "the C header and pilco act disagree"
 import sys
 acted = [float(x) for x in open(sys.argv[1]).read().split()[1:]]
-c = [float(x) for x in open(sys.argv[2]).read().split()]
-assert len(c) == len(acted) and max(abs(a - b) for a, b in zip(acted, c)) <= 1e-12 * 2.5, (len(c), len(acted))
+rows = [[float(v) for v in l.split(",")] for l in open(sys.argv[2]).read().split()]
+assert len(rows) == len(acted), (len(rows), len(acted))
+# Within 100 ulp of the sum's terms, times the squashing's largest slope (3/2 u_max).
+for a, (c, scale) in zip(acted, rows):
+    assert abs(a - c) <= 1.5 * 2.5 * 100 * 2.2e-16 * max(scale, 1.0), (a, c, scale)
 PY
     # A linear policy: exactly w x + b, squashed.
     cat >"$work/linear.yaml" <<'YAML'
