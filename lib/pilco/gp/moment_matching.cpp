@@ -10,6 +10,7 @@
 #include "pilco/core/fast_exp.hpp"
 #include "pilco/core/parallel.hpp"
 #include "pilco/core/vectorize.hpp"
+#include "pilco/gp/internal/pair_sums.hpp"
 
 namespace pilco {
 namespace {
@@ -189,6 +190,11 @@ constexpr double kSeparableLimit = 1e5;
 // Off-diagonal pair: W = beta_a beta_b'.
 void offDiagonalSums(const PairExponent& q, const Mat& Z, const Vec& betaA, const Vec& betaB,
                      bool derivs, PairSums& out, Mat& E) {
+  // Z is the exponent's B on the separable path, so the fused pass gives Omega Z as well.
+  if (q.separable && internal::fusedSeparableSums(q.A, q.u, q.B, q.w, betaA, betaB, derivs,
+                                                  out.value, out.r, out.c, out.OmegaZ)) {
+    return;
+  }
   const Index na = betaA.size(), nb = betaB.size(), D = Z.cols();
   Mat prod, rhs;  // Q [beta_b, diag(beta_b) Z]
   if (derivs) {

@@ -1,0 +1,173 @@
+#include "pilco/gp/internal/pair_sums.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "pilco/core/internal/exp4.hpp"
+
+namespace pilco::internal {
+
+#if defined(__AVX2__) && defined(__FMA__)
+namespace {
+
+// The operands laid out for the kernel, per thread so that their storage is reused.
+struct Workspace {
+  std::vector<double> a;     // A by columns, rows padded to a multiple of 4 (zeros)
+  std::vector<double> u;     // u, padded with -1e300 so that padded terms are exp(...) = 0
+  std::vector<double> ba;    // betaA, padded with zeros
+  std::vector<double> rhs;   // per j: betaB_j, betaB_j B_j (D + 1 values), or betaB_j alone
+  std::vector<double> b;     // B by rows
+  std::vector<double> w;     // w
+  std::vector<double> cacc;  // per j: four partial column sums
+  std::vector<double> prod;  // (D + 1) columns of na4 rows: sum_j Q(i, j) rhs_j
+};
+
+inline double horizontalSum(__m256d v) {
+  const __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+  return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+}
+
+// The exponentials of four columns j, j + 1, j + 2, j + 3 for the rows held in ai and ui: four
+// independent chains, so that their latencies overlap. emax keeps the largest exponent: the
+// bounded exponential is exact only up to 709, so a larger one sends the pair to the blocked
+// path.
+template <int D>
+inline __attribute__((always_inline)) void exponent4(const __m256d (&ai)[D], __m256d ui, const double* b,
+                                                     const double* w, Index j, __m256d (&q)[4],
+                                                     __m256d& emax) {
+  __m256d e[4];
+  for (int t = 0; t < 4; ++t) e[t] = _mm256_add_pd(ui, _mm256_broadcast_sd(w + j + t));
+  for (int k = 0; k < D; ++k)
+    for (int t = 0; t < 4; ++t) e[t] = _mm256_fmadd_pd(ai[k], _mm256_broadcast_sd(b + (j + t) * D + k), e[t]);
+  for (int t = 0; t < 4; ++t) emax = _mm256_max_pd(emax, e[t]);
+  for (int t = 0; t < 4; ++t) q[t] = internal::exp4Bounded(e[t]);
+}
+
+// Four rows i at a time; for each, every column j: the exponent from D products, its
+// exponential, and the terms' contributions to the row sums (kept in registers over j) and to
+// the column sums (four partial sums per j in memory). The columns are padded to a multiple of
+// four (with zero weights), so that they go four at a time.
+template <int D>
+bool kernel(Index na4, Index nb4, Workspace& ws, bool derivs, double& value) {
+  const double* a = ws.a.data();
+  const double* b = ws.b.data();
+  const double* w = ws.w.data();
+  const double* rhs = ws.rhs.data();
+  double* cacc = ws.cacc.data();
+  __m256d total = _mm256_setzero_pd();
+  __m256d emax = _mm256_set1_pd(-HUGE_VAL);
+  for (Index i0 = 0; i0 < na4; i0 += 4) {
+    __m256d ai[D];
+    for (int k = 0; k < D; ++k) ai[k] = _mm256_loadu_pd(a + k * na4 + i0);
+    const __m256d ui = _mm256_loadu_pd(ws.u.data() + i0);
+    const __m256d bai = _mm256_loadu_pd(ws.ba.data() + i0);
+    __m256d q[4];
+    if (!derivs) {
+      // The same additions in the same order as p[0] below: J alone equals J with its
+      // gradient bit for bit, which the policy search's lazy gradient relies on.
+      __m256d acc = _mm256_setzero_pd();
+      for (Index j = 0; j < nb4; j += 4) {
+        exponent4<D>(ai, ui, b, w, j, q, emax);
+        for (int t = 0; t < 4; ++t) acc = _mm256_fmadd_pd(q[t], _mm256_broadcast_sd(rhs + j + t), acc);
+      }
+      total = _mm256_fmadd_pd(bai, acc, total);
+      continue;
+    }
+    __m256d p[D + 1];
+    for (int k = 0; k <= D; ++k) p[k] = _mm256_setzero_pd();
+    for (Index j = 0; j < nb4; j += 4) {
+      exponent4<D>(ai, ui, b, w, j, q, emax);
+      for (int t = 0; t < 4; ++t) {
+        double* cj = cacc + 4 * (j + t);
+        _mm256_storeu_pd(cj, _mm256_fmadd_pd(bai, q[t], _mm256_loadu_pd(cj)));
+        const double* rj = rhs + (j + t) * (D + 1);
+        for (int k = 0; k <= D; ++k) p[k] = _mm256_fmadd_pd(q[t], _mm256_broadcast_sd(rj + k), p[k]);
+      }
+    }
+    for (int k = 0; k <= D; ++k) _mm256_storeu_pd(ws.prod.data() + k * na4 + i0, p[k]);
+    total = _mm256_fmadd_pd(bai, p[0], total);
+  }
+  value = horizontalSum(total);
+  alignas(32) double m[4];
+  _mm256_store_pd(m, emax);
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3])) <= 709.0;
+}
+
+template <int D>
+bool run(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Vec& betaA, const Vec& betaB,
+         bool derivs, double& value, Vec& r, Vec& c, Mat& OmegaB) {
+  thread_local Workspace ws;
+  const Index na = A.rows(), nb = B.rows();
+  const Index na4 = (na + 3) / 4 * 4, nb4 = (nb + 3) / 4 * 4;
+  ws.a.assign(static_cast<std::size_t>(na4 * D), 0.0);
+  ws.u.assign(static_cast<std::size_t>(na4), -1e300);
+  ws.ba.assign(static_cast<std::size_t>(na4), 0.0);
+  for (int k = 0; k < D; ++k)
+    for (Index i = 0; i < na; ++i) ws.a[static_cast<std::size_t>(k * na4 + i)] = A(i, k);
+  for (Index i = 0; i < na; ++i) {
+    ws.u[static_cast<std::size_t>(i)] = u(i);
+    ws.ba[static_cast<std::size_t>(i)] = betaA(i);
+  }
+  ws.w.assign(static_cast<std::size_t>(nb4), -1e300);  // padded columns: exp(...) = 0
+  for (Index j = 0; j < nb; ++j) ws.w[static_cast<std::size_t>(j)] = w(j);
+  ws.b.assign(static_cast<std::size_t>(nb4 * D), 0.0);
+  for (Index j = 0; j < nb; ++j)
+    for (int k = 0; k < D; ++k) ws.b[static_cast<std::size_t>(j * D + k)] = B(j, k);
+  // The column offset w_j stays in the exponent (as a factor exp(w_j) of the weights it could
+  // overflow where the whole term does not).
+  const int width = derivs ? D + 1 : 1;
+  ws.rhs.assign(static_cast<std::size_t>(nb4 * width), 0.0);  // padded columns weigh zero
+  for (Index j = 0; j < nb; ++j) {
+    const double weight = betaB(j);
+    double* rj = ws.rhs.data() + j * width;
+    rj[0] = weight;
+    if (derivs)
+      for (int k = 0; k < D; ++k) rj[k + 1] = weight * B(j, k);
+  }
+  if (derivs) {
+    ws.cacc.assign(static_cast<std::size_t>(4 * nb4), 0.0);
+    ws.prod.resize(static_cast<std::size_t>(na4 * (D + 1)));
+  }
+  if (!kernel<D>(na4, nb4, ws, derivs, value)) return false;
+  if (!derivs) return true;
+  r.resize(na);
+  OmegaB.resize(na, D);
+  for (Index i = 0; i < na; ++i) {
+    r(i) = betaA(i) * ws.prod[static_cast<std::size_t>(i)];
+    for (int k = 0; k < D; ++k) OmegaB(i, k) = betaA(i) * ws.prod[static_cast<std::size_t>((k + 1) * na4 + i)];
+  }
+  c.resize(nb);
+  for (Index j = 0; j < nb; ++j) {
+    const double* cj = ws.cacc.data() + 4 * j;
+    c(j) = ((cj[0] + cj[1]) + (cj[2] + cj[3])) * ws.rhs[static_cast<std::size_t>(j * width)];
+  }
+  return true;
+}
+
+}  // namespace
+#endif
+
+bool fusedSeparableSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Vec& betaA,
+                        const Vec& betaB, bool derivs, double& value, Vec& r, Vec& c, Mat& OmegaB) {
+#if defined(__AVX2__) && defined(__FMA__)
+  switch (B.cols()) {
+#define PILCO_FUSED_CASE(n) \
+  case n:                   \
+    return run<n>(A, u, B, w, betaA, betaB, derivs, value, r, c, OmegaB);
+    PILCO_FUSED_CASE(1) PILCO_FUSED_CASE(2) PILCO_FUSED_CASE(3) PILCO_FUSED_CASE(4)
+    PILCO_FUSED_CASE(5) PILCO_FUSED_CASE(6) PILCO_FUSED_CASE(7) PILCO_FUSED_CASE(8)
+    PILCO_FUSED_CASE(9) PILCO_FUSED_CASE(10) PILCO_FUSED_CASE(11) PILCO_FUSED_CASE(12)
+    PILCO_FUSED_CASE(13) PILCO_FUSED_CASE(14) PILCO_FUSED_CASE(15) PILCO_FUSED_CASE(16)
+#undef PILCO_FUSED_CASE
+    default:
+      return false;
+  }
+#else
+  (void)A, (void)u, (void)B, (void)w, (void)betaA, (void)betaB, (void)derivs, (void)value, (void)r,
+      (void)c, (void)OmegaB;
+  return false;
+#endif
+}
+
+}  // namespace pilco::internal
