@@ -223,6 +223,11 @@ void offDiagonalSums(const PairExponent& q, const Mat& Z, const Vec& betaA, cons
 // Diagonal pair: W = beta beta' - K^{-1} (symmetric), both sides from the same output.
 void diagonalSums(const PairExponent& q, const Mat& Z, const Mat& W, bool derivs, PairSums& out,
                   Mat& E) {
+  if (q.separable && internal::fusedSymmetricSums(q.A, q.u, q.B, q.w, W, derivs, out.value, out.r,
+                                                  out.OmegaZ)) {
+    out.c = out.r;
+    return;
+  }
   const Index n = Z.rows(), D = Z.cols();
   Mat prod, rhs;  // Omega [1, Z]
   if (derivs) {

@@ -143,3 +143,69 @@ TEST_CASE("fused pair sums: terms below exp(-708) add nothing, exponents above 7
     CHECK_FALSE(internal::fusedSeparableSums(o.A, o.u, o.B, o.w, o.betaA, o.betaB, true, value, r, c, OmegaB));
   }
 }
+
+namespace {
+
+// A diagonal pair's operands: Q(i, j) = exp(u_i + u_j + B_i X B_j') with X symmetric, so that Q
+// is symmetric, and a symmetric W.
+struct SymmetricOperands {
+  Mat A, B, W;
+  Vec u;
+};
+
+SymmetricOperands drawSymmetric(Index n, Index D, std::uint64_t seed) {
+  Rng rng(seed);
+  SymmetricOperands o;
+  o.B.resize(n, D);
+  o.u.resize(n);
+  for (Index i = 0; i < n; ++i) {
+    for (Index k = 0; k < D; ++k) o.B(i, k) = 0.5 * rng.normal();
+    o.u(i) = -1.0 + rng.normal();
+  }
+  Mat X(D, D);
+  for (Index k = 0; k < D; ++k)
+    for (Index l = 0; l < D; ++l) X(k, l) = 0.3 * rng.normal();
+  X = 0.5 * (X + X.transpose()).eval();
+  o.A = o.B * X;
+  o.W.resize(n, n);
+  for (Index j = 0; j < n; ++j)
+    for (Index i = 0; i <= j; ++i) o.W(i, j) = o.W(j, i) = rng.normal();
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("fused sums of a diagonal pair equal the term-by-term sums over the whole square",
+          "[gp][pair_sums]") {
+  const auto [n, D] = GENERATE(table<Index, Index>({{1, 1}, {3, 2}, {4, 6}, {5, 3}, {17, 6}, {40, 9}, {63, 16}}));
+  CAPTURE(n, D);
+  const SymmetricOperands o = drawSymmetric(n, D, 31 + static_cast<std::uint64_t>(n));
+  double want = 0.0, scale = 0.0;
+  Vec wantR = Vec::Zero(n);
+  Mat wantOB = Mat::Zero(n, D);
+  for (Index i = 0; i < n; ++i) {
+    for (Index j = 0; j < n; ++j) {
+      const double q = std::exp(o.u(i) + o.u(j) + o.A.row(i).dot(o.B.row(j)));
+      const double omega = o.W(i, j) * q;
+      want += omega;
+      scale += std::abs(omega);
+      wantR(i) += omega;
+      wantOB.row(i) += omega * o.B.row(j);
+    }
+  }
+  const double tol = 1e-13 * scale;
+  double value = 0.0, valueAlone = 0.0;
+  Vec r, rAlone;
+  Mat OmegaB, unused;
+  REQUIRE(internal::fusedSymmetricSums(o.A, o.u, o.B, o.u, o.W, true, value, r, OmegaB) == kFused);
+  REQUIRE(internal::fusedSymmetricSums(o.A, o.u, o.B, o.u, o.W, false, valueAlone, rAlone, unused) == kFused);
+  if (!kFused) return;
+  CHECK(std::abs(value - want) <= tol);
+  REQUIRE(r.size() == n);
+  REQUIRE(OmegaB.rows() == n);
+  REQUIRE(OmegaB.cols() == D);
+  CHECK((r - wantR).cwiseAbs().maxCoeff() <= tol);
+  CHECK((OmegaB - wantOB).cwiseAbs().maxCoeff() <= tol);
+  // The value alone is the same sum in the same order.
+  CHECK(valueAlone == value);
+}

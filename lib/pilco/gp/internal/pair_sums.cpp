@@ -145,6 +145,102 @@ bool run(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Vec& beta
   return true;
 }
 
+// The diagonal pair: Omega = W .* Q with W and Q symmetric, so only the terms on and above the
+// diagonal are formed, in 4 x 4 tiles: rows i0..i0+3 (lanes) against columns j..j+3. The tile on
+// the diagonal holds both orientations of its terms and adds into its rows' sums only. A tile
+// above it adds into its rows' sums (in registers over j) and, for the mirrored terms, into its
+// columns' sums: transposed, so that the columns are the lanes, and added once per tile to D + 1
+// four-wide accumulators of the column block. The row sums r then give the value, in the same
+// order with or without the derivative sums.
+template <int D>
+bool symmetricKernel(Index n, Index n4, const double* W, Workspace& ws, bool derivs) {
+  const double* a = ws.a.data();
+  const double* b = ws.b.data();
+  const double* w = ws.w.data();
+  const int width = derivs ? D + 1 : 1;
+  double* colacc = ws.cacc.data();  // width x n4: the mirrored sums, by column
+  __m256d emax = _mm256_set1_pd(-HUGE_VAL);
+  for (Index i0 = 0; i0 < n4; i0 += 4) {
+    __m256d ai[D];
+    for (int k = 0; k < D; ++k) ai[k] = _mm256_loadu_pd(a + k * n4 + i0);
+    const __m256d ui = _mm256_loadu_pd(ws.u.data() + i0);
+    // Rows past n (the last block's padding) read no weights.
+    const Index valid = std::min<Index>(4, n - i0);
+    const __m256i mask = _mm256_cmpgt_epi64(_mm256_set1_epi64x(valid), _mm256_setr_epi64x(0, 1, 2, 3));
+    __m256d p[D + 1];
+    for (int k = 0; k <= D; ++k) p[k] = _mm256_setzero_pd();
+    __m256d q[4], om[4];
+    for (Index j = i0; j < n4; j += 4) {
+      exponent4<D>(ai, ui, b, w, j, q, emax);
+      for (int t = 0; t < 4; ++t) {
+        const Index jj = j + t;
+        // Padded columns have no weights.
+        om[t] = jj < n ? _mm256_mul_pd(q[t], _mm256_maskload_pd(W + jj * n + i0, mask)) : _mm256_setzero_pd();
+        p[0] = _mm256_add_pd(p[0], om[t]);
+        if (derivs)
+          for (int k = 0; k < D; ++k) p[k + 1] = _mm256_fmadd_pd(om[t], _mm256_broadcast_sd(b + jj * D + k), p[k + 1]);
+      }
+      if (j == i0) continue;  // the diagonal tile: both orientations are among its terms
+      // Transpose: row s of the tile, its columns in the lanes.
+      const __m256d t0 = _mm256_unpacklo_pd(om[0], om[1]), t1 = _mm256_unpackhi_pd(om[0], om[1]);
+      const __m256d t2 = _mm256_unpacklo_pd(om[2], om[3]), t3 = _mm256_unpackhi_pd(om[2], om[3]);
+      const __m256d rows[4] = {_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
+                               _mm256_permute2f128_pd(t0, t2, 0x31), _mm256_permute2f128_pd(t1, t3, 0x31)};
+      double* c0 = colacc + j;
+      __m256d acc = _mm256_loadu_pd(c0);
+      for (int s = 0; s < 4; ++s) acc = _mm256_add_pd(acc, rows[s]);
+      _mm256_storeu_pd(c0, acc);
+      if (!derivs) continue;
+      for (int k = 0; k < D; ++k) {
+        double* ck = colacc + (k + 1) * n4 + j;
+        __m256d acck = _mm256_loadu_pd(ck);
+        for (int s = 0; s < 4; ++s) acck = _mm256_fmadd_pd(rows[s], _mm256_broadcast_sd(b + (i0 + s) * D + k), acck);
+        _mm256_storeu_pd(ck, acck);
+      }
+    }
+    for (int k = 0; k < width; ++k) _mm256_storeu_pd(ws.prod.data() + k * n4 + i0, p[k]);
+  }
+  alignas(32) double m[4];
+  _mm256_store_pd(m, emax);
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3])) <= 709.0;
+}
+
+template <int D>
+bool runSymmetric(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Mat& W, bool derivs,
+                  double& value, Vec& r, Mat& OmegaB) {
+  thread_local Workspace ws;
+  const Index n = A.rows();
+  const Index n4 = (n + 3) / 4 * 4;
+  ws.a.assign(static_cast<std::size_t>(n4 * D), 0.0);
+  ws.b.assign(static_cast<std::size_t>(n4 * D), 0.0);
+  ws.u.assign(static_cast<std::size_t>(n4), -1e300);  // padded rows and columns: exp(...) = 0
+  ws.w.assign(static_cast<std::size_t>(n4), -1e300);
+  for (int k = 0; k < D; ++k) {
+    for (Index i = 0; i < n; ++i) {
+      ws.a[static_cast<std::size_t>(k * n4 + i)] = A(i, k);
+      ws.b[static_cast<std::size_t>(i * D + k)] = B(i, k);
+    }
+  }
+  for (Index i = 0; i < n; ++i) {
+    ws.u[static_cast<std::size_t>(i)] = u(i);
+    ws.w[static_cast<std::size_t>(i)] = w(i);
+  }
+  const int width = derivs ? D + 1 : 1;
+  ws.cacc.assign(static_cast<std::size_t>(width * n4), 0.0);
+  ws.prod.resize(static_cast<std::size_t>(n4 * width));
+  if (!symmetricKernel<D>(n, n4, W.data(), ws, derivs)) return false;
+  const auto mirrored = [&](Index j, int k) { return ws.cacc[static_cast<std::size_t>(k * n4 + j)]; };
+  r.resize(n);
+  for (Index i = 0; i < n; ++i) r(i) = ws.prod[static_cast<std::size_t>(i)] + mirrored(i, 0);
+  value = r.sum();
+  if (!derivs) return true;
+  OmegaB.resize(n, D);
+  for (int k = 0; k < D; ++k)
+    for (Index i = 0; i < n; ++i)
+      OmegaB(i, k) = ws.prod[static_cast<std::size_t>((k + 1) * n4 + i)] + mirrored(i, k + 1);
+  return true;
+}
+
 }  // namespace
 #endif
 
@@ -166,6 +262,27 @@ bool fusedSeparableSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, 
 #else
   (void)A, (void)u, (void)B, (void)w, (void)betaA, (void)betaB, (void)derivs, (void)value, (void)r,
       (void)c, (void)OmegaB;
+  return false;
+#endif
+}
+
+bool fusedSymmetricSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Mat& W,
+                        bool derivs, double& value, Vec& r, Mat& OmegaB) {
+#if defined(__AVX2__) && defined(__FMA__)
+  switch (B.cols()) {
+#define PILCO_FUSED_CASE(n) \
+  case n:                   \
+    return runSymmetric<n>(A, u, B, w, W, derivs, value, r, OmegaB);
+    PILCO_FUSED_CASE(1) PILCO_FUSED_CASE(2) PILCO_FUSED_CASE(3) PILCO_FUSED_CASE(4)
+    PILCO_FUSED_CASE(5) PILCO_FUSED_CASE(6) PILCO_FUSED_CASE(7) PILCO_FUSED_CASE(8)
+    PILCO_FUSED_CASE(9) PILCO_FUSED_CASE(10) PILCO_FUSED_CASE(11) PILCO_FUSED_CASE(12)
+    PILCO_FUSED_CASE(13) PILCO_FUSED_CASE(14) PILCO_FUSED_CASE(15) PILCO_FUSED_CASE(16)
+#undef PILCO_FUSED_CASE
+    default:
+      return false;
+  }
+#else
+  (void)A, (void)u, (void)B, (void)w, (void)W, (void)derivs, (void)value, (void)r, (void)OmegaB;
   return false;
 #endif
 }

@@ -17,4 +17,11 @@ namespace pilco::internal {
 bool fusedSeparableSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Vec& betaA,
                         const Vec& betaB, bool derivs, double& value, Vec& r, Vec& c, Mat& OmegaB);
 
+/// The diagonal pair: Q(i, j) = exp(u_i + w_j + A_i . B_j) and W symmetric (n x n), so that
+/// Omega = W .* Q is; only the terms on and above the diagonal are formed.
+///   value = sum_ij Omega(i, j), r = Omega 1 (= Omega' 1), and with `derivs` OmegaB = Omega B.
+/// Returns false, as fusedSeparableSums, where there is no fused kernel.
+bool fusedSymmetricSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Mat& W,
+                        bool derivs, double& value, Vec& r, Mat& OmegaB);
+
 }  // namespace pilco::internal
