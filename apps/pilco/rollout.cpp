@@ -16,6 +16,8 @@
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
+#include "pilco/learn/stages.hpp"
+#include "pilco/learn/trial_outcome.hpp"
 #include "pilco/plant/rollout.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/policy_io.hpp"
@@ -68,21 +70,26 @@ int runRollout(const RolloutOptions& options) {
     request.policy = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
     request.policySource = options.policy;
   }
-  const ScenarioRollout result = runScenarioRollout(scenario, request);
+  auto log = logger("rollout");
+  const StageReport report{[&](const std::string& m) { log->info("{}", m); },
+                           [&](const std::string& m) { log->warn("{}", m); },
+                           {}};
+  const AppliedTrial applied = applyPolicyStage(request, scenarioPlant(scenario), trialScoring(scenario), report, "");
+  const ScenarioRollout& result = applied.rollout;
   const TrajectoryTable table = trajectoryTable(scenario, result);
   if (options.out == "-") {
     std::cout << formatCsv(table);
   } else {
     writeCsv(options.out, table);
   }
-  auto log = logger("rollout");
-  if (!result.rollout.failure.empty())
-    log->warn("the rollout stopped early on a numerical failure at {}; the steps before it are kept",
-                 result.rollout.failure);
-  log->info("{} of {}{}, total cost {:.6g}{}", counted(result.rollout.steps, "step"), horizon,
+  // The judgement a run would give this trial (learning.success).
+  const std::string judged = !applied.outcome ? std::string()
+                             : applied.outcome->solved ? ", solved (learning.success)"
+                                                       : ", not solved (learning.success)";
+  log->info("{} of {}{}, total cost {:.6g}{}{}", counted(result.rollout.steps, "step"), horizon,
             result.rollout.stoppedByConstraint ? " (stopped by a state constraint: " + result.rollout.constraintViolation + ")"
                                               : std::string(),
-            result.rollout.cost.sum(), options.out == "-" ? "" : ", written to " + options.out);
+            result.rollout.cost.sum(), judged, options.out == "-" ? "" : ", written to " + options.out);
   return kSuccess;
 }
 

@@ -283,8 +283,12 @@ void benchOptimiser() {
 
 /// For each config at its own sizes, with n training points from random-action rollouts of its
 /// plant: one GP training, J alone and J with dJ/dp of the scenario's initial policy.
-void benchScenarios(const std::string& configDir, Index n, const std::string& csvPath, bool quick) {
-  const char* names[] = {"pendulum", "cartpole", "pendubot", "double_pendulum", "cart_double_pendulum", "unicycle"};
+const std::vector<std::string> kScenarioNames{"pendulum",        "cartpole",
+                                              "pendubot",        "double_pendulum",
+                                              "cart_double_pendulum", "unicycle"};
+
+void benchScenarios(const std::string& configDir, const std::vector<std::string>& names, Index n,
+                    const std::string& csvPath, bool quick) {
   std::printf("per scenario, n = %ld training points (FITC where the config's inducing_points < n), the\n"
               "scenario's initial policy; times in ms (min / median / max over repeated calls), threads: %d\n\n",
               static_cast<long>(n), parallelThreads());
@@ -293,7 +297,7 @@ void benchScenarios(const std::string& configDir, Index n, const std::string& cs
   std::string csv =
       "scenario,state_dim,policy_inputs,controls,basis_functions,horizon,parameters,training_points,model,"
       "train_seconds,value_min_ms,value_median_ms,value_max_ms,gradient_min_ms,gradient_median_ms,gradient_max_ms\n";
-  for (const char* name : names) {
+  for (const std::string& name : names) {
     const Scenario sc = loadScenario(configDir + "/" + name + ".yaml");
     std::vector<TrajectoryTable> tables;
     std::vector<std::string> sources;
@@ -328,13 +332,13 @@ void benchScenarios(const std::string& configDir, Index n, const std::string& cs
     const std::string model = trained.sparse ? "FITC " + std::to_string(settings.inducingPoints) : "full";
     char line[512];
     std::snprintf(line, sizeof line, "%-21s %3ld %3ld %3ld %4ld %4ld %5ld %7s %10.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %6.2f\n",
-                  name, static_cast<long>(sc.layout.stateDim), static_cast<long>(policy->inputDim()),
+                  name.c_str(), static_cast<long>(sc.layout.stateDim), static_cast<long>(policy->inputDim()),
                   static_cast<long>(policy->outputDim()), static_cast<long>(nc), static_cast<long>(sc.learning.horizon),
                   static_cast<long>(policy->numParams()), model.c_str(), trainSeconds, plain.min, plain.median,
                   plain.max, grad.min, grad.median, grad.max, grad.median / plain.median);
     std::fputs(line, stdout);
     std::fflush(stdout);
-    std::snprintf(line, sizeof line, "%s,%ld,%ld,%ld,%ld,%ld,%ld,%ld,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", name,
+    std::snprintf(line, sizeof line, "%s,%ld,%ld,%ld,%ld,%ld,%ld,%ld,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", name.c_str(),
                   static_cast<long>(sc.layout.stateDim), static_cast<long>(policy->inputDim()),
                   static_cast<long>(policy->outputDim()), static_cast<long>(nc), static_cast<long>(sc.learning.horizon),
                   static_cast<long>(policy->numParams()), static_cast<long>(n), model.c_str(), trainSeconds, plain.min,
@@ -357,6 +361,7 @@ int main(int argc, char** argv) {
   long onlyN = 0, onlyBasis = 0;
   std::string onlyCall;  // gp, step, value or plain (value without gradient)
   std::string csvPath, configDir = "configs";
+  std::vector<std::string> scenarioNames;
   CLI::App app{"pilco_bench: timing figures of pilco's moment matching, GP training and policy search "
                "(median wall-clock time per call; see README, \"Performance\")",
                "pilco_bench"};
@@ -373,6 +378,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"gp", "step", "value", "plain", "train", "learn", "optimiser", "scenarios"}));
   app.add_option("--csv", csvPath, "With --call scenarios: also write the table as CSV to this file");
   app.add_option("--configs", configDir, "Folder of the six configs (--call scenarios)")->capture_default_str();
+  app.add_option("--scenario", scenarioNames, "With --call scenarios: only these configs (repeatable; default: all six)")
+      ->check(CLI::IsMember(kScenarioNames));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -393,7 +400,13 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (onlyCall == "scenarios") {
-    benchScenarios(configDir, onlyN > 0 ? onlyN : 300, csvPath, quick);
+    try {
+      benchScenarios(configDir, scenarioNames.empty() ? kScenarioNames : scenarioNames, onlyN > 0 ? onlyN : 300,
+                     csvPath, quick);
+    } catch (const pilco::Error& e) {
+      std::fprintf(stderr, "pilco_bench: %s\n", e.what());
+      return 1;
+    }
     return 0;
   }
   const double budget = quick ? 0.3 : 2.0;

@@ -347,28 +347,24 @@ class Run {
     request.policy = std::move(policy);
     request.policySource = source;
     if (opt_.probe) request.beforeStep = [this, i](Index t) { probe(RunStage::Apply, i, t); };
-    const ScenarioRollout result =
-        isExternalSystem(sc_) ? externalTrial(k, i, request) : runScenarioRollout(sc_, request);
+    const ApplyPolicy apply = isExternalSystem(sc_)
+                                  ? ApplyPolicy([this, k, i](const RolloutRequest& q) { return externalTrial(k, i, q); })
+                                  : scenarioPlant(sc_);
     const std::string trialText = "trial " + std::to_string(k);
-    if (!result.rollout.failure.empty())
-      obs_.warning(trialText + ": the rollout stopped on a numerical failure at " + result.rollout.failure +
-                   "; the " + counted(result.rollout.steps, "step") + " before it are kept");
-    TrajectoryTable table = trajectoryTable(sc_, result);
+    const AppliedTrial applied = applyPolicyStage(request, apply, trialScoring(sc_), report(), trialText + ": ",
+                                                  [this, i] { probe(RunStage::TrialOutcome, i); });
+    TrajectoryTable table = trajectoryTable(sc_, applied.rollout);
     table.comments.push_back(trialText + " of a pilco run");
     writeCsv(file(trialFileName(k)), table);
     TrialRecord r;
     r.trial = k;
-    r.steps = result.rollout.steps;
-    try {
-      probe(RunStage::TrialOutcome, i);
-      const TrialOutcome outcome = assessTrial(trialScoring(sc_), result);
-      r.realCost = outcome.realCost;
-      r.finalCost = outcome.finalCost;
-      r.steps = outcome.steps;
-      r.solved = outcome.solved;
-    } catch (const NumericalError& e) {
-      obs_.warning(trialText + ": its cost cannot be computed (" + e.what() +
-                   "); recorded as not solved, without costs");
+    r.steps = applied.rollout.rollout.steps;
+    if (applied.outcome) {
+      r.realCost = applied.outcome->realCost;
+      r.finalCost = applied.outcome->finalCost;
+      r.steps = applied.outcome->steps;
+      r.solved = applied.outcome->solved;
+    } else {  // recorded without costs
       r.realCost = kNaN;
       r.finalCost = kNaN;
       r.solved = false;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "pilco/core/counted.hpp"
+#include "pilco/core/error.hpp"
 #include "pilco/io/number_text.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/scenario/trajectory.hpp"
@@ -179,6 +180,24 @@ ApplyPolicy scenarioPlant(const Scenario& scenario) {
   return [&scenario](const RolloutRequest& request) { return runScenarioRollout(scenario, request); };
 }
 
+AppliedTrial applyPolicyStage(const RolloutRequest& request, const ApplyPolicy& apply,
+                              const TrialScoring& scoring, const StageReport& report,
+                              const std::string& label, const std::function<void()>& beforeScoring) {
+  AppliedTrial out{apply(request), std::nullopt};
+  const Rollout& r = out.rollout.rollout;
+  if (!r.failure.empty())
+    report.warn(label + "the rollout stopped on a numerical failure at " + r.failure + "; the " +
+                counted(r.steps, "step") + " before it are kept");
+  try {
+    if (beforeScoring) beforeScoring();
+    out.outcome = assessTrial(scoring, out.rollout);
+  } catch (const NumericalError& e) {
+    out.scoringFailure = e.what();
+    report.warn(label + "its cost cannot be computed (" + e.what() + "); it counts as not solved");
+  }
+  return out;
+}
+
 PolicyAssessment evaluatePolicyStage(const PolicyEvaluationProblem& problem, const Policy& policy,
                                      const PolicyAssessmentRequest& request, const TrialScoring& scoring,
                                      const ApplyPolicy& apply) {
@@ -192,8 +211,11 @@ PolicyAssessment evaluatePolicyStage(const PolicyEvaluationProblem& problem, con
     rollout.horizon = request.horizon;
     rollout.policy = policy.clone();
     rollout.policySource = request.policySource;
-    out.rollouts.push_back(apply(rollout));
-    out.outcomes.push_back(assessTrial(scoring, out.rollouts.back()));
+    AppliedTrial applied = applyPolicyStage(rollout, apply, scoring, {}, "");
+    if (!applied.outcome)
+      throw NumericalError("rollout " + std::to_string(k + 1) + ": " + applied.scoringFailure);
+    out.rollouts.push_back(std::move(applied.rollout));
+    out.outcomes.push_back(*applied.outcome);
     out.realCosts.push_back(stepCosts(scoring.horizon, out.rollouts.back()));
   }
   return out;

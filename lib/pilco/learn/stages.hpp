@@ -1,12 +1,14 @@
 #pragma once
-// The stages of the learning loop as library functions: training the dynamics model and
-// searching for a policy. `pilco run` calls them once per iteration; `pilco train` and
-// `pilco learn` call the same functions, so a stage run on its own does exactly what it does
+// The stages of the learning loop as library functions: training the dynamics model,
+// searching for a policy, applying it to the system and evaluating it. `pilco run` calls them
+// once per iteration; `pilco train`, `pilco learn`, `pilco rollout` and `pilco evaluate` call
+// the same functions, so a stage run on its own does exactly what it does
 // inside a run (with the same seed, iteration and thread count: the same bytes).
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -104,6 +106,27 @@ PolicySearchOutcome policySearchStage(const PolicyEvaluationProblem& problem,
                                       PolicyLearningSettings settings, const StageReport& report,
                                       const std::string& label);
 
+/// Applies a policy to the system once: the stage's link to a plant (or a robot).
+using ApplyPolicy = std::function<ScenarioRollout(const RolloutRequest&)>;
+
+/// One trial on the system, judged.
+struct AppliedTrial {
+  ScenarioRollout rollout;
+  /// Its real cost and success; empty when the cost cannot be computed (warned about; such a
+  /// trial is not solved).
+  std::optional<TrialOutcome> outcome;
+  std::string scoringFailure;  ///< why, when `outcome` is empty
+};
+
+/// The apply stage: the request's policy (or its random or replayed actions) applied once
+/// through `apply`, a warning when the rollout stopped on a numerical failure (the steps before
+/// it are kept), and the trial judged by `scoring`. `pilco run` and `pilco rollout` apply
+/// through it. `beforeScoring` (optional) is called between the two (a run's fault-injection
+/// probe). Failures of the system itself (an I/O error of a robot's command) propagate.
+AppliedTrial applyPolicyStage(const RolloutRequest& request, const ApplyPolicy& apply,
+                              const TrialScoring& scoring, const StageReport& report,
+                              const std::string& label, const std::function<void()>& beforeScoring = {});
+
 /// A policy judged on a model and, optionally, on the plant: what `pilco evaluate` reports.
 struct PolicyAssessment {
   ValueResult value;       ///< J (and dJ/dp when asked for) on the model
@@ -112,9 +135,6 @@ struct PolicyAssessment {
   std::vector<TrialOutcome> outcomes;     ///< their real costs and success
   std::vector<Vec> realCosts;             ///< per rollout, the immediate cost at t = 0..H
 };
-
-/// Applies a policy to the system once: the stage's link to a plant (or a robot).
-using ApplyPolicy = std::function<ScenarioRollout(const RolloutRequest&)>;
 
 /// What `evaluatePolicyStage` computes besides J on the model.
 struct PolicyAssessmentRequest {

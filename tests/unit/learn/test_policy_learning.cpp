@@ -499,3 +499,53 @@ TEST_CASE("the evaluation stage applies the policy through the system it is give
   CHECK(a.value.dJdp.size() == 0);
   REQUIRE(a.rollouts.size() == 3);
 }
+
+TEST_CASE("the apply stage judges the trial and warns when the rollout is cut short or its cost "
+          "cannot be computed",
+          "[learn][stages]") {
+  const Pipeline p = pipeline();
+  const Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  const auto policy = referencePolicy(p, "initial_policy");
+  std::vector<std::string> warnings;
+  const StageReport report{{}, [&](const std::string& m) { warnings.push_back(m); }, {}};
+  const auto request = [&] {
+    RolloutRequest r;
+    r.seed = 5;
+    r.horizon = sc.learning.horizon;
+    r.policy = policy->clone();
+    return r;
+  };
+
+  SECTION("a whole trial") {
+    const AppliedTrial t = applyPolicyStage(request(), scenarioPlant(sc), trialScoring(sc), report, "trial 4: ");
+    CHECK(warnings.empty());
+    CHECK(t.rollout.seed == 5);
+    CHECK(t.rollout.rollout.steps == sc.learning.horizon);
+    REQUIRE(t.outcome);
+    const TrialOutcome direct = assessTrial(trialScoring(sc), t.rollout);
+    CHECK(t.outcome->realCost == direct.realCost);
+    CHECK(t.outcome->solved == direct.solved);
+    CHECK(t.scoringFailure.empty());
+  }
+  SECTION("a rollout stopped by a numerical failure keeps its steps and is judged") {
+    RolloutRequest r = request();
+    r.beforeStep = [](Index t) {
+      if (t == 5) throw NumericalError("injected failure");
+    };
+    const AppliedTrial t = applyPolicyStage(r, scenarioPlant(sc), trialScoring(sc), report, "trial 4: ");
+    REQUIRE(warnings.size() == 1);
+    CHECK(warnings[0].rfind("trial 4: the rollout stopped on a numerical failure at step 5: injected failure; the 5 steps before it are kept", 0) == 0);
+    CHECK(t.rollout.rollout.steps == 5);
+    REQUIRE(t.outcome);
+    CHECK_FALSE(t.outcome->solved);
+  }
+  SECTION("a cost that cannot be computed leaves the trial unjudged") {
+    const AppliedTrial t = applyPolicyStage(request(), scenarioPlant(sc), trialScoring(sc), report, "trial 4: ",
+                                            [] { throw NumericalError("injected"); });
+    CHECK_FALSE(t.outcome);
+    CHECK(t.scoringFailure == "injected");
+    REQUIRE(warnings.size() == 1);
+    CHECK(warnings[0] == "trial 4: its cost cannot be computed (injected); it counts as not solved");
+    CHECK(t.rollout.rollout.steps == sc.learning.horizon);
+  }
+}
