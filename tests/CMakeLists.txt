@@ -119,6 +119,10 @@ block()
   add_test(NAME "schema: every config and example validates"
            COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
                    ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json ${pilco_scenario_files})
+  file(GLOB pilco_sweep_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/sweeps/*.yaml)
+  add_test(NAME "schema: every example sweep file validates"
+           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+                   ${PROJECT_SOURCE_DIR}/schemas/sweep.schema.json ${pilco_sweep_files})
   # The broken files a schema can see (their "# schema: rejects" line); the others break
   # cross-field rules that only the loader checks (see each file's second line).
   file(GLOB pilco_broken_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken/*.yaml)
@@ -133,8 +137,15 @@ block()
            COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
                    ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json --expect-invalid
                    ${pilco_schema_broken})
+  # Broken sweep files: the schema rejects each, as pilco sweep does (the CLI tests).
+  file(GLOB pilco_broken_sweeps CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_sweeps/*.yaml)
+  add_test(NAME "schema: broken sweep files are rejected"
+           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+                   ${PROJECT_SOURCE_DIR}/schemas/sweep.schema.json --expect-invalid ${pilco_broken_sweeps})
   set_tests_properties("schema: every config and example validates"
-                       "schema: the broken files it can see are rejected" PROPERTIES LABELS schema)
+                       "schema: the broken files it can see are rejected"
+                       "schema: every example sweep file validates"
+                       "schema: broken sweep files are rejected" PROPERTIES LABELS schema)
 endblock()
 
 # The learning-run harness (tests/learning): its statistics on hand-made run folders, and the

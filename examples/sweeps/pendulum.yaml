@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../schemas/sweep.schema.json
 # pilco sweep: the pendulum with two horizons and with fresh starts, three seeds each.
 #   pilco sweep examples/sweeps/pendulum.yaml --out sweeps/pendulum -j 2
 scenarios: [../../configs/pendulum.yaml]     # relative to this file

@@ -146,8 +146,9 @@ case $case_name in
     expect_code 2
     ;;
   schema)
-    # The committed schema is what the program generates (regenerate with
-    # `pilco schema --out schemas/scenario.schema.json`).
+    # The committed schemas are what the program generates (regenerate with
+    # `pilco schema --out schemas/scenario.schema.json` and
+    # `pilco schema --file sweep --out schemas/sweep.schema.json`).
     run schema
     expect_code 0
     diff "$out" schemas/scenario.schema.json >/dev/null \
@@ -155,6 +156,12 @@ case $case_name in
     run schema --out "$work/s.json"
     expect_code 0
     cmp -s "$work/s.json" schemas/scenario.schema.json || fail "schema --out wrote something else"
+    run schema --file sweep
+    expect_code 0
+    diff "$out" schemas/sweep.schema.json >/dev/null \
+      || fail "schemas/sweep.schema.json differs from 'pilco schema --file sweep'; regenerate it"
+    run schema --file sweeps
+    expect_code 2
     ;;
   rollout-reproducible)
     # Same scenario and seed, same file; another seed, another file.
@@ -822,11 +829,11 @@ PY
       [[ ! -e $work/never ]] || fail "a bad sweep wrote its folder"
     }
     scen="scenarios: [$PWD/configs/pendulum.yaml]"
-    check_bad_sweep "bad.yaml:2:1: field 'seed': unknown field; allowed here:" "$scen" "seed: [1]"
-    check_bad_sweep "field 'seeds' is required" "$scen"
-    check_bad_sweep "bad.yaml:2:8: field 'seeds': the list is empty" "$scen" "seeds: []"
+    check_bad_sweep "bad.yaml:2:1: field 'seed': unknown field (did you mean 'seeds'?); allowed here: name, description, scenarios, seeds," "$scen" "seed: [1]"
+    check_bad_sweep "bad.yaml:1:1: field 'seeds': missing required field" "$scen"
+    check_bad_sweep "bad.yaml:2:8: field 'seeds': expected a list of at least 1 items" "$scen" "seeds: []"
     check_bad_sweep "field 'seeds': a seed appears twice" "$scen" "seeds: [1, 1]"
-    check_bad_sweep "field 'seeds': expected a seed (a whole number from 0), got '-1'" "$scen" "seeds: [-1]"
+    check_bad_sweep "bad.yaml:2:9: field 'seeds[0]': expected a seed (a whole number from 0), got '-1'" "$scen" "seeds: [-1]"
     check_bad_sweep "field 'grid.learning.horizon': expected a non-empty list of values" "$scen" "seeds: [1]" \
       "grid: {learning.horizon: []}"
     check_bad_sweep "--set learning.horizn=10: field 'learning.horizn': unknown field (did you mean 'horizon'?)" \
@@ -839,7 +846,7 @@ PY
       "grid: {description: ['a b', 'a?b']}"
     check_bad_sweep "bad.yaml:1:13: field 'scenarios': cannot open '$work/missing.yaml': No such file or directory" \
       "scenarios: [missing.yaml]" "seeds: [1]"
-    check_bad_sweep "field 'variants.0.set': expected a map of PATH: VALUE" "$scen" "seeds: [1]" "variants: [{name: a, set: 3}]"
+    check_bad_sweep "field 'variants[0].set': expected a map of PATH: VALUE" "$scen" "seeds: [1]" "variants: [{name: a, set: 3}]"
     # --set on the command line: the same checks, recorded in run.yaml; --resume refuses --set.
     run check configs/pendulum.yaml --set learning.horizn=3
     expect_code 2

@@ -183,7 +183,8 @@ ApplyPolicy scenarioPlant(const Scenario& scenario) {
 AppliedTrial applyPolicyStage(const RolloutRequest& request, const ApplyPolicy& apply,
                               const TrialScoring& scoring, const StageReport& report,
                               const std::string& label, const std::function<void()>& beforeScoring) {
-  AppliedTrial out{apply(request), std::nullopt};
+  AppliedTrial out;
+  out.rollout = apply(request);
   const Rollout& r = out.rollout.rollout;
   if (!r.failure.empty())
     report.warn(label + "the rollout stopped on a numerical failure at " + r.failure + "; the " +

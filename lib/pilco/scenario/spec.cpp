@@ -12,6 +12,7 @@
 #include <system_error>
 #include <variant>
 
+#include "pilco/core/counted.hpp"
 #include "pilco/io/number_text.hpp"
 #include "pilco/io/yaml_input.hpp"
 #include "pilco/io/yaml_writer.hpp"
@@ -124,6 +125,16 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
     case Kind::Number:
     case Kind::Integer: {
       if (!input.IsScalar()) bad(describeValue(input));
+      if (spec.unsigned64) {
+        const std::string& t = input.Scalar();
+        if (t.empty() || t.size() > 20 || t.find_first_not_of("0123456789") != std::string::npos ||
+            (t.size() > 1 && t[0] == '0'))
+          bad(describeValue(input));
+        std::uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+        if (ec != std::errc() || end != t.data() + t.size()) bad("'" + t + "', too large");
+        return YAML::Node(t);
+      }
       const std::string form = yamlScalarFormProblem(
           input, spec.kind == Kind::Integer ? YamlScalarType::integer : YamlScalarType::number);
       if (!form.empty()) bad(form);
@@ -340,6 +351,7 @@ Json schemaOf(const Node& spec) {
       const Range& r = spec.range;
       if (r.min) out.emplace_back(r.exclusiveMin ? "exclusiveMinimum" : "minimum", Json{Raw{formatShortest(*r.min)}});
       if (r.max) out.emplace_back(r.exclusiveMax ? "exclusiveMaximum" : "maximum", Json{Raw{formatShortest(*r.max)}});
+      if (spec.unsigned64) out.emplace_back("maximum", Json{Raw{"18446744073709551615"}});
       withDefault();
       return {out};
     }
@@ -373,6 +385,23 @@ Json schemaOf(const Node& spec) {
       return {out};
     }
     case Kind::Object: return objectSchema(spec, std::nullopt);
+    case Kind::Map:
+      out.emplace_back("type", Json{std::string("object")});
+      describe();
+      out.emplace_back("additionalProperties", schemaOf(*spec.items));
+      if (spec.minItems) out.emplace_back("minProperties", Json{Raw{std::to_string(*spec.minItems)}});
+      return {out};
+    case Kind::Any:
+      describe();
+      out.emplace_back("not", Json{JsonObject{{"type", Json{std::string("null")}}}});
+      return {out};
+    case Kind::OneOf: {
+      describe();
+      JsonArray forms;
+      for (const auto& o : spec.options) forms.push_back(schemaOf(*o));
+      out.emplace_back("anyOf", Json{forms});
+      return {out};
+    }
     case Kind::Choice: {
       out.emplace_back("type", Json{std::string("object")});
       describe();
@@ -521,6 +550,35 @@ NodePtr choice(std::string description, std::vector<std::pair<std::string, NodeP
   return n;
 }
 
+NodePtr mapOf(std::string description, NodePtr values, std::optional<std::size_t> minEntries) {
+  auto n = make(Kind::Map, std::move(description));
+  n->items = std::move(values);
+  n->minItems = minEntries;
+  return n;
+}
+
+NodePtr any(std::string description) { return make(Kind::Any, std::move(description)); }
+
+NodePtr oneOf(std::string description, std::vector<NodePtr> options) {
+  auto n = make(Kind::OneOf, std::move(description));
+  n->options = std::move(options);
+  return n;
+}
+
+NodePtr seed(std::string description) {
+  auto n = make(Kind::Integer, std::move(description));
+  n->unsigned64 = true;
+  n->range.min = 0;
+  n->expectation = "a seed (a whole number from 0)";
+  return n;
+}
+
+NodePtr expecting(std::string expectation, NodePtr node) {
+  auto n = std::make_shared<Node>(*node);
+  n->expectation = std::move(expectation);
+  return n;
+}
+
 Property required(std::string name, NodePtr spec) { return {std::move(name), std::move(spec), true}; }
 Property optional(std::string name, NodePtr spec) { return {std::move(name), std::move(spec), false}; }
 
@@ -538,6 +596,7 @@ std::string location(const std::string& source, const YAML::Mark& mark) {
 }
 
 std::string expected(const Node& spec) {
+  if (!spec.expectation.empty()) return spec.expectation;
   switch (spec.kind) {
     case Kind::Number: {
       const std::string r = rangeText(spec.range);
@@ -565,6 +624,13 @@ std::string expected(const Node& spec) {
     }
     case Kind::Object: return "a mapping";
     case Kind::Choice: return "a mapping with a 'type'";
+    case Kind::Map: return "a mapping whose values are each " + expected(*spec.items);
+    case Kind::Any: return "a value";
+    case Kind::OneOf: {
+      std::vector<std::string> forms;
+      for (const auto& o : spec.options) forms.push_back(expected(*o));
+      return join(forms, " or ");
+    }
   }
   return "a value";
 }
@@ -593,6 +659,46 @@ YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string
       return out;
     }
     case Kind::Object: return validateObject(input, spec, source, path);
+    case Kind::Map: {
+      if (!input.IsMap()) {
+        fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
+      }
+      if (spec.minItems && input.size() < *spec.minItems) {
+        fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + counted(input.size(), "entry", "entries"));
+      }
+      std::set<std::string> seen;
+      YAML::Node out(YAML::NodeType::Map);
+      for (const auto& entry : input) {
+        const YAML::Node key = entry.first;
+        if (!key.IsScalar() || key.Scalar().empty()) fail(source, key.Mark(), path, "keys must be plain names");
+        const std::string keyPath = path.empty() ? key.Scalar() : path + "." + key.Scalar();
+        if (!seen.insert(key.Scalar()).second) fail(source, key.Mark(), keyPath, "appears twice");
+        if (entry.second.IsNull()) {
+          fail(source, entry.second.Mark().is_null() ? key.Mark() : entry.second.Mark(), keyPath,
+               "expected " + expected(*spec.items) + ", got an empty value");
+        }
+        out[key.Scalar()] = validate(entry.second, *spec.items, source, keyPath);
+      }
+      return out;
+    }
+    case Kind::Any:
+      if (input.IsNull() || !input.IsDefined()) fail(source, input.Mark(), path, "expected a value, got an empty value");
+      return YAML::Clone(input);
+    case Kind::OneOf: {
+      const auto shapeOf = [](Kind k) {
+        switch (k) {
+          case Kind::Array: return YAML::NodeType::Sequence;
+          case Kind::Object:
+          case Kind::Choice:
+          case Kind::Map: return YAML::NodeType::Map;
+          default: return YAML::NodeType::Scalar;
+        }
+      };
+      for (const auto& option : spec.options) {
+        if (option->kind == Kind::Any || shapeOf(option->kind) == input.Type()) return validate(input, *option, source, path);
+      }
+      fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
+    }
     case Kind::Choice: {
       if (!input.IsMap()) {
         fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));

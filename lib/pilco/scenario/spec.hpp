@@ -26,7 +26,7 @@ class InputError : public InvalidArgument {
   using InvalidArgument::InvalidArgument;
 };
 
-enum class Kind { Number, Integer, Boolean, String, Array, Object, Choice };
+enum class Kind { Number, Integer, Boolean, String, Array, Object, Choice, Map, Any, OneOf };
 
 struct Node;
 using NodePtr = std::shared_ptr<const Node>;
@@ -46,15 +46,22 @@ struct Range {
 struct Node {
   Kind kind = Kind::Number;
   std::string description;
+  /// What messages say the field expects ("a seed (a whole number from 0)"); empty: derived
+  /// from the kind and its bounds.
+  std::string expectation;
   std::optional<YAML::Node> defaultValue;  ///< filled in when the field is absent
   Range range;                             ///< numbers, integers
   std::vector<std::string> choices;        ///< strings: the allowed values (empty: any)
   bool safeName = false;                   ///< strings: only a name that is safe as a file name
-  NodePtr items;                           ///< arrays: the element
-  std::optional<std::size_t> minItems, maxItems;
+  bool unsigned64 = false;                 ///< integers: any whole number from 0 to 2^64 - 1, kept as written
+  NodePtr items;                           ///< arrays: the element; maps: every value
+  std::optional<std::size_t> minItems, maxItems;  ///< arrays: items; maps: entries
   std::vector<Property> properties;        ///< objects: the allowed keys, in order
   /// Choice: an object whose "type" key selects one of these objects (each lists "type").
   std::vector<std::pair<std::string, NodePtr>> alternatives;
+  /// OneOf: the forms the value may take, told apart by its shape (scalar, list or mapping): the
+  /// first option of the value's shape applies.
+  std::vector<NodePtr> options;
 };
 
 // Builders. Defaults are optional; a field with a default may be omitted from the file.
@@ -81,6 +88,16 @@ NodePtr object(std::string description, std::vector<Property> properties);
 NodePtr defaultedObject(std::string description, std::vector<Property> properties);
 /// `alternatives`: (type name, object spec without the "type" key; it is added here).
 NodePtr choice(std::string description, std::vector<std::pair<std::string, NodePtr>> alternatives);
+/// A mapping whose keys are the user's (plain names, none twice), every value as `values`.
+NodePtr mapOf(std::string description, NodePtr values, std::optional<std::size_t> minEntries = {});
+/// Any value but an empty one: a scalar, a list or a mapping, taken as written.
+NodePtr any(std::string description);
+/// One of several forms of different shapes, e.g. a path or a list of paths.
+NodePtr oneOf(std::string description, std::vector<NodePtr> options);
+/// A seed: a whole number from 0 to 2^64 - 1.
+NodePtr seed(std::string description);
+/// `node` with the text messages give for what it expects.
+NodePtr expecting(std::string expectation, NodePtr node);
 Property required(std::string name, NodePtr spec);
 Property optional(std::string name, NodePtr spec);
 

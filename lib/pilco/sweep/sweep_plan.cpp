@@ -21,47 +21,26 @@ namespace {
 
 constexpr std::size_t kMaxJobs = 100000;
 
-class SweepReader {
- public:
-  SweepReader(std::string source) : source_(std::move(source)) {}
+[[noreturn]] void fail(const std::string& source, const YAML::Node& at, const std::string& field,
+                       const std::string& message) {
+  throw spec::InputError(spec::location(source, at.Mark()) + ": " +
+                         (field.empty() ? std::string() : "field '" + field + "': ") + message);
+}
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& message) const {
-    throw InvalidArgument(spec::location(source_, at.Mark()) + ": " +
-                          (field.empty() ? std::string() : "field '" + field + "': ") + message);
-  }
+/// A value's text as an override takes it: scalars as written, lists and maps in flow style.
+std::string valueText(const YAML::Node& value) {
+  if (value.IsScalar()) return value.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << value;
+  return out.c_str();
+}
 
-  /// A value's text as an override takes it: scalars as written, lists and maps in flow style.
-  static std::string valueText(const YAML::Node& value) {
-    if (value.IsScalar()) return value.Scalar();
-    YAML::Emitter out;
-    out << YAML::Flow << value;
-    return out.c_str();
-  }
-
-  std::vector<std::string> overrideList(const YAML::Node& block, const std::string& field) const {
-    if (!block.IsMap()) fail(block, field, "expected a map of PATH: VALUE");
-    std::vector<std::string> out;
-    for (const auto& entry : block) {
-      if (entry.second.IsNull()) fail(entry.first, field + "." + entry.first.Scalar(), "no value");
-      out.push_back(entry.first.Scalar() + "=" + valueText(entry.second));
-    }
-    return out;
-  }
-
-  std::uint64_t seedValue(const YAML::Node& n, const std::string& field) const {
-    const std::string& t = n.IsScalar() ? n.Scalar() : std::string();
-    if (t.empty() || t.size() > 20 || t.find_first_not_of("0123456789") != std::string::npos ||
-        (t.size() > 1 && t[0] == '0'))
-      fail(n, field, "expected a seed (a whole number from 0), got '" + valueText(n) + "'");
-    try {
-      return std::stoull(t);
-    } catch (const std::exception&) {
-      fail(n, field, "'" + t + "' is too large for a seed");
-    }
-  }
-
-  std::string source_;
-};
+/// PATH=VALUE for each entry of a validated map of overrides.
+std::vector<std::string> overrideList(const YAML::Node& block) {
+  std::vector<std::string> out;
+  for (const auto& entry : block) out.push_back(entry.first.Scalar() + "=" + valueText(entry.second));
+  return out;
+}
 
 std::string nameText(const std::string& value) {
   std::string out;
@@ -80,64 +59,80 @@ std::string lastKey(const std::string& path) {
 
 }  // namespace
 
+const spec::Node& sweepSpec() {
+  using namespace spec;
+  static const NodePtr root = [] {
+    const NodePtr overrides = expecting(
+        "a map of PATH: VALUE",
+        mapOf("overrides: scenario paths, as --set takes them, and their values", any("the value")));
+    const NodePtr seedNumber = seed("a seed");
+    const NodePtr scenarioFile = expecting("a scenario file's path", string("a scenario file"));
+    return object(
+        "A pilco sweep: many runs from one file (pilco sweep FILE). One job per scenario x (grid "
+        "combination or variant) x seed.",
+        {optional("name", string("a name for the sweep")),
+         optional("description", string("what the sweep is for")),
+         required("scenarios",
+                  oneOf("the scenario files, relative to the sweep file",
+                        {scenarioFile, array("scenario files", scenarioFile, 1)})),
+         required("seeds", expecting("a list of seeds or {from: A, to: B}",
+                                     oneOf("the seeds every configuration runs with",
+                                           {array("seeds", seedNumber, 1),
+                                            object("the seeds from A to B", {required("from", seedNumber),
+                                                                             required("to", seedNumber)})}))),
+         optional("set", overrides),
+         optional("grid", mapOf("jobs for every combination of these values (PATH: [values...])",
+                                expecting("a non-empty list of values", array("the values", any("a value"), 1)), 1)),
+         optional("variants",
+                  array("named sets of overrides, one job each",
+                        object("a variant", {optional("name", safeName("its name in the jobs' names (default: variantK)")),
+                                             required("set", overrides)}),
+                        1)),
+         optional("iterations", integer("pilco run --iterations for every job (default: each scenario's learning.iterations)",
+                                        {1.0, static_cast<double>(limits::kMaxIterations)})),
+         optional("stop_when_solved", boolean("pilco run --stop-when-solved for every job", false))});
+  }();
+  return *root;
+}
+
+std::string sweepJsonSchema() {
+  return spec::toJsonSchema(sweepSpec(), "pilco sweep file", "https://pilco.invalid/schemas/sweep.schema.json");
+}
+
 SweepPlan readSweepPlan(const fs::path& path) {
   SweepPlan plan;
   plan.source = path;
   plan.text = readFile(path, kMaxScenarioFileBytes);
   const std::string source = path.string();
-  const SweepReader r(source);
-  YAML::Node doc;
-  doc = loadYamlDocument(plan.text, source);
-  if (!doc.IsMap()) throw InvalidArgument(source + ": expected a sweep (a map with scenarios and seeds)");
-  static const std::vector<std::string> kFields{"name", "description", "scenarios", "seeds", "set",
-                                                "grid", "variants", "iterations", "stop_when_solved"};
-  for (const auto& entry : doc) {
-    const std::string key = entry.first.Scalar();
-    if (std::find(kFields.begin(), kFields.end(), key) == kFields.end()) {
-      std::string allowed;
-      for (const auto& f : kFields) allowed += (allowed.empty() ? "" : ", ") + f;
-      r.fail(entry.first, key, "unknown field; allowed here: " + allowed);
-    }
-  }
+  const YAML::Node doc = loadYamlDocument(plan.text, source);
+  // The shapes, types and bounds; what follows reads the checked file (with its positions) and
+  // checks what the spec cannot: seeds twice, too many jobs, scenarios that do not load.
+  const YAML::Node checked = spec::validate(doc, sweepSpec(), source);
   const fs::path base = fs::absolute(path).parent_path();
 
-  // Scenarios.
-  const YAML::Node scenarios = doc["scenarios"];
-  if (!scenarios) throw InvalidArgument(source + ": field 'scenarios' is required (a list of scenario files)");
   std::vector<std::pair<fs::path, YAML::Node>> files;
+  const YAML::Node scenarios = doc["scenarios"];
   if (scenarios.IsScalar()) {
     files.emplace_back(base / scenarios.Scalar(), scenarios);
-  } else if (scenarios.IsSequence() && scenarios.size() > 0) {
-    for (const auto& s : scenarios) {
-      if (!s.IsScalar() || s.Scalar().empty()) r.fail(s, "scenarios", "expected a scenario file's path");
-      files.emplace_back(base / s.Scalar(), s);
-    }
   } else {
-    r.fail(scenarios, "scenarios", "expected a non-empty list of scenario files");
+    for (const auto& s : scenarios) files.emplace_back(base / s.Scalar(), s);
   }
 
-  // Seeds.
   std::vector<std::uint64_t> seeds;
   const YAML::Node seedNode = doc["seeds"];
-  if (!seedNode) throw InvalidArgument(source + ": field 'seeds' is required (a list, or {from: A, to: B})");
+  const auto seedOf = [](const YAML::Node& n) { return std::stoull(n.Scalar()); };
   if (seedNode.IsSequence()) {
-    for (const auto& s : seedNode) seeds.push_back(r.seedValue(s, "seeds"));
-  } else if (seedNode.IsMap()) {
-    if (!seedNode["from"] || !seedNode["to"] || seedNode.size() != 2)
-      r.fail(seedNode, "seeds", "expected {from: A, to: B}");
-    const std::uint64_t from = r.seedValue(seedNode["from"], "seeds.from");
-    const std::uint64_t to = r.seedValue(seedNode["to"], "seeds.to");
-    if (to < from) r.fail(seedNode, "seeds", "'to' is below 'from'");
-    if (to - from >= kMaxJobs) r.fail(seedNode, "seeds", "more than " + std::to_string(kMaxJobs) + " seeds");
-    for (std::uint64_t s = from; s <= to; ++s) seeds.push_back(s);
+    for (const auto& s : seedNode) seeds.push_back(seedOf(s));
   } else {
-    r.fail(seedNode, "seeds", "expected a list of seeds or {from: A, to: B}");
+    const std::uint64_t from = seedOf(seedNode["from"]), to = seedOf(seedNode["to"]);
+    if (to < from) fail(source, seedNode, "seeds", "'to' is below 'from'");
+    if (to - from >= kMaxJobs) fail(source, seedNode, "seeds", "more than " + std::to_string(kMaxJobs) + " seeds");
+    for (std::uint64_t s = from; s <= to; ++s) seeds.push_back(s);
   }
-  if (seeds.empty()) r.fail(seedNode, "seeds", "the list is empty");
   std::set<std::uint64_t> distinct(seeds.begin(), seeds.end());
-  if (distinct.size() != seeds.size()) r.fail(seedNode, "seeds", "a seed appears twice");
+  if (distinct.size() != seeds.size()) fail(source, seedNode, "seeds", "a seed appears twice");
 
-  const std::vector<std::string> common = doc["set"] ? r.overrideList(doc["set"], "set") : std::vector<std::string>{};
+  const std::vector<std::string> common = doc["set"] ? overrideList(doc["set"]) : std::vector<std::string>{};
 
   // Settings: the grid's combinations, then the variants; one empty setting when neither.
   struct Setting {
@@ -147,57 +142,35 @@ SweepPlan readSweepPlan(const fs::path& path) {
   };
   std::vector<Setting> settings;
   if (const YAML::Node grid = doc["grid"]) {
-    if (!grid.IsMap() || grid.size() == 0) r.fail(grid, "grid", "expected a map of PATH: [values...]");
     settings.push_back({"", {}, grid});
     for (const auto& entry : grid) {
       const std::string key = entry.first.Scalar();
-      const YAML::Node values = entry.second;
-      if (!values.IsSequence() || values.size() == 0)
-        r.fail(values, "grid." + key, "expected a non-empty list of values");
       std::vector<Setting> next;
       for (const Setting& s : settings) {
-        for (const auto& v : values) {
+        for (const auto& v : entry.second) {
           Setting t = s;
-          t.suffix += "-" + nameText(lastKey(key)) + "-" + nameText(SweepReader::valueText(v));
-          t.overrides.push_back(key + "=" + SweepReader::valueText(v));
+          t.suffix += "-" + nameText(lastKey(key)) + "-" + nameText(valueText(v));
+          t.overrides.push_back(key + "=" + valueText(v));
           t.at.reset(v);  // reset: assigning would overwrite the node the copy shares
           next.push_back(std::move(t));
         }
       }
       settings = std::move(next);
-      if (settings.size() > kMaxJobs) r.fail(grid, "grid", "more than " + std::to_string(kMaxJobs) + " combinations");
+      if (settings.size() > kMaxJobs) fail(source, grid, "grid", "more than " + std::to_string(kMaxJobs) + " combinations");
     }
   }
   if (const YAML::Node variants = doc["variants"]) {
-    if (!variants.IsSequence() || variants.size() == 0)
-      r.fail(variants, "variants", "expected a non-empty list of {name: ..., set: {PATH: VALUE}}");
     std::size_t k = 0;
     for (const auto& v : variants) {
       ++k;
-      const std::string field = "variants." + std::to_string(k - 1);
-      if (!v.IsMap() || !v["set"]) r.fail(v, field, "expected {name: ..., set: {PATH: VALUE}}");
-      for (const auto& entry : v)
-        if (entry.first.Scalar() != "name" && entry.first.Scalar() != "set")
-          r.fail(entry.first, field + "." + entry.first.Scalar(), "unknown field; allowed here: name, set");
-      std::string name = v["name"] ? v["name"].Scalar() : "variant" + std::to_string(k);
-      if (!spec::isSafeName(name)) r.fail(v["name"] ? v["name"] : v, field + ".name", "'" + name + "' is not a safe name (letters, digits, . _ -)");
-      settings.push_back({"-" + name, r.overrideList(v["set"], field + ".set"), v});
+      const std::string name = v["name"] ? v["name"].Scalar() : "variant" + std::to_string(k);
+      settings.push_back({"-" + name, overrideList(v["set"]), v});
     }
   }
   if (settings.empty()) settings.push_back({"", {}, doc});
 
-  if (const YAML::Node it = doc["iterations"]) {
-    const std::string& t = it.IsScalar() ? it.Scalar() : std::string();
-    if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 6 || t[0] == '0' ||
-        std::stoll(t) > static_cast<long long>(limits::kMaxIterations))
-      r.fail(it, "iterations", "expected a whole number from 1 to " + std::to_string(static_cast<long long>(limits::kMaxIterations)));
-    plan.iterations = std::stoll(t);
-  }
-  if (const YAML::Node s = doc["stop_when_solved"]) {
-    if (!s.IsScalar() || (s.Scalar() != "true" && s.Scalar() != "false"))
-      r.fail(s, "stop_when_solved", "expected true or false");
-    plan.stopWhenSolved = s.Scalar() == "true";
-  }
+  if (checked["iterations"]) plan.iterations = checked["iterations"].as<Index>();
+  plan.stopWhenSolved = checked["stop_when_solved"].as<bool>();
   if (files.size() * settings.size() * seeds.size() > kMaxJobs)
     throw InvalidArgument(source + ": more than " + std::to_string(kMaxJobs) + " jobs");
 
@@ -212,9 +185,9 @@ SweepPlan readSweepPlan(const fs::path& path) {
       try {
         name = loadScenario(file, overrides).name;
       } catch (const IoError& e) {
-        r.fail(at, "scenarios", e.what());
+        fail(source, at, "scenarios", e.what());
       } catch (const Error& e) {
-        r.fail(s.at, "", "the job" + std::string(s.suffix.empty() ? "" : " '" + s.suffix.substr(1) + "'") + " of " +
+        fail(source, s.at, "", "the job" + std::string(s.suffix.empty() ? "" : " '" + s.suffix.substr(1) + "'") + " of " +
                              file.string() + " is invalid: " + e.what());
       }
       for (const std::uint64_t seed : seeds) {
@@ -225,7 +198,7 @@ SweepPlan readSweepPlan(const fs::path& path) {
         job.seed = seed;
         job.overrides = overrides;
         if (!names.emplace(job.name, plan.jobs.size()).second)
-          r.fail(at, "", "two jobs are named '" + job.name + "' (scenarios with the same name, or grid values "
+          fail(source, at, "", "two jobs are named '" + job.name + "' (scenarios with the same name, or grid values "
                          "that read the same); give the scenarios different names or use variants");
         plan.jobs.push_back(std::move(job));
       }

@@ -27,6 +27,10 @@
 
 namespace pilco {
 
+namespace spec {
+struct Node;
+}
+
 struct SweepJob {
   std::string name;           ///< unique within the sweep; also its run folder's name
   std::string configuration;  ///< the name without the seed: what the summary groups by
@@ -43,9 +47,16 @@ struct SweepPlan {
   bool stopWhenSolved = false;
 };
 
-/// Reads, expands and checks a sweep file. Throws InvalidArgument naming the file, the line and
-/// the field (unknown fields, empty lists, a grid or variant that gives no job, duplicate job
-/// names, scenarios that do not load with their overrides).
+/// What a sweep file may contain: the one description that reads it (spec::validate) and gives
+/// its JSON Schema.
+[[nodiscard]] const spec::Node& sweepSpec();
+/// The JSON Schema of sweep files (schemas/sweep.schema.json), from sweepSpec().
+[[nodiscard]] std::string sweepJsonSchema();
+
+/// Reads, expands and checks a sweep file. Throws InvalidArgument (spec::InputError) naming the
+/// file, the line and the field (what sweepSpec() refuses: unknown fields, wrong types, empty
+/// lists; then a seed twice, duplicate job names, scenarios that do not load with their
+/// overrides).
 [[nodiscard]] SweepPlan readSweepPlan(const std::filesystem::path& path);
 
 /// The shell command of a job: `pilco run` into `folder/runs/<name>` with --continue, so that a

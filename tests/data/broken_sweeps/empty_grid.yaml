@@ -1,0 +1,4 @@
+# An empty grid list.
+scenarios: [../../../configs/pendulum.yaml]
+seeds: [1]
+grid: {learning.horizon: []}

@@ -1,0 +1,3 @@
+# A negative seed.
+scenarios: [../../../configs/pendulum.yaml]
+seeds: [-1]

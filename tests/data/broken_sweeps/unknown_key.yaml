@@ -1,0 +1,3 @@
+# An unknown key.
+scenarios: [../../../configs/pendulum.yaml]
+seed: [1]
