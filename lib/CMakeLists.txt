@@ -1,6 +1,6 @@
 # One library per concept; dependencies only point down:
 #   core <- moments <- gp <- policy ; moments <- cost ; {gp, policy, cost} <- propagation
-#   core <- plant ; core <- io (yaml-cpp) ; core <- opt (Ipopt) ; {propagation, plant, io} <- scenario
+#   core <- plant ; core <- io (yaml-cpp: files, the document spec) ; core <- opt (Ipopt) ; {propagation, plant, io} <- scenario
 #   {scenario, opt} <- train (the dynamics model from trajectories) <- learn <- sweep <- report
 #   scenario <- deploy (policies outside pilco)
 
@@ -32,7 +32,8 @@ pilco_module(policy DEPS pilco_gp pilco_moments)
 pilco_module(cost DEPS pilco_moments)
 pilco_module(propagation DEPS pilco_gp pilco_policy pilco_cost)
 pilco_module(plant DEPS pilco_core PRIVATE_DEPS Boost::headers PkgConfig::MUPARSER)
-pilco_module(io DEPS pilco_core PRIVATE_DEPS yaml-cpp)
+# The document spec (io/spec.hpp) speaks yaml-cpp nodes, so io exposes yaml-cpp.
+pilco_module(io DEPS pilco_core yaml-cpp)
 pilco_module(opt DEPS pilco_core PRIVATE_DEPS PkgConfig::IPOPT ${CMAKE_DL_LIBS})
 pilco_module(scenario DEPS pilco_propagation pilco_plant pilco_io yaml-cpp)
 pilco_module(train DEPS pilco_scenario pilco_opt)

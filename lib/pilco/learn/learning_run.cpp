@@ -28,7 +28,7 @@
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/plant/external_system.hpp"
 #include "pilco/scenario/policy_io.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 #include "pilco/scenario/trajectory.hpp"
 #include "pilco/train/gp_training.hpp"
 #include "pilco/train/model_io.hpp"

@@ -5,7 +5,7 @@
 
 #include "pilco/core/error.hpp"
 #include "pilco/learn/start_state.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 
 namespace pilco {
 namespace {

@@ -2,7 +2,7 @@
 
 #include "pilco/core/error.hpp"
 #include "pilco/io/yaml_input.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 
 namespace pilco {
 

@@ -17,7 +17,7 @@
 #include "pilco/gp/training_options.hpp"
 #include "pilco/plant/dynamics.hpp"
 #include "pilco/policy/policy.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 
 namespace pilco {
 

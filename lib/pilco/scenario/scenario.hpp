@@ -32,7 +32,7 @@
 #include "pilco/policy/policy.hpp"
 #include "pilco/propagation/propagate.hpp"
 #include "pilco/scenario/registry.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 
 namespace pilco {
 

@@ -7,7 +7,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/number_text.hpp"
 #include "pilco/plant/external_system.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 
 namespace pilco {
 

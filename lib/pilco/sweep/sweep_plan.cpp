@@ -11,7 +11,7 @@
 #include "pilco/io/yaml_input.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/scenario.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 
 namespace pilco {
 

@@ -4,7 +4,7 @@
 
 #include "pilco/core/error.hpp"
 #include "pilco/io/number_text.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 #include "pilco/train/training_data.hpp"
 
 namespace pilco {

@@ -11,7 +11,7 @@
 
 #include "pilco/scenario/registry.hpp"
 #include "pilco/scenario/scenario.hpp"
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 #include "scenario_testing.hpp"
 
 using namespace pilco;

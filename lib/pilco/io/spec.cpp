@@ -1,4 +1,4 @@
-#include "pilco/scenario/spec.hpp"
+#include "pilco/io/spec.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,11 +1,12 @@
 #pragma once
-// A declarative description of what a scenario file may contain: one tree of fields with
-// types, bounds, defaults and descriptions. The same tree drives
-//  * the strict loader (validate: unknown keys, missing required keys, wrong types and
+// A declarative description of what a file pilco reads may contain (scenario files, sweep
+// files): one tree of fields with types, bounds, defaults and descriptions. The same tree drives
+//  * the strict reader (validate: unknown keys, missing required keys, wrong types and
 //    out-of-range values are errors naming file:line:column and the field path),
-//  * the effective scenario (validate also fills in every default, in the tree's order),
-//  * the JSON Schema in schemas/ (toJsonSchema), and `pilco list`.
-// Keeping one tree is what keeps the loader, the schema and the documentation in step.
+//  * the effective document (validate also fills in every default, in the tree's order),
+//  * the JSON Schemas in schemas/ (toJsonSchema), and `pilco list`.
+// Keeping one tree per format is what keeps the reader, the schema and the documentation in
+// step.
 #include <cstddef>
 #include <memory>
 #include <optional>
