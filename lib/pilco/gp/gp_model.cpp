@@ -44,9 +44,23 @@ Mat seArdKernel(const Mat& a, const Mat& b, const Vec& hypColumn) {
   const Mat bs = b.array().rowwise() * invEll.transpose();
   const Vec an = as.rowwise().squaredNorm();
   const Vec bn = bs.rowwise().squaredNorm();
-  Mat sq = (-2.0 * as * bs.transpose()).colwise() + an;
-  sq.rowwise() += bn.transpose();
   const double sf2 = std::exp(2.0 * hypColumn(D));
+  // |a - b|^2 = |a|^2 + |b|^2 - 2 a.b, one matrix product, is exact to about 1e-16 of |a|^2 +
+  // |b|^2: below kExpandedLimit that is below 1e-11 in the exponent. Beyond it (inputs far from
+  // the origin in units of a short length-scale) the terms cancel to noise, and the squared
+  // differences are summed directly.
+  constexpr double kExpandedLimit = 1e5;
+  const double size = (an.size() > 0 ? an.maxCoeff() : 0.0) + (bn.size() > 0 ? bn.maxCoeff() : 0.0);
+  Mat sq(a.rows(), b.rows());
+  if (size < kExpandedLimit) {  // false for NaN and Inf too
+    sq.noalias() = -2.0 * as * bs.transpose();
+    sq.colwise() += an;
+    sq.rowwise() += bn.transpose();
+  } else {
+    sq.setZero();
+    for (Index j = 0; j < b.rows(); ++j)
+      for (Index d = 0; d < D; ++d) sq.col(j).array() += (as.col(d).array() - bs(j, d)).square();
+  }
   // Rounding can make tiny squared distances negative; clamp so the kernel stays <= sf^2.
   return sf2 * (-0.5 * sq.array().max(0.0)).exp().matrix();
 }

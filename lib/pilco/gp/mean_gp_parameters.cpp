@@ -17,21 +17,22 @@
 //   d beta_a = K_a^{-1} (d y_a - d K_a beta_a),
 // so for an output quantity X with g = dX/d beta_a and w = K_a^{-1} g,
 //   dX = w' d y_a - w' dK_a beta_a.
-// The kernel derivatives are never formed as n x n x P arrays: with B0 = Kse beta,
-// B1 = Kse (beta o X), B2 = Kse (beta o X^2) (o: row-wise product),
-//   w' (dK/dlog ell_d) beta = sum_p w_p (x_pd^2 B0_p - 2 x_pd B1_pd + B2_pd) / lambda_d,
-//   w' (dK/dx_pd) beta = -(w_p (x_pd B0_p - B1_pd) + beta_p (x_pd (Kse w)_p - (Kse (w o x_d))_p))
-//                        / lambda_d,
-// where Kse w = g - sn^2 w (since Kse K^{-1} = I - sn^2 K^{-1}), and the direct derivatives of
+// The kernel derivatives are never formed as n x n x P arrays: with Kd_d = Kse o (x_d 1' - 1 x_d')
+// (the kernel times the differences of the training inputs, kept per model),
+//   w' (dK/dlog ell_d) beta = sum_pq w_p Kse_pq (x_pd - x_qd)^2 beta_q / lambda_d = w' H_d / lambda_d,
+//   w' (dK/dx_pd) beta = -(w_p (Kd_d beta)_p + beta_p (Kd_d w)_p) / lambda_d,
+// with the differences taken before the products: expanded (x_pd^2 (Kse beta)_p - ...) they
+// cancel where Kse is nearly diagonal (short length-scales), and the direct derivatives of
 // F_ab reduce to products of L = diag(beta_a) Q_ab diag(beta_b) with n x D matrices, i.e.
 // O(n^2 D) per pair of outputs:
 //   dF/d log ell_ad = (1/lambda_ad) sum_pr L_pr (Psi_dd + (zeta_pd - y_prd)^2)   (b: zeta_rd),
 //   dF/d x_p = Lambda_a^{-1} sum_r L_pr (y_pr - zeta_p) + Lambda_b^{-1} sum_r L_rp (y_rp - zeta_p).
 //
-// Everything that depends on the model alone (the predictor, Kse, K^{-1},
-// B0 and the n x D combinations of B1, B2) is computed once per model and kept in a small
+// Everything that depends on the model alone (the predictor, Kse, K^{-1}, Kd_d and
+// H_d = Kd_d-weighted differences times beta) is computed once per model and kept in a small
 // per-thread cache keyed by the model's values, so the many predictions of one policy
 // evaluation (one per time step) share it; any change of the values recomputes it.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -56,10 +57,15 @@ struct ModelTerms {
   Vec beta;          ///< n, the predictor's K^{-1} y
   Mat kse;           ///< n x n SE kernel matrix without noise
   Mat invK;          ///< n x n, K^{-1} of K = Kse + sn^2 I (from its Cholesky factor)
-  double jitter = 0;  ///< jitter the factorisation of K needed (0: none)
   Vec B0;            ///< Kse beta
-  Mat xB;            ///< n x D, x_pd B0_p - B1_pd
-  Mat H;             ///< n x D, x_pd^2 B0_p - 2 x_pd B1_pd + B2_pd
+  /// Per input d, Kse o (x_d 1' - 1 x_d'): the kernel weighted by the differences of the
+  /// training inputs. The derivatives through the length-scales and inputs are sums of kernel
+  /// terms times such differences; written as x_pd (Kse v)_p - (Kse (v o x_d))_p they cancel
+  /// at short length-scales, where Kse is nearly diagonal and both parts are x_pd Kse_pp v_p,
+  /// and the cancellation, divided by lambda_d, swamps the result.
+  std::vector<Mat> kd;
+  Mat xB;            ///< n x D, sum_q Kse_pq beta_q (x_pd - x_qd)
+  Mat H;             ///< n x D, sum_q Kse_pq beta_q (x_pd - x_qd)^2
 };
 
 /// The model-only part of the computation, with the values it was computed from.
@@ -99,13 +105,21 @@ ModelTerms modelTerms(const GpModel& model, const GpPredictor::Output& po, Index
   kn.diagonal().array() += o.sn2;
   const RobustCholesky chol = robustCholesky(kn);
   o.invK = symmetricPart(chol.llt.solve(Mat::Identity(kn.rows(), kn.cols())));
-  o.jitter = chol.jitter;
   o.B0.noalias() = o.kse * o.beta;
-  Mat B1(X.rows(), D), B2(X.rows(), D);
-  B1.noalias() = o.kse * (X.array().colwise() * o.beta.array()).matrix();
-  B2.noalias() = o.kse * (X.array().square().colwise() * o.beta.array()).matrix();
-  o.xB = (X.array().colwise() * o.B0.array()).matrix() - B1;
-  o.H = (X.array().square().colwise() * o.B0.array()).matrix() - 2.0 * (X.array() * B1.array()).matrix() + B2;
+  const Index n = X.rows();
+  o.kd.resize(static_cast<std::size_t>(D));
+  o.xB.resize(n, D);
+  o.H.resize(n, D);
+  for (Index d = 0; d < D; ++d) {
+    Mat& kd = o.kd[static_cast<std::size_t>(d)];
+    kd.resize(n, n);
+    for (Index q = 0; q < n; ++q)
+      kd.col(q) = o.kse.col(q).cwiseProduct((X.col(d).array() - X(q, d)).matrix());
+    o.xB.col(d).noalias() = kd * o.beta;
+    o.H.col(d).setZero();
+    for (Index q = 0; q < n; ++q)
+      o.H.col(d) += (o.beta(q) * kd.col(q).array() * (X.col(d).array() - X(q, d))).matrix();
+  }
   return o;
 }
 
@@ -181,7 +195,14 @@ struct PairTerms {
   Vec Qtba;     ///< Q' beta_a
 };
 
-PairTerms pairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat& zeta, const Mat& s) {
+// Terms of the separable form below this size lose less than about 1e-11 of the exponent (as in
+// moment_matching.cpp).
+constexpr double kSeparableLimit = 1e5;
+
+PairTerms directPairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat& X, const Mat& zeta,
+                          const Mat& s);
+
+PairTerms pairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat& X, const Mat& zeta, const Mat& s) {
   const Index D = s.rows(), n = zeta.rows();
   const bool same = &oa == &ob;  // a == b: Q is symmetric, and the b-side terms equal the a-side
   const Vec iLa = oa.lambda.cwiseInverse();
@@ -207,6 +228,14 @@ PairTerms pairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat& zeta,
   const Mat& zb = same ? za : zbOwn;
   const Mat& W = same ? U : WOwn;
   const Vec& eb = same ? ea : ebOwn;
+  // The separable exponent ea_p + eb_r + U_p . zb_r and the expanded sums below cancel terms of
+  // the size of |zeta / ell|^2; where those are large (short length-scales, inputs far from the
+  // centres) the pair is summed term by term instead.
+  const double size = ea.cwiseAbs().maxCoeff() + eb.cwiseAbs().maxCoeff() +
+                      U.rowwise().norm().maxCoeff() * zb.rowwise().norm().maxCoeff() +
+                      (zeta.rowwise().norm().maxCoeff() + U.rowwise().norm().maxCoeff()) *
+                          std::max(iLa.maxCoeff(), iLb.maxCoeff()) * zeta.rowwise().norm().maxCoeff();
+  if (!(size < kSeparableLimit) || !std::isfinite(detR) || !(detR > 0)) return directPairTerms(oa, ob, X, zeta, s);
 
   // Q is the only n x n matrix; L = diag(beta_a) Q diag(beta_b) is only used through products
   // with Q.
@@ -258,6 +287,80 @@ PairTerms pairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat& zeta,
                         2.0 * (U.col(d).dot(LZ.col(d)) + (l1t.array() * z * w).sum()) + yy;
     pt.dFdEllA(d) = iLa(d) * (psi(d, d) * pt.F + sumA);
     pt.dFdEllB(d) = iLb(d) * (psi(d, d) * pt.F + sumB);
+  }
+  return pt;
+}
+
+// The pair term by term, in forms without cancellation (the prediction's direct pair exponent):
+// with Lambda_c = (Lambda_a^{-1} + Lambda_b^{-1})^{-1}, S_c = s + Lambda_c, g^2 = 1 / (lambda_a +
+// lambda_b), alpha = lambda_b / (lambda_a + lambda_b) and Delta = x_r - x_p,
+//   log Q_pr = log(sf_a^2 sf_b^2) - log|R| / 2 - |g o Delta|^2 / 2
+//              - |S_c^{-1/2} (alpha o zeta_p + (1 - alpha) o zeta_r)|^2 / 2,
+//   Lambda_a^{-1} (y_pr - zeta_p) = (diag(g^2) - diag(alpha) S_c^{-1} diag(1 - alpha)) Delta
+//                                   - diag(alpha) S_c^{-1} zeta_p,
+//   Lambda_b^{-1} (y_pr - zeta_r) = -(diag(g^2) - diag(1 - alpha) S_c^{-1} diag(alpha)) Delta
+//                                   - diag(1 - alpha) S_c^{-1} zeta_r,
+//   Lambda_a^{-1} Psi = diag(alpha) S_c^{-1} s (and 1 - alpha for b),
+// (from R^{-1} = Lambda_c S_c^{-1} and Psi = R^{-1} s): every factor is bounded by the input
+// distribution's scale, and the differences of the centres are formed before any scaling.
+// O(n^2 D^2) per pair: only where the separable form would lose its digits.
+PairTerms directPairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat& X, const Mat& zeta,
+                          const Mat& s) {
+  const Index D = s.rows(), n = zeta.rows();
+  // Within [1e-300, 1e300] so that g and alpha stay defined (as the prediction keeps them).
+  const Eigen::ArrayXd la = oa.lambda.array().max(1e-300).min(1e300);
+  const Eigen::ArrayXd lb = ob.lambda.array().max(1e-300).min(1e300);
+  const Eigen::ArrayXd lsum = la + lb;
+  const Eigen::ArrayXd g2 = lsum.inverse();
+  const Eigen::ArrayXd alpha = lb / lsum;
+  const Eigen::ArrayXd beta1 = 1.0 - alpha;
+  Mat Sc = s;
+  Sc.diagonal() += (la * alpha).matrix();
+  const Eigen::LLT<Mat> llt(Sc);
+  if (llt.info() != Eigen::Success) throw NumericalError("mean-only GP: s + Lambda_c is not positive definite");
+  const Mat ScInv = symmetricPart(llt.solve(Mat::Identity(D, D)));
+  // log|R| = log|S_c| - sum log Lambda_c
+  const double logDetR = 2.0 * llt.matrixLLT().diagonal().array().log().sum() - (la * alpha).log().sum();
+  const double c0 = std::log(oa.sf2 * ob.sf2) - 0.5 * logDetR;
+  const Mat Ma = Mat(g2.matrix().asDiagonal()) - alpha.matrix().asDiagonal() * ScInv * beta1.matrix().asDiagonal();
+  const Mat Mb = Ma.transpose();
+  const Mat taz = zeta * ScInv * alpha.matrix().asDiagonal();  // rows (diag(alpha) S_c^{-1} zeta_p)'
+  const Mat tbz = zeta * ScInv * beta1.matrix().asDiagonal();
+  const auto Lc = llt.matrixL();
+  const Mat pa = Lc.solve(alpha.matrix().asDiagonal() * zeta.transpose()).transpose();  // rows S_c^{-1/2}-whitened
+  const Mat pb = Lc.solve(beta1.matrix().asDiagonal() * zeta.transpose()).transpose();
+  const Vec ScInvS = (ScInv * s).diagonal();
+  const Eigen::ArrayXd hA = alpha * ScInvS.array();
+  const Eigen::ArrayXd hB = beta1 * ScInvS.array();
+
+  const Vec& ba = oa.beta;
+  const Vec& bb = ob.beta;
+  PairTerms pt;
+  pt.dFdX.setZero(n, D);
+  pt.dFdEllA.setZero(D);
+  pt.dFdEllB.setZero(D);
+  pt.Qbb.setZero(n);
+  pt.Qtba.setZero(n);
+  Vec delta(D), ua(D), ub(D);
+  for (Index r = 0; r < n; ++r) {
+    for (Index p = 0; p < n; ++p) {
+      delta = (X.row(r) - X.row(p)).transpose();
+      const double e = c0 - 0.5 * (g2 * delta.array().square()).sum() - 0.5 * (pa.row(p) + pb.row(r)).squaredNorm();
+      const double q = std::exp(e);
+      pt.Qbb(p) += q * bb(r);
+      pt.Qtba(r) += q * ba(p);
+      const double L = ba(p) * q * bb(r);
+      if (L == 0.0) continue;
+      pt.F += L;
+      ua.noalias() = Ma * delta;
+      ua -= taz.row(p).transpose();
+      ub.noalias() = -(Mb * delta);
+      ub -= tbz.row(r).transpose();
+      pt.dFdX.row(p) += L * ua.transpose();
+      pt.dFdX.row(r) += L * ub.transpose();
+      pt.dFdEllA.array() += L * (hA + ua.array().square() * la);
+      pt.dFdEllB.array() += L * (hB + ub.array().square() * lb);
+    }
   }
   return pt;
 }
@@ -335,7 +438,7 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
     for (Index b = 0; b <= a; ++b) {
       const ModelTerms& oa = terms[static_cast<std::size_t>(a)];
       const ModelTerms& ob = terms[static_cast<std::size_t>(b)];
-      const PairTerms pt = pairTerms(oa, ob, zeta, s);
+      const PairTerms pt = pairTerms(oa, ob, X, zeta, s);
       RowVec row = -M(b) * dMdp.row(a) - M(a) * dMdp.row(b);
       for (Index d = 0; d < D; ++d) {
         row(hypCol(d, a)) += pt.dFdEllA(d);
@@ -366,18 +469,8 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
     Wt.noalias() = o.invK * Ga;
     Mat WtH(K, D);
     WtH.noalias() = Wt.transpose() * o.H;
-    Mat KW(n, K);  // Kse Wt
-    if (o.jitter == 0.0) {
-      KW = Ga - o.sn2 * Wt;
-    } else {
-      KW.noalias() = o.kse * Wt;
-    }
-    Mat WX(n, K * D);  // [Wt o x_1, ..., Wt o x_D]
-    for (Index d = 0; d < D; ++d) {
-      WX.middleCols(d * K, K) = Wt.array().colwise() * X.col(d).array();
-    }
-    Mat KWX(n, K * D);
-    KWX.noalias() = o.kse * WX;
+    Mat KdW(n, K * D);  // [kd_1 Wt, ..., kd_D Wt]: sum_q Kse_pq (x_pd - x_qd) Wt_qk
+    for (Index d = 0; d < D; ++d) KdW.middleCols(d * K, K).noalias() = o.kd[static_cast<std::size_t>(d)] * Wt;
     const Vec WtB0 = Wt.transpose() * o.B0;
     const Vec WtBeta = Wt.transpose() * o.beta;
 
@@ -409,7 +502,7 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
         const double il = 1.0 / o.lambda(d);
         for (Index p = 0; p < n; ++p) {
           add(inputCol0 + p + d * n,
-              (Wt(p, k) * o.xB(p, d) + o.beta(p) * (X(p, d) * KW(p, k) - KWX(p, d * K + k))) * il);
+              (Wt(p, k) * o.xB(p, d) + o.beta(p) * KdW(p, d * K + k)) * il);
         }
       }
     }

@@ -163,3 +163,78 @@ TEST_CASE("mean-only GP parameter derivatives reject invalid arguments", "[gp][g
   bad.hyp(0, 0) = std::nan("");
   CHECK_THROWS_AS(meanGpPredictWithParameterDerivatives(bad, m, s), InvalidArgument);
 }
+
+TEST_CASE("mean-only GP values and parameter derivatives stay right at extreme length-scales",
+          "[gp][gp2d][fd][stable]") {
+  // Length-scales an unconstrained policy search can reach (log ell from -81.5 to 43.8, seen in
+  // a cart-pole optimisation without max_step), per input and output at random, with the input
+  // distribution within a length-scale of a centre ("near") or anywhere ("far"). Where the
+  // kernel's squared distances or the pair terms were expanded, these cases gave NaN or finite
+  // but wrong derivatives (dM/dlog ell of 1e19 to 1e55 where central differences give 0.1) and
+  // wrong values. Every value and derivative must be finite and match central differences of
+  // the plain prediction (all hyper-parameters and targets; the inputs along length-scales of
+  // at least 0.01, where a step of 1e-5 resolves the kernel).
+  Rng rng(7);
+  const double logElls[] = {-81.5, -40, -20, -8, -2, 0, 3, 20, 43.8};
+  const Index D = 3, E = 2, n = 6;
+  const Index nh = (D + 2) * E;
+  const auto outputs = [](const GaussianMap& q) {
+    Vec o(q.M.size() + q.S.size() + q.C.size());
+    o << q.M, vec(q.S), vec(q.C);
+    return o;
+  };
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    GpModel model;
+    model.inputs = rng.normalMatrix(n, D);
+    model.targets = rng.normalMatrix(n, E);
+    model.hyp.resize(D + 2, E);
+    for (Index a = 0; a < E; ++a) {
+      for (Index d = 0; d < D; ++d) model.hyp(d, a) = logElls[static_cast<int>(rng.uniform(0, 9))];
+      model.hyp(D, a) = 0.2;
+      model.hyp(D + 1, a) = std::log(0.3);
+    }
+    const bool near = k % 2 == 0;
+    Vec m = near ? Vec(model.inputs.row(0).transpose()) : Vec(0.5 * rng.normalVector(D));
+    Mat s = 0.01 * Mat::Identity(D, D);
+    Vec shortest(D);
+    for (Index d = 0; d < D; ++d) {
+      shortest(d) = std::exp(std::min(model.hyp(d, 0), model.hyp(d, 1)));
+      if (near && shortest(d) < 1) {
+        m(d) += 0.3 * shortest(d);
+        s(d, d) = 0.25 * shortest(d) * shortest(d);
+      }
+    }
+    INFO("case " << k << (near ? " (near)" : " (far)") << ", log ell by output:\n" << model.hyp.topRows(D));
+    const GaussianMap g = meanGpPredictWithParameterDerivatives(model, m, s);
+    REQUIRE(g.M.allFinite());
+    REQUIRE(g.S.allFinite());
+    REQUIRE(g.dMdp.allFinite());
+    REQUIRE(g.dSdp.allFinite());
+    REQUIRE(g.dCdp.allFinite());
+    const Vec base = outputs(g);
+    REQUIRE((base - outputs(gpPredict(model, GpKind::MeanOnly, m, s))).cwiseAbs().maxCoeff() <=
+            1e-12 * std::max(1.0, base.cwiseAbs().maxCoeff()));
+    const Vec p0 = packModel(model);
+    for (Index col = 0; col < p0.size(); ++col) {
+      if (col >= nh && col < nh + n * D && shortest((col - nh) / n) < 1e-2) continue;
+      const double h = 1e-5;
+      Vec up = p0, down = p0;
+      up(col) += h;
+      down(col) -= h;
+      const Vec numeric = (outputs(gpPredict(unpackModel(up, D, E, n), GpKind::MeanOnly, m, s)) -
+                           outputs(gpPredict(unpackModel(down, D, E, n), GpKind::MeanOnly, m, s))) /
+                          (2.0 * h);
+      Vec analytic(base.size());
+      analytic << g.dMdp.col(col), g.dSdp.col(col), g.dCdp.col(col);
+      const double scale = std::max({analytic.cwiseAbs().maxCoeff(), numeric.cwiseAbs().maxCoeff(),
+                                     1e-3 * base.cwiseAbs().maxCoeff(), 1e-300});
+      const double error = (analytic - numeric).cwiseAbs().maxCoeff() / scale;
+      worst = std::max(worst, error);
+      INFO("column " << col);
+      CHECK(error < 1e-4);
+    }
+  }
+  INFO("largest scaled error " << worst);
+  CHECK(worst < 1e-4);
+}
