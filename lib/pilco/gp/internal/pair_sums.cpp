@@ -241,24 +241,27 @@ bool runSymmetric(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const 
   return true;
 }
 
+// Calls kernel.template operator()<D>() for the input dimension D (1 to kMaxInputs): the kernels
+// keep one row of D values in registers, so D is a compile-time constant. False beyond.
+constexpr Index kMaxInputs = 16;
+
+template <int D = 1, class Kernel>
+bool withInputCount(Index inputs, const Kernel& kernel) {
+  if constexpr (D > kMaxInputs) {
+    return false;
+  } else {
+    if (inputs == D) return kernel.template operator()<D>();
+    return withInputCount<D + 1>(inputs, kernel);
+  }
+}
+
 }  // namespace
 #endif
 
 bool fusedSeparableSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Vec& betaA,
                         const Vec& betaB, bool derivs, double& value, Vec& r, Vec& c, Mat& OmegaB) {
 #if defined(__AVX2__) && defined(__FMA__)
-  switch (B.cols()) {
-#define PILCO_FUSED_CASE(n) \
-  case n:                   \
-    return run<n>(A, u, B, w, betaA, betaB, derivs, value, r, c, OmegaB);
-    PILCO_FUSED_CASE(1) PILCO_FUSED_CASE(2) PILCO_FUSED_CASE(3) PILCO_FUSED_CASE(4)
-    PILCO_FUSED_CASE(5) PILCO_FUSED_CASE(6) PILCO_FUSED_CASE(7) PILCO_FUSED_CASE(8)
-    PILCO_FUSED_CASE(9) PILCO_FUSED_CASE(10) PILCO_FUSED_CASE(11) PILCO_FUSED_CASE(12)
-    PILCO_FUSED_CASE(13) PILCO_FUSED_CASE(14) PILCO_FUSED_CASE(15) PILCO_FUSED_CASE(16)
-#undef PILCO_FUSED_CASE
-    default:
-      return false;
-  }
+  return withInputCount(B.cols(), [&]<int D>() { return run<D>(A, u, B, w, betaA, betaB, derivs, value, r, c, OmegaB); });
 #else
   (void)A, (void)u, (void)B, (void)w, (void)betaA, (void)betaB, (void)derivs, (void)value, (void)r,
       (void)c, (void)OmegaB;
@@ -269,18 +272,7 @@ bool fusedSeparableSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, 
 bool fusedSymmetricSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Mat& W,
                         bool derivs, double& value, Vec& r, Mat& OmegaB) {
 #if defined(__AVX2__) && defined(__FMA__)
-  switch (B.cols()) {
-#define PILCO_FUSED_CASE(n) \
-  case n:                   \
-    return runSymmetric<n>(A, u, B, w, W, derivs, value, r, OmegaB);
-    PILCO_FUSED_CASE(1) PILCO_FUSED_CASE(2) PILCO_FUSED_CASE(3) PILCO_FUSED_CASE(4)
-    PILCO_FUSED_CASE(5) PILCO_FUSED_CASE(6) PILCO_FUSED_CASE(7) PILCO_FUSED_CASE(8)
-    PILCO_FUSED_CASE(9) PILCO_FUSED_CASE(10) PILCO_FUSED_CASE(11) PILCO_FUSED_CASE(12)
-    PILCO_FUSED_CASE(13) PILCO_FUSED_CASE(14) PILCO_FUSED_CASE(15) PILCO_FUSED_CASE(16)
-#undef PILCO_FUSED_CASE
-    default:
-      return false;
-  }
+  return withInputCount(B.cols(), [&]<int D>() { return runSymmetric<D>(A, u, B, w, W, derivs, value, r, OmegaB); });
 #else
   (void)A, (void)u, (void)B, (void)w, (void)W, (void)derivs, (void)value, (void)r, (void)OmegaB;
   return false;
