@@ -4,8 +4,8 @@
 #include <mutex>
 
 #include "pilco/core/error.hpp"
-#include "pilco/learn/start_state.hpp"
 #include "pilco/io/spec.hpp"
+#include "pilco/learn/start_state.hpp"
 
 namespace pilco {
 namespace {

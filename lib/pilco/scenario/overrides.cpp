@@ -1,8 +1,8 @@
 #include "pilco/scenario/overrides.hpp"
 
 #include "pilco/core/error.hpp"
-#include "pilco/io/yaml_input.hpp"
 #include "pilco/io/spec.hpp"
+#include "pilco/io/yaml_input.hpp"
 
 namespace pilco {
 

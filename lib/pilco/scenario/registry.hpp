@@ -15,9 +15,9 @@
 #include "pilco/core/types.hpp"
 #include "pilco/cost/cost.hpp"
 #include "pilco/gp/training_options.hpp"
+#include "pilco/io/spec.hpp"
 #include "pilco/plant/dynamics.hpp"
 #include "pilco/policy/policy.hpp"
-#include "pilco/io/spec.hpp"
 
 namespace pilco {
 

@@ -421,8 +421,8 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   (void)scenarioFromDocument(raw, source);
   YAML::Node changed = YAML::Clone(raw);
   std::string applied;
-  for (const std::string& text : overrides) {
-    const ScenarioOverride o = parseOverride(text);
+  for (const std::string& overrideText : overrides) {
+    const ScenarioOverride o = parseOverride(overrideText);
     applyOverride(changed, o);
     try {
       (void)spec::validate(changed, scenarioSpec(), source);

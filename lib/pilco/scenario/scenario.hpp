@@ -26,13 +26,13 @@
 
 #include "pilco/core/random.hpp"
 #include "pilco/cost/cost.hpp"
+#include "pilco/io/spec.hpp"
 #include "pilco/plant/dynamics.hpp"
 #include "pilco/plant/rollout.hpp"
 #include "pilco/plant/simulator.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/propagation/propagate.hpp"
 #include "pilco/scenario/registry.hpp"
-#include "pilco/io/spec.hpp"
 
 namespace pilco {
 

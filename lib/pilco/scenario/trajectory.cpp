@@ -6,8 +6,8 @@
 #include "pilco/core/check.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/number_text.hpp"
-#include "pilco/plant/external_system.hpp"
 #include "pilco/io/spec.hpp"
+#include "pilco/plant/external_system.hpp"
 
 namespace pilco {
 

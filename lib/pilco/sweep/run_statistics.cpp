@@ -75,7 +75,7 @@ RunOutcome readRunOutcome(const fs::path& folder) {
   std::error_code ec;
   if (!fs::exists(trialsPath, ec)) return o;
   const TrajectoryTable t = readCsv(trialsPath, MissingValues::Empty);
-  const auto col = [&](const char* name) { return requireColumn(t, name, trialsPath.string()); };
+  const auto col = [&](const char* column) { return requireColumn(t, column, trialsPath.string()); };
   const Index trial = col("trial"), iteration = col("iteration"), steps = col("steps"), solved = col("solved");
   const Index real = col("real_cost");
   const Index seconds[] = {col("train_seconds"), col("learn_seconds"), col("rollout_seconds")};

@@ -8,10 +8,10 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/io_error.hpp"
+#include "pilco/io/spec.hpp"
 #include "pilco/io/yaml_input.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/scenario.hpp"
-#include "pilco/io/spec.hpp"
 
 namespace pilco {
 

@@ -7,8 +7,8 @@
 
 #include "pilco/core/error.hpp"
 #include "pilco/io/io_error.hpp"
-#include "pilco/scenario/scenario.hpp"
 #include "pilco/io/spec.hpp"
+#include "pilco/scenario/scenario.hpp"
 #include "scenario_testing.hpp"
 
 using namespace pilco;

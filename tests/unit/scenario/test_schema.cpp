@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
+#include "pilco/io/spec.hpp"
 #include "pilco/scenario/registry.hpp"
 #include "pilco/scenario/scenario.hpp"
-#include "pilco/io/spec.hpp"
 #include "scenario_testing.hpp"
 
 using namespace pilco;
