@@ -91,22 +91,33 @@ TEST_CASE("policy evaluation: the scenario's start, J and dJ/dp of the reference
   // compiled for (-march=native picks other instructions and summation orders). That amount is
   // measured here: the model's training targets moved by one ulp each (the size of one
   // rounding) move dJ/dp by `sensitivity` of its scale; the gradient is compared at 1e-7 of its
-  // scale or at ten times that sensitivity, whichever is larger.
-  Pipeline nudged = pipeline();
-  for (Index i = 0; i < nudged.model.targets.size(); ++i) {
-    double& y = nudged.model.targets.data()[i];
-    y = std::nextafter(y, i % 2 == 0 ? -1e300 : 1e300);
+  // scale or at ten times that sensitivity, whichever is larger. The targets move in three
+  // patterns, and the largest effect counts: alternately down and up (whose changes largely
+  // cancel in the model's sums, so that alone it underestimates: 5e-9 of the scale where all
+  // down gives 6e-8), all down and all up.
+  std::vector<Pipeline> nudged;
+  nudged.reserve(3);  // each predictor refers to its own pipeline's model: no reallocation
+  for (const int pattern : {0, 1, 2}) {
+    Pipeline& q = nudged.emplace_back(pipeline());
+    for (Index i = 0; i < q.model.targets.size(); ++i) {
+      double& y = q.model.targets.data()[i];
+      const bool down = pattern == 0 ? i % 2 == 0 : pattern == 1;
+      y = std::nextafter(y, down ? -1e300 : 1e300);
+    }
+    q.gp = std::make_unique<GpPredictor>(q.model, GpKind::Full);
+    q.problem.dynamics = q.gp.get();
   }
-  nudged.gp = std::make_unique<GpPredictor>(nudged.model, GpKind::Full);
-  nudged.problem.dynamics = nudged.gp.get();
   for (const char* which : {"initial_policy", "optimised_policy"}) {
     const auto policy = referencePolicy(p, which);
     const ValueResult r = evaluatePolicy(p.problem, *policy, true);
     requireClose(Mat::Constant(1, 1, r.J), matrix(p.out[which]["J"]), 1e-8, 1e-10, std::string(which) + " J");
     const Mat ref = matrix(p.out[which]["dJdp_unwrapped"]);
     const double scale = ref.cwiseAbs().maxCoeff();
-    const ValueResult moved = evaluatePolicy(nudged.problem, *policy, true);
-    const double sensitivity = (moved.dJdp - r.dJdp).cwiseAbs().maxCoeff() / scale;
+    double sensitivity = 0.0;
+    for (const Pipeline& q : nudged) {
+      const ValueResult moved = evaluatePolicy(q.problem, *policy, true);
+      sensitivity = std::max(sensitivity, (moved.dJdp - r.dJdp).cwiseAbs().maxCoeff() / scale);
+    }
     REQUIRE(sensitivity < 1e-6);  // rounding-sized, not a broken perturbation
     const double tolerance = std::max(1e-7, 10 * sensitivity);
     WARN(which << ": dJ/dp moves by " << sensitivity << " of its scale under one-ulp changes of the targets");
