@@ -36,7 +36,7 @@ struct ActOptions {
 
 int runAct(const ActOptions& options) {
   const Scenario scenario = loadScenario(options.scenario, options.overrides);
-  const auto policy = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
+  const auto policy = readPolicy(scenario, options.policy);
   std::ifstream file;
   if (options.in != "-") {
     file.open(options.in);

@@ -31,6 +31,7 @@
 #include "pilco/learn/trial_outcome.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/registry.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/scenario/trajectory.hpp"
 #include "pilco/train/model_io.hpp"
@@ -75,7 +76,7 @@ int runEvaluate(const EvaluateOptions& options) {
   Scenario scenario = loadScenario(options.scenario, options.overrides);
   if (options.seed) scenario.seed = *options.seed;
   const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
-  const auto policy = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
+  const auto policy = readPolicy(scenario, options.policy);
   const GpPredictor dynamics(model, GpKind::Sparse);
   const auto cost = buildCost(scenario);
   const PolicyEvaluationProblem problem = evaluationProblem(scenario, dynamics, *cost);
@@ -152,7 +153,7 @@ int runEvaluate(const EvaluateOptions& options) {
     std::string text = "# dJ/dp: the gradient of the expected cumulative cost (J = " + formatShortest(value.J) +
                        ") with respect to the parameters of " + options.policy +
                        ", in its layout (max_control is the policy's, not a gradient)\n";
-    text += formatPolicyYaml(data);
+    text += formatPolicyYaml(data, policyFileLayouts());
     writeFileAtomically(dir / "gradient.yaml", text);
   }
 

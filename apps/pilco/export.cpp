@@ -37,7 +37,7 @@ int runExport(const ExportOptions& options) {
     requireWritableFile(out);
   }
   const Scenario scenario = loadScenario(options.scenario, options.overrides);
-  const auto policy = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
+  const auto policy = readPolicy(scenario, options.policy);
   const std::string header = policyHeaderC(scenario, *policy, options.name, options.policy);
   if (options.out.empty() || options.out == "-") {
     std::cout << header;

@@ -54,7 +54,7 @@ int runLearn(const LearnOptions& options) {
     start = initialPolicy(scenario, scenario.seed);  // as `pilco run` with this seed starts
     log->info("starting from the scenario's initial {} policy (seed {})", scenario.policyType, scenario.seed);
   } else {
-    start = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
+    start = readPolicy(scenario, options.policy);
     log->info("starting from {}", options.policy);
   }
   const GpPredictor dynamics(model, GpKind::Sparse);
@@ -98,7 +98,7 @@ int runLearn(const LearnOptions& options) {
   if (search.interrupted) {
     log->warn("interrupted: the best policy so far is written to {}", options.out);
   }
-  writePolicyFile(options.out, policyFileData(scenario, *r.policy));
+  writePolicy(options.out, scenario, *r.policy);
   log->info("policy written to {}", options.out);
   return startFailed(r) ? kNumerical : kSuccess;
 }

@@ -67,7 +67,7 @@ int runRollout(const RolloutOptions& options) {
     request.actions = actionSequence(scenario, readCsv(options.actions), options.actions, horizon);
   }
   if (!options.policy.empty()) {
-    request.policy = policyFromFile(scenario, readPolicyFile(options.policy), options.policy);
+    request.policy = readPolicy(scenario, options.policy);
     request.policySource = options.policy;
   }
   auto log = logger("rollout");

@@ -9,6 +9,7 @@
 #include "fuzz_common.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/registry.hpp"
 
 namespace {
 
@@ -16,9 +17,13 @@ constexpr const char* kSource = "fuzz-policy.yaml";
 
 bool same(const pilco::PolicyFileData& a, const pilco::PolicyFileData& b) {
   using pilco::fuzz::sameBits;
-  return a.type == b.type && a.inputs == b.inputs && sameBits(a.max_control, b.max_control) &&
-         sameBits(a.weights, b.weights) && sameBits(a.bias, b.bias) && sameBits(a.centres, b.centres) &&
-         sameBits(a.targets, b.targets) && sameBits(a.log_hyper, b.log_hyper);
+  if (a.type != b.type || a.inputs != b.inputs || !sameBits(a.max_control, b.max_control) ||
+      a.parameters.size() != b.parameters.size()) {
+    return false;
+  }
+  for (const auto& [key, value] : a.parameters)
+    if (!sameBits(value, b.parameter(key))) return false;
+  return true;
 }
 
 }  // namespace
@@ -34,11 +39,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace pilco;
   const std::string_view text = fuzz::asText(data, size);
   fuzz::expectAnyOutcome([&] {
-    const PolicyFileData policy = parsePolicyYaml(text, kSource);
+    const PolicyFileData policy = parsePolicyYaml(text, kSource, pilco::policyFileLayouts());
     if (fuzz::roundTrip()) {
       fuzz::checkRoundTrip(
-          policy, [](const PolicyFileData& d) { return formatPolicyYaml(d); },
-          [](const std::string& t) { return parsePolicyYaml(t, "round-trip.yaml"); },
+          policy, [](const PolicyFileData& d) { return formatPolicyYaml(d, pilco::policyFileLayouts()); },
+          [](const std::string& t) { return parsePolicyYaml(t, "round-trip.yaml", pilco::policyFileLayouts()); },
           [](const PolicyFileData& a, const PolicyFileData& b) { return same(a, b); }, "policy file");
     }
     const auto built = policyFromFile(fuzz::contextScenario(), policy, kSource);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -17,12 +18,9 @@
 namespace pilco {
 namespace {
 
-constexpr std::array<std::string_view, 8> kKeys = {"type",    "inputs",  "max_control", "weights",
-                                                   "bias",    "centres", "targets",     "log_hyper"};
-constexpr std::array<std::string_view, 2> kLinearKeys = {"weights", "bias"};
-constexpr std::array<std::string_view, 3> kRbfKeys = {"centres", "targets", "log_hyper"};
+/// The keys every policy file has, before its type's own.
+constexpr std::array<std::string_view, 3> kCommonKeys = {"type", "inputs", "max_control"};
 
-using strict_yaml::contains;
 using strict_yaml::count;
 using strict_yaml::entryText;
 using strict_yaml::inQuotes;
@@ -32,19 +30,69 @@ using strict_yaml::rowText;
 /// field's list (used for the position in a file), -1 at the field as a whole.
 using Where = std::function<std::string(std::string_view field, int entry)>;
 
+/// The layouts in alphabetical order of their types: the order of messages and key lists.
+std::vector<const PolicyFileLayout*> sortedLayouts(PolicyFileLayouts layouts) {
+  std::vector<const PolicyFileLayout*> sorted;
+  for (const PolicyFileLayout& l : layouts) sorted.push_back(&l);
+  std::sort(sorted.begin(), sorted.end(), [](const auto* a, const auto* b) { return a->type < b->type; });
+  return sorted;
+}
 
-void checkFinite(const Mat& a, std::string_view field, const Where& at) {
+/// "'linear' or 'rbf'", "'a', 'b' or 'c'"
+std::string typeChoices(PolicyFileLayouts layouts) {
+  const auto sorted = sortedLayouts(layouts);
+  std::string text;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (i > 0) text += i + 1 == sorted.size() ? " or " : ", ";
+    text += inQuotes(sorted[i]->type);
+  }
+  return text;
+}
+
+const PolicyFileLayout* findLayout(PolicyFileLayouts layouts, std::string_view type) {
+  for (const PolicyFileLayout& l : layouts)
+    if (l.type == type) return &l;
+  return nullptr;
+}
+
+bool isFieldOf(const PolicyFileLayout& layout, std::string_view key) {
+  return std::any_of(layout.fields.begin(), layout.fields.end(), [&](const auto& f) { return f.key == key; });
+}
+
+std::string reasonText(const PolicyFileExtent& extent, Index inputs) {
+  std::string text = extent.reason;
+  const std::string placeholder = "{D}";
+  if (const auto at = text.find(placeholder); at != std::string::npos) text.replace(at, placeholder.size(), std::to_string(inputs));
+  return text;
+}
+
+/// The size an extent asks for, or -1 for "at least one".
+Index expectedSize(const PolicyFileExtent& extent, const PolicyFileData& d, Index inputs) {
+  switch (extent.rule) {
+    case PolicyFileExtent::Rule::AtLeastOne:
+      return -1;
+    case PolicyFileExtent::Rule::Inputs:
+      return inputs + extent.offset;
+    case PolicyFileExtent::Rule::RowsOf:
+      return d.parameter(extent.key).rows();
+    case PolicyFileExtent::Rule::ColumnsOf:
+      return d.parameter(extent.key).cols();
+  }
+  return -1;
+}
+
+void checkFinite(const Mat& a, const PolicyFileField& field, const Where& at) {
   for (Index i = 0; i < a.rows(); ++i) {
     for (Index j = 0; j < a.cols(); ++j) {
-      if (!std::isfinite(a(i, j))) {
-        throw InvalidArgument(at(field, static_cast<int>(i)) + rowText(i) + ", " + entryText(j) + ": " +
-                              formatShortest(a(i, j)) + " is not allowed (numbers must be finite)");
-      }
+      if (std::isfinite(a(i, j))) continue;
+      const std::string position = field.numbers ? entryText(i) : rowText(i) + ", " + entryText(j);
+      throw InvalidArgument(at(field.key, static_cast<int>(i)) + position + ": " + formatShortest(a(i, j)) +
+                            " is not allowed (numbers must be finite)");
     }
   }
 }
 
-void checkFinite(const Vec& v, std::string_view field, const Where& at) {
+void checkVector(const Vec& v, std::string_view field, const Where& at) {
   for (Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v(i))) {
       throw InvalidArgument(at(field, static_cast<int>(i)) + entryText(i) + ": " + formatShortest(v(i)) +
@@ -53,22 +101,40 @@ void checkFinite(const Vec& v, std::string_view field, const Where& at) {
   }
 }
 
-void checkColumns(const Mat& a, std::string_view field, Index expected, std::string_view reason, const Where& at) {
-  if (a.rows() > 0 && a.cols() != expected) {
-    throw InvalidArgument(at(field, 0) + "row 1 has " + count(a.cols(), "number") + ", expected " +
-                          std::to_string(expected) + " (" + std::string(reason) + ")");
+/// The extents of one parameter: its rows (or its length) and the length of its rows.
+void checkShape(const PolicyFileField& field, const PolicyFileData& d, Index inputs, const Where& at) {
+  const Mat& a = d.parameter(field.key);
+  const std::string_view key = field.key;
+  const Index rows = expectedSize(field.rows, d, inputs);
+  const std::string rowsWhy = reasonText(field.rows, inputs);
+  if (field.numbers) {
+    if (a.cols() > 1) throw InvalidArgument(at(key, -1) + "expected a list of numbers, not rows");
+    if (rows < 0 && a.rows() == 0) {
+      throw InvalidArgument(at(key, -1) + "at least one number is required (" + rowsWhy + ")");
+    }
+    if (rows >= 0 && a.rows() != rows) {
+      throw InvalidArgument(at(key, -1) + count(a.rows(), "number") + ", expected " + std::to_string(rows) +
+                            " (" + rowsWhy + ")");
+    }
+    return;
   }
-}
-
-void checkRows(const Mat& a, std::string_view field, Index expected, std::string_view reason, const Where& at) {
-  if (a.rows() != expected) {
-    throw InvalidArgument(at(field, -1) + count(a.rows(), "row") + ", expected " + std::to_string(expected) +
-                          " (" + std::string(reason) + ")");
+  if (rows < 0 && a.rows() == 0) {
+    throw InvalidArgument(at(key, -1) + "at least one row is required (" + rowsWhy + ")");
   }
-}
-
-void requireEmpty(const Mat& a, std::string_view field, std::string_view type, const Where& at) {
-  if (a.size() != 0) throw InvalidArgument(at(field, -1) + "must be empty for type " + inQuotes(type));
+  if (rows >= 0 && a.rows() != rows) {
+    throw InvalidArgument(at(key, -1) + count(a.rows(), "row") + ", expected " + std::to_string(rows) + " (" +
+                          rowsWhy + ")");
+  }
+  if (a.rows() == 0) return;
+  const Index columns = expectedSize(field.columns, d, inputs);
+  const std::string columnsWhy = reasonText(field.columns, inputs);
+  if (columns < 0 && a.cols() == 0) {
+    throw InvalidArgument(at(key, 0) + "row 1 has 0 numbers, expected at least 1 (" + columnsWhy + ")");
+  }
+  if (columns >= 0 && a.cols() != columns) {
+    throw InvalidArgument(at(key, 0) + "row 1 has " + count(a.cols(), "number") + ", expected " +
+                          std::to_string(columns) + " (" + columnsWhy + ")");
+  }
 }
 
 void checkInputs(const std::vector<std::string>& inputs, const Where& at) {
@@ -85,69 +151,44 @@ void checkInputs(const std::vector<std::string>& inputs, const Where& at) {
 }
 
 /// Every rule of the file format that concerns the values themselves (shared by the writer
-/// and the reader; the reader checks the syntax and the row lengths while parsing).
-void checkData(const PolicyFileData& d, const Where& at) {
-  const bool linear = d.type == "linear";
-  if (!linear && d.type != "rbf") {
-    throw InvalidArgument(at("type", -1) + "expected 'linear' or 'rbf', got " + inQuotes(d.type));
+/// and the reader; the reader checks the syntax and the row lengths while parsing). Returns
+/// the type's layout.
+const PolicyFileLayout& checkData(const PolicyFileData& d, PolicyFileLayouts layouts, const Where& at) {
+  const PolicyFileLayout* layout = findLayout(layouts, d.type);
+  if (layout == nullptr) {
+    throw InvalidArgument(at("type", -1) + "expected " + typeChoices(layouts) + ", got " + inQuotes(d.type));
+  }
+  for (const auto& [key, value] : d.parameters) {
+    if (!isFieldOf(*layout, key) && value.size() != 0) {
+      throw InvalidArgument(at(key, -1) + "must be empty for type " + inQuotes(d.type));
+    }
   }
   checkInputs(d.inputs, at);
   const auto D = static_cast<Index>(d.inputs.size());
+  for (const PolicyFileField& field : layout->fields) checkShape(field, d, D, at);
+  for (const PolicyFileField& field : layout->fields) checkFinite(d.parameter(field.key), field, at);
 
-  Index E = 0;
-  if (linear) {
-    requireEmpty(d.centres, "centres", d.type, at);
-    requireEmpty(d.targets, "targets", d.type, at);
-    requireEmpty(d.log_hyper, "log_hyper", d.type, at);
-    if (d.weights.rows() == 0) {
-      throw InvalidArgument(at("weights", -1) + "at least one row is required (one per control output)");
-    }
-    checkColumns(d.weights, "weights", D, "one per input", at);
-    E = d.weights.rows();
-    if (d.bias.size() != E) {
-      throw InvalidArgument(at("bias", -1) + count(d.bias.size(), "number") + ", expected " +
-                            std::to_string(E) + " (one per row of 'weights')");
-    }
-    checkFinite(d.weights, "weights", at);
-    checkFinite(d.bias, "bias", at);
-  } else {
-    requireEmpty(d.weights, "weights", d.type, at);
-    requireEmpty(d.bias, "bias", d.type, at);
-    if (d.centres.rows() == 0) {
-      throw InvalidArgument(at("centres", -1) + "at least one row is required (one per basis function)");
-    }
-    checkColumns(d.centres, "centres", D, "one per input", at);
-    checkRows(d.targets, "targets", d.centres.rows(), "one per row of 'centres'", at);
-    if (d.targets.cols() == 0) {
-      throw InvalidArgument(at("targets", 0) + "row 1 has 0 numbers, expected at least 1 (one per control output)");
-    }
-    E = d.targets.cols();
-    checkRows(d.log_hyper, "log_hyper", D + 2,
-              std::to_string(D) + " log length-scales, the log signal std and the log noise std", at);
-    checkColumns(d.log_hyper, "log_hyper", E, "one per column of 'targets'", at);
-    checkFinite(d.centres, "centres", at);
-    checkFinite(d.targets, "targets", at);
-    checkFinite(d.log_hyper, "log_hyper", at);
-  }
-
+  const Mat& controls = d.parameter(layout->controlsKey);
+  const Index E = layout->controlsInColumns ? controls.cols() : controls.rows();
   if (d.max_control.size() != 0 && d.max_control.size() != E) {
     throw InvalidArgument(at("max_control", -1) + count(d.max_control.size(), "number") + ", expected 0 " +
                           "(unsquashed) or " + std::to_string(E) + " (one per control output)");
   }
-  checkFinite(d.max_control, "max_control", at);
+  checkVector(d.max_control, "max_control", at);
   for (Index i = 0; i < d.max_control.size(); ++i) {
     if (!(d.max_control(i) > 0.0)) {
       throw InvalidArgument(at("max_control", static_cast<int>(i)) + entryText(i) + ": " +
                             formatShortest(d.max_control(i)) + " is not positive");
     }
   }
+  return *layout;
 }
 
 // ------------------------------------------------------------------------------------------
 // Writing
 // ------------------------------------------------------------------------------------------
 
-void appendVector(std::string& out, const Vec& v) {
+void appendNumbers(std::string& out, const auto& v) {
   out += '[';
   for (Index i = 0; i < v.size(); ++i) {
     if (i > 0) out += ", ";
@@ -159,36 +200,30 @@ void appendVector(std::string& out, const Vec& v) {
 void appendMatrix(std::string& out, const Mat& a) {
   out += '\n';
   for (Index i = 0; i < a.rows(); ++i) {
-    out += "  - [";
-    for (Index j = 0; j < a.cols(); ++j) {
-      if (j > 0) out += ", ";
-      appendYamlNumber(out, a(i, j));
-    }
-    out += "]\n";
+    out += "  - ";
+    appendNumbers(out, a.row(i));
   }
 }
 
-std::string format(const PolicyFileData& d, std::string_view what) {
-  checkData(d, [&](std::string_view field, int) { return std::string(what) + ": field " + inQuotes(field) + ": "; });
+std::string format(const PolicyFileData& d, PolicyFileLayouts layouts, std::string_view what) {
+  const PolicyFileLayout& layout = checkData(
+      d, layouts, [&](std::string_view field, int) { return std::string(what) + ": field " + inQuotes(field) + ": "; });
   std::string out = "# pilco policy file\ntype: " + d.type + "\ninputs: [";
   for (std::size_t i = 0; i < d.inputs.size(); ++i) {
     if (i > 0) out += ", ";
     appendYamlName(out, d.inputs[i]);
   }
   out += "]\nmax_control: ";
-  appendVector(out, d.max_control);
-  if (d.type == "linear") {
-    out += "weights:";
-    appendMatrix(out, d.weights);
-    out += "bias: ";
-    appendVector(out, d.bias);
-  } else {
-    out += "centres:";
-    appendMatrix(out, d.centres);
-    out += "targets:";
-    appendMatrix(out, d.targets);
-    out += "log_hyper:";
-    appendMatrix(out, d.log_hyper);
+  appendNumbers(out, d.max_control);
+  for (const PolicyFileField& field : layout.fields) {
+    const Mat& a = d.parameter(field.key);
+    out += field.key + ":";
+    if (field.numbers) {
+      out += ' ';
+      appendNumbers(out, a.col(0));
+    } else {
+      appendMatrix(out, a);
+    }
   }
   return out;
 }
@@ -197,28 +232,41 @@ std::string format(const PolicyFileData& d, std::string_view what) {
 // Reading
 // ------------------------------------------------------------------------------------------
 
+std::vector<std::string_view> keyViews(PolicyFileLayouts layouts) {
+  std::vector<std::string_view> keys(kCommonKeys.begin(), kCommonKeys.end());
+  for (const PolicyFileLayout* l : sortedLayouts(layouts))
+    for (const PolicyFileField& f : l->fields)
+      if (std::find(keys.begin(), keys.end(), f.key) == keys.end()) keys.push_back(f.key);
+  return keys;
+}
+
 class Reader {
  public:
-  explicit Reader(std::string_view source) : doc_(source, kKeys) {}
+  Reader(std::string_view source, PolicyFileLayouts layouts)
+      : layouts_(layouts), keys_(keyViews(layouts)), doc_(source, keys_) {}
 
   PolicyFileData read(std::string_view text);
 
  private:
+  PolicyFileLayouts layouts_;
+  std::vector<std::string_view> keys_;  // views into the layouts and kCommonKeys; before doc_
   strict_yaml::Reader doc_;
 };
 
 PolicyFileData Reader::read(std::string_view text) {
   doc_.load(text);
   PolicyFileData d;
-  const YAML::Node& type = doc_.require("type", " ('linear' or 'rbf')");
-  if (!type.IsScalar() || (type.Scalar() != "linear" && type.Scalar() != "rbf")) {
-    throw InvalidArgument(doc_.at("type", type) + "expected 'linear' or 'rbf'" +
+  const std::string choices = typeChoices(layouts_);
+  const YAML::Node& type = doc_.require("type", " (" + choices + ")");
+  const PolicyFileLayout* layout = type.IsScalar() ? findLayout(layouts_, type.Scalar()) : nullptr;
+  if (layout == nullptr) {
+    throw InvalidArgument(doc_.at("type", type) + "expected " + choices +
                           (type.IsScalar() ? ", got " + inQuotes(type.Scalar()) : std::string()));
   }
   d.type = type.Scalar();
-  const bool linear = d.type == "linear";
   for (const auto& [key, entry] : doc_.fields()) {
-    if (linear ? contains(kRbfKeys, key) : contains(kLinearKeys, key)) {
+    const bool common = std::find(kCommonKeys.begin(), kCommonKeys.end(), key) != kCommonKeys.end();
+    if (!common && !isFieldOf(*layout, key)) {
       throw InvalidArgument(doc_.at(entry.first.Mark()) + "key " + inQuotes(key) + " is not allowed for type " +
                             inQuotes(d.type));
     }
@@ -231,37 +279,50 @@ PolicyFileData Reader::read(std::string_view text) {
   d.max_control = doc_.vector("max_control", doc_.require("max_control", " (use [] for an unsquashed policy)"));
   const auto D = static_cast<Index>(d.inputs.size());
   const std::string forType = " (required for type " + inQuotes(d.type) + ")";
-  if (linear) {
-    d.weights = doc_.matrix("weights", doc_.require("weights", forType), D, "one per input");
-    d.bias = doc_.vector("bias", doc_.require("bias", forType));
-  } else {
-    d.centres = doc_.matrix("centres", doc_.require("centres", forType), D, "one per input");
-    d.targets = doc_.matrix("targets", doc_.require("targets", forType), -1, "");
-    const YAML::Node& logHyper = doc_.require("log_hyper", forType);
-    d.log_hyper = d.targets.cols() > 0
-                      ? doc_.matrix("log_hyper", logHyper, d.targets.cols(), "one per column of 'targets'")
-                      : doc_.matrix("log_hyper", logHyper, -1, "");
+  for (const PolicyFileField& field : layout->fields) {
+    const YAML::Node& node = doc_.require(field.key, forType);
+    if (field.numbers) {
+      d.parameters[field.key] = doc_.vector(field.key, node);
+      continue;
+    }
+    // The row length is checked while parsing where it is known by now (the inputs, or an
+    // earlier parameter with rows); otherwise the rows must agree with the first.
+    Index columns = expectedSize(field.columns, d, D);
+    if (field.columns.rule != PolicyFileExtent::Rule::Inputs && columns == 0) columns = -1;
+    d.parameters[field.key] =
+        doc_.matrix(field.key, node, columns, columns >= 0 ? reasonText(field.columns, D) : std::string());
   }
-  checkData(d, where);
+  checkData(d, layouts_, where);
   return d;
 }
 
 }  // namespace
 
-std::string formatPolicyYaml(const PolicyFileData& data) { return format(data, "policy data"); }
-
-void writePolicyFile(const std::filesystem::path& path, const PolicyFileData& data) {
-  writeFileAtomically(path, format(data, "policy file '" + path.string() + "'"));
+const Mat& PolicyFileData::parameter(std::string_view key) const {
+  static const Mat kEmpty;
+  const auto it = parameters.find(key);
+  return it == parameters.end() ? kEmpty : it->second;
 }
 
-PolicyFileData parsePolicyYaml(std::string_view text, std::string_view sourceName) {
-  return Reader(sourceName).read(text);
+std::string formatPolicyYaml(const PolicyFileData& data, PolicyFileLayouts layouts) {
+  return format(data, layouts, "policy data");
 }
 
-std::span<const std::string_view> policyFileKeys() { return kKeys; }
+void writePolicyFile(const std::filesystem::path& path, const PolicyFileData& data, PolicyFileLayouts layouts) {
+  writeFileAtomically(path, format(data, layouts, "policy file '" + path.string() + "'"));
+}
 
-PolicyFileData readPolicyFile(const std::filesystem::path& path) {
-  return parsePolicyYaml(readFile(path, kMaxModelFileBytes), path.string());
+PolicyFileData parsePolicyYaml(std::string_view text, std::string_view sourceName, PolicyFileLayouts layouts) {
+  return Reader(sourceName, layouts).read(text);
+}
+
+std::vector<std::string> policyFileKeys(PolicyFileLayouts layouts) {
+  const auto views = keyViews(layouts);
+  return {views.begin(), views.end()};
+}
+
+PolicyFileData readPolicyFile(const std::filesystem::path& path, PolicyFileLayouts layouts) {
+  return parsePolicyYaml(readFile(path, kMaxModelFileBytes), path.string(), layouts);
 }
 
 }  // namespace pilco

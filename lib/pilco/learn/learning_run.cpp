@@ -241,8 +241,7 @@ class Run {
   RunStatus work() {
     const Index J = sc_.learning.randomRollouts;
     if (!fs::exists(file(stageFileName("policy", 0, "yaml")))) {
-      writePolicyFile(file(stageFileName("policy", 0, "yaml")),
-                      policyFileData(sc_, *initialPolicy(sc_, opt_.seed)));
+      writePolicy(file(stageFileName("policy", 0, "yaml")), sc_, *initialPolicy(sc_, opt_.seed));
     }
     for (Index k = static_cast<Index>(records_.size()); k < J; ++k) {
       if (stopRequested()) return RunStatus::Interrupted;
@@ -383,7 +382,7 @@ class Run {
 
   TrialRecord policyTrial(Index i, Index k) {
     const std::string name = stageFileName("policy", i, "yaml");
-    auto policy = policyFromFile(sc_, readPolicyFile(file(name)), file(name).string());
+    auto policy = readPolicy(sc_, file(name));
     TrialRecord r = rolloutTrial(k, i, std::move(policy), name);
     const LearningFigures f = readFigures(file(stageFileName("learning", i, "yaml")));
     r.iteration = i;
@@ -476,7 +475,7 @@ class Run {
     const ModelFileData modelData = readModelFile(modelPath);
     const GpModel model = gpModelFromFile(sc_, modelData, modelPath.string());
     const std::string startFile = stageFileName("policy", i - 1, "yaml");
-    const auto start = policyFromFile(sc_, readPolicyFile(file(startFile)), file(startFile).string());
+    const auto start = readPolicy(sc_, file(startFile));
     LearningFigures f;
     f.dataPoints = model.inputs.rows();
     f.trainSeconds = modelData.training_seconds;
@@ -491,7 +490,7 @@ class Run {
       f.predictedCost = kNaN;
       f.status = statusText(OptimiserStatus::Failed);
       writeFileAtomically(file(stageFileName("learning", i, "yaml")), formatFigures(f));
-      writePolicyFile(file(stageFileName("policy", i, "yaml")), policyFileData(sc_, *start));
+      writePolicy(file(stageFileName("policy", i, "yaml")), sc_, *start);
       return true;
     }
   }
@@ -514,7 +513,7 @@ class Run {
     std::unique_ptr<Policy> initial;
     if (i > 1) {
       const std::string initialName = stageFileName("policy", 0, "yaml");
-      initial = policyFromFile(sc_, readPolicyFile(file(initialName)), file(initialName).string());
+      initial = readPolicy(sc_, file(initialName));
       request.fallback = initial.get();
     }
     PolicySearchOutcome search =
@@ -546,7 +545,7 @@ class Run {
     f.seconds = r.seconds;
     writeFileAtomically(file(stageFileName("learning", i, "yaml")), formatFigures(f));
     // Last: the policy file marks the stage as done.
-    writePolicyFile(file(stageFileName("policy", i, "yaml")), policyFileData(sc_, *r.policy));
+    writePolicy(file(stageFileName("policy", i, "yaml")), sc_, *r.policy);
     return true;
   }
 

@@ -3,6 +3,7 @@
 #include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/io/number_text.hpp"
+#include "pilco/scenario/registry.hpp"
 
 namespace pilco {
 
@@ -23,14 +24,11 @@ std::unique_ptr<Policy> policyFromFile(const Scenario& scenario, const PolicyFil
                           " are not the scenario's indices.policy_inputs " +
                           "[" + spec::joinNames(scenario.policyInputs) + "]");
   }
-  std::unique_ptr<Policy> inner;
-  if (data.type == "linear") {
-    inner = std::make_unique<LinearPolicy>(data.weights, data.bias);
-  } else if (data.type == "rbf") {
-    inner = std::make_unique<RbfPolicy>(data.centres, data.targets, data.log_hyper);
-  } else {
-    throw InvalidArgument(source + ": unknown policy type '" + data.type + "'");
-  }
+  const PolicyRegistry::Entry* entry = nullptr;
+  for (const auto& e : policies().entries())
+    if (e.type == data.type) entry = &e;
+  if (entry == nullptr) throw InvalidArgument(source + ": unknown policy type '" + data.type + "'");
+  std::unique_ptr<Policy> inner = entry->extra.read(data);
   if (inner->outputDim() != scenario.controlDim()) {
     throw InvalidArgument(source + ": the policy has " + std::to_string(inner->outputDim()) +
                           " outputs, but the " + scenario.plantType + " plant has " +
@@ -71,19 +69,24 @@ PolicyFileData policyFileData(const Scenario& scenario, const Policy& policy) {
     data.max_control = squashed->maxU();
     inner = &squashed->inner();
   }
-  if (const auto* linear = dynamic_cast<const LinearPolicy*>(inner)) {
-    data.type = "linear";
-    data.weights = linear->weights();
-    data.bias = linear->bias();
-  } else if (const auto* rbf = dynamic_cast<const RbfPolicy*>(inner)) {
-    data.type = "rbf";
-    data.centres = rbf->centres();
-    data.targets = rbf->targets();
-    data.log_hyper = rbf->hyp();
-  } else {
-    throw InvalidArgument("policy file: only linear and RBF policies (squashed or not) can be written");
+  for (const auto& e : policies().entries()) {
+    if (e.extra.write(*inner, data)) {
+      data.type = e.type;
+      return data;
+    }
   }
-  return data;
+  std::string known;
+  for (const auto& e : policies().entries()) known += (known.empty() ? "" : ", ") + e.type;
+  throw InvalidArgument("policy file: only policies of the registered types (" + known +
+                        "), squashed or not, can be written");
+}
+
+std::unique_ptr<Policy> readPolicy(const Scenario& scenario, const std::filesystem::path& path) {
+  return policyFromFile(scenario, readPolicyFile(path, policyFileLayouts()), path.string());
+}
+
+void writePolicy(const std::filesystem::path& path, const Scenario& scenario, const Policy& policy) {
+  writePolicyFile(path, policyFileData(scenario, policy), policyFileLayouts());
 }
 
 }  // namespace pilco

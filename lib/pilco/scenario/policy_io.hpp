@@ -1,6 +1,7 @@
 #pragma once
 // Policies to and from policy files (io/policy_file.hpp), checked against a scenario: the
 // file's inputs must be the scenario's indices.policy_inputs and its outputs its controls.
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -15,7 +16,14 @@ namespace pilco {
 std::unique_ptr<Policy> policyFromFile(const Scenario& scenario, const PolicyFileData& data,
                                        const std::string& source);
 
-/// The file contents of a linear or RBF policy, squashed or not.
+/// The file contents of a policy of a registered type, squashed or not.
 PolicyFileData policyFileData(const Scenario& scenario, const Policy& policy);
+
+/// The policy of the file at `path` (the registered types' layouts), checked against the
+/// scenario as policyFromFile does.
+std::unique_ptr<Policy> readPolicy(const Scenario& scenario, const std::filesystem::path& path);
+
+/// policyFileData written atomically to `path`.
+void writePolicy(const std::filesystem::path& path, const Scenario& scenario, const Policy& policy);
 
 }  // namespace pilco

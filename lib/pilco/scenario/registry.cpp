@@ -243,6 +243,8 @@ std::vector<spec::Property> commonPolicyKeys() {
                                                  true))};
 }
 
+using Rule = PolicyFileExtent::Rule;
+
 void registerPolicies(PolicyRegistry& r) {
   {
     std::vector<spec::Property> keys{
@@ -288,7 +290,39 @@ void registerPolicies(PolicyRegistry& r) {
              return squashed(std::make_unique<RbfPolicy>(std::move(centres), std::move(targets),
                                                          std::move(hyp)),
                              b, c);
-           }});
+           },
+           PolicyFileFormat{
+               .layout = {.type = "rbf",
+                          .description = "GP-mean policy (RbfPolicy)",
+                          .fields = {{.key = "centres",
+                                      .description = "n rows of D numbers, one per basis function",
+                                      .rows = {.reason = "one per basis function"},
+                                      .columns = {.rule = Rule::Inputs, .reason = "one per input"}},
+                                     {.key = "targets",
+                                      .description = "n rows of E numbers",
+                                      .rows = {.rule = Rule::RowsOf, .key = "centres", .reason = "one per row of 'centres'"},
+                                      .columns = {.reason = "one per control output"}},
+                                     {.key = "log_hyper",
+                                      .description = "D + 2 rows of E numbers: the log length-scales, log signal "
+                                                     "std and log noise std, one column per output",
+                                      .rows = {.rule = Rule::Inputs,
+                                               .offset = 2,
+                                               .reason = "{D} log length-scales, the log signal std and the log "
+                                                         "noise std"},
+                                      .columns = {.rule = Rule::ColumnsOf, .key = "targets",
+                                                  .reason = "one per column of 'targets'"}}},
+                          .controlsKey = "targets",
+                          .controlsInColumns = true},
+               .read = [](const PolicyFileData& d) -> std::unique_ptr<Policy> {
+                 return std::make_unique<RbfPolicy>(d.parameter("centres"), d.parameter("targets"),
+                                                    d.parameter("log_hyper"));
+               },
+               .write = [](const Policy& inner, PolicyFileData& d) {
+                 const auto* rbf = dynamic_cast<const RbfPolicy*>(&inner);
+                 if (rbf == nullptr) return false;
+                 d.parameters = {{"centres", rbf->centres()}, {"targets", rbf->targets()}, {"log_hyper", rbf->hyp()}};
+                 return true;
+               }}});
   }
   {
     std::vector<spec::Property> keys{
@@ -305,7 +339,28 @@ void registerPolicies(PolicyRegistry& r) {
              Mat w = b["initial_weight_std"].as<double>() * c.rng->normalMatrix(c.controlDim, d);
              return squashed(std::make_unique<LinearPolicy>(std::move(w), Vec::Zero(c.controlDim)),
                              b, c);
-           }});
+           },
+           PolicyFileFormat{
+               .layout = {.type = "linear",
+                          .description = "u = weights x + bias (LinearPolicy)",
+                          .fields = {{.key = "weights",
+                                      .description = "E rows of D numbers",
+                                      .rows = {.reason = "one per control output"},
+                                      .columns = {.rule = Rule::Inputs, .reason = "one per input"}},
+                                     {.key = "bias",
+                                      .description = "E numbers",
+                                      .numbers = true,
+                                      .rows = {.rule = Rule::RowsOf, .key = "weights", .reason = "one per row of 'weights'"}}},
+                          .controlsKey = "weights"},
+               .read = [](const PolicyFileData& d) -> std::unique_ptr<Policy> {
+                 return std::make_unique<LinearPolicy>(d.parameter("weights"), d.parameter("bias").col(0));
+               },
+               .write = [](const Policy& inner, PolicyFileData& d) {
+                 const auto* linear = dynamic_cast<const LinearPolicy*>(&inner);
+                 if (linear == nullptr) return false;
+                 d.parameters = {{"weights", linear->weights()}, {"bias", Mat(linear->bias())}};
+                 return true;
+               }}});
   }
 }
 
@@ -574,6 +629,15 @@ const PolicyRegistry& policies() {
     return r;
   }();
   return registry;
+}
+
+PolicyFileLayouts policyFileLayouts() {
+  static const std::vector<PolicyFileLayout> layouts = [] {
+    std::vector<PolicyFileLayout> all;
+    for (const auto& e : policies().entries()) all.push_back(e.extra.layout);
+    return all;
+  }();
+  return layouts;
 }
 
 const CostRegistry& costs() {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -15,6 +16,7 @@
 #include "pilco/core/types.hpp"
 #include "pilco/cost/cost.hpp"
 #include "pilco/gp/training_options.hpp"
+#include "pilco/io/policy_file.hpp"
 #include "pilco/io/spec.hpp"
 #include "pilco/plant/dynamics.hpp"
 #include "pilco/policy/policy.hpp"
@@ -39,7 +41,19 @@ struct CostContext {
   std::vector<std::string> angleNames;
 };
 
-template <class Product, class Context>
+/// How a policy type is kept in a policy file: the layout of its section, and the conversions
+/// between the file's parameters and the (unsquashed) policy.
+struct PolicyFileFormat {
+  PolicyFileLayout layout;
+  /// The policy of the file's parameters (validated against the layout).
+  std::function<std::unique_ptr<Policy>(const PolicyFileData& data)> read;
+  /// Fills in data.parameters if `inner` is a policy of this type; false otherwise.
+  std::function<bool(const Policy& inner, PolicyFileData& data)> write;
+};
+
+/// `Extra`: what a family's entries declare besides their block and builder (a policy type:
+/// its file format).
+template <class Product, class Context, class Extra = std::monostate>
 struct ComponentEntry {
   std::string type;
   std::string description;
@@ -47,12 +61,13 @@ struct ComponentEntry {
   spec::NodePtr block;
   /// Builds the component from its validated block (defaults filled in).
   std::function<Product(const YAML::Node& block, const Context& context)> build;
+  Extra extra{};
 };
 
-template <class Product, class Context>
+template <class Product, class Context, class Extra = std::monostate>
 class Registry {
  public:
-  using Entry = ComponentEntry<Product, Context>;
+  using Entry = ComponentEntry<Product, Context, Extra>;
 
   explicit Registry(std::string family) : family_(std::move(family)) {}
   void add(Entry entry) { entries_.push_back(std::move(entry)); }
@@ -89,7 +104,7 @@ class Registry {
 struct NoContext {};
 
 using PlantRegistry = Registry<std::shared_ptr<const Dynamics>, NoContext>;
-using PolicyRegistry = Registry<std::unique_ptr<Policy>, PolicyContext>;
+using PolicyRegistry = Registry<std::unique_ptr<Policy>, PolicyContext, PolicyFileFormat>;
 using CostRegistry = Registry<std::unique_ptr<Cost>, CostContext>;
 /// The dynamics model's settings, from its block; the training stage builds the model.
 using DynamicsModelSettings = GpTrainingOptions;
@@ -102,6 +117,8 @@ std::vector<spec::Property> commonCostKeys();
 /// The registries with every built-in component.
 const PlantRegistry& plants();
 const PolicyRegistry& policies();
+/// The file layouts of the registered policy types, for reading and writing policy files.
+PolicyFileLayouts policyFileLayouts();
 const CostRegistry& costs();
 const DynamicsModelRegistry& dynamicsModels();
 

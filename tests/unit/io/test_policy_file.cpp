@@ -5,6 +5,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/policy_file.hpp"
+#include "pilco/scenario/registry.hpp"
 
 using namespace pilco;
 using namespace pilco::test;
@@ -68,18 +69,15 @@ std::vector<std::string> withExtra(std::vector<std::string> lines, const std::st
   return lines;
 }
 
-PolicyFileData parse(const std::string& text) { return parsePolicyYaml(text, "policy.yaml"); }
+PolicyFileData parse(const std::string& text) { return parsePolicyYaml(text, "policy.yaml", policyFileLayouts()); }
 PolicyFileData parse(const std::vector<std::string>& lines) { return parse(join(lines)); }
 
 void requireSamePolicy(const PolicyFileData& actual, const PolicyFileData& expected) {
   CHECK(actual.type == expected.type);
   CHECK(actual.inputs == expected.inputs);
   requireBitEqual(actual.max_control, expected.max_control, "max_control");
-  requireBitEqual(actual.weights, expected.weights, "weights");
-  requireBitEqual(actual.bias, expected.bias, "bias");
-  requireBitEqual(actual.centres, expected.centres, "centres");
-  requireBitEqual(actual.targets, expected.targets, "targets");
-  requireBitEqual(actual.log_hyper, expected.log_hyper, "log_hyper");
+  REQUIRE(actual.parameters.size() == expected.parameters.size());
+  for (const auto& [key, value] : expected.parameters) requireBitEqual(actual.parameter(key), value, key);
 }
 
 Vec positiveVector(Rng& rng, Index n) {
@@ -94,12 +92,12 @@ PolicyFileData randomRbf(Rng& rng, Index D, Index E, Index n) {
   d.inputs = {"x", "v", "dtheta", "sin(theta)", "cos(theta)", "q[1]", "true", "-y", "_z"};
   d.inputs.resize(static_cast<std::size_t>(D));
   d.max_control = positiveVector(rng, E);
-  d.centres = randomMatrix(rng, n, D);
-  d.targets = randomMatrix(rng, n, E);
-  d.log_hyper = randomMatrix(rng, D + 2, E);
-  d.centres(0, 0) = -0.0;
-  d.targets(0, 0) = std::numeric_limits<double>::denorm_min();
-  d.log_hyper(0, 0) = 1e300;
+  d.parameters["centres"] = randomMatrix(rng, n, D);
+  d.parameters["targets"] = randomMatrix(rng, n, E);
+  d.parameters["log_hyper"] = randomMatrix(rng, D + 2, E);
+  d.parameters["centres"](0, 0) = -0.0;
+  d.parameters["targets"](0, 0) = std::numeric_limits<double>::denorm_min();
+  d.parameters["log_hyper"](0, 0) = 1e300;
   return d;
 }
 
@@ -111,12 +109,12 @@ TEST_CASE("formatPolicyYaml writes the documented layout with exact numbers", "[
   d.inputs = {"x", "sin(theta)", "q[1]", "true"};
   d.max_control = Vec(2);
   d.max_control << 10.0, 2.5;
-  d.weights.resize(2, 4);
-  d.weights << 0.5, -0.0, 2.0, 1e-300,  //
+  d.parameters["weights"].resize(2, 4);
+  d.parameters["weights"] << 0.5, -0.0, 2.0, 1e-300,  //
       0.1, 3.0, -4.0, 1.0 / 3.0;
-  d.bias = Vec(2);
-  d.bias << 0.0, -1.25;
-  CHECK(formatPolicyYaml(d) ==
+  d.parameters["bias"] = Mat(2, 1);
+  d.parameters["bias"] << 0.0, -1.25;
+  CHECK(formatPolicyYaml(d, policyFileLayouts()) ==
         "# pilco policy file\n"
         "type: linear\n"
         "inputs: [x, sin(theta), \"q[1]\", \"true\"]\n"
@@ -133,32 +131,32 @@ TEST_CASE("the example rbf file is read with every field in place", "[io]") {
   CHECK(d.inputs == std::vector<std::string>{"x", "v"});
   REQUIRE(d.max_control.size() == 1);
   CHECK(d.max_control(0) == 10.0);
-  REQUIRE(d.centres.rows() == 2);
-  REQUIRE(d.centres.cols() == 2);
-  CHECK(d.centres(0, 0) == 0.5);
-  CHECK(d.centres(0, 1) == 1.0);
-  CHECK(d.centres(1, 0) == -1.0);
-  CHECK(d.centres(1, 1) == 2.0);
-  REQUIRE(d.targets.rows() == 2);
-  REQUIRE(d.targets.cols() == 1);
-  CHECK(d.targets(1, 0) == 4.0);
-  REQUIRE(d.log_hyper.rows() == 4);
-  REQUIRE(d.log_hyper.cols() == 1);
-  CHECK(d.log_hyper(3, 0) == -4.6);
-  CHECK(d.weights.size() == 0);
-  CHECK(d.bias.size() == 0);
+  REQUIRE(d.parameter("centres").rows() == 2);
+  REQUIRE(d.parameter("centres").cols() == 2);
+  CHECK(d.parameter("centres")(0, 0) == 0.5);
+  CHECK(d.parameter("centres")(0, 1) == 1.0);
+  CHECK(d.parameter("centres")(1, 0) == -1.0);
+  CHECK(d.parameter("centres")(1, 1) == 2.0);
+  REQUIRE(d.parameter("targets").rows() == 2);
+  REQUIRE(d.parameter("targets").cols() == 1);
+  CHECK(d.parameter("targets")(1, 0) == 4.0);
+  REQUIRE(d.parameter("log_hyper").rows() == 4);
+  REQUIRE(d.parameter("log_hyper").cols() == 1);
+  CHECK(d.parameter("log_hyper")(3, 0) == -4.6);
+  CHECK(d.parameters.count("weights") == 0);
+  CHECK(d.parameters.count("bias") == 0);
 }
 
 TEST_CASE("rbf policies with random values round-trip bit for bit", "[io]") {
   Rng rng(21);
   for (const auto& [D, E, n] : {std::tuple<Index, Index, Index>{1, 1, 1}, {5, 1, 10}, {9, 3, 25}}) {
     const PolicyFileData d = randomRbf(rng, D, E, n);
-    requireSamePolicy(parse(formatPolicyYaml(d)), d);
+    requireSamePolicy(parse(formatPolicyYaml(d, policyFileLayouts())), d);
   }
   ScratchDirectory dir;
   const PolicyFileData d = randomRbf(rng, 5, 2, 7);
-  writePolicyFile(dir / "policy.yaml", d);
-  requireSamePolicy(readPolicyFile(dir / "policy.yaml"), d);
+  writePolicyFile(dir / "policy.yaml", d, policyFileLayouts());
+  requireSamePolicy(readPolicyFile(dir / "policy.yaml", policyFileLayouts()), d);
   CHECK(dir.entries() == std::vector<std::string>{"policy.yaml"});
 }
 
@@ -167,14 +165,14 @@ TEST_CASE("linear policies with random values round-trip bit for bit", "[io]") {
   PolicyFileData d;
   d.type = "linear";
   d.inputs = {"x", "v", "dtheta", "theta"};
-  d.weights = randomMatrix(rng, 2, 4);
-  d.bias = randomMatrix(rng, 2, 1).col(0);
-  d.bias(1) = -0.0;
-  requireSamePolicy(parse(formatPolicyYaml(d)), d);  // unsquashed
+  d.parameters["weights"] = randomMatrix(rng, 2, 4);
+  d.parameters["bias"] = randomMatrix(rng, 2, 1);
+  d.parameters["bias"](1) = -0.0;
+  requireSamePolicy(parse(formatPolicyYaml(d, policyFileLayouts())), d);  // unsquashed
   d.max_control = positiveVector(rng, 2);
   ScratchDirectory dir;
-  writePolicyFile(dir / "linear.yaml", d);
-  requireSamePolicy(readPolicyFile(dir / "linear.yaml"), d);
+  writePolicyFile(dir / "linear.yaml", d, policyFileLayouts());
+  requireSamePolicy(readPolicyFile(dir / "linear.yaml", policyFileLayouts()), d);
 }
 
 TEST_CASE("any YAML spelling of the structure is read, keys in any order", "[io]") {
@@ -187,10 +185,10 @@ TEST_CASE("any YAML spelling of the structure is read, keys in any order", "[io]
   CHECK(d.type == "linear");
   CHECK(d.inputs == std::vector<std::string>{"x", "v"});
   CHECK(d.max_control.size() == 0);
-  REQUIRE(d.weights.rows() == 1);
-  REQUIRE(d.weights.cols() == 2);
-  CHECK(d.weights(0, 1) == 2e-3);
-  CHECK(d.bias(0) == 1.0);
+  REQUIRE(d.parameter("weights").rows() == 1);
+  REQUIRE(d.parameter("weights").cols() == 2);
+  CHECK(d.parameter("weights")(0, 1) == 2e-3);
+  CHECK(d.parameter("bias")(0) == 1.0);
 }
 
 TEST_CASE("the reader rejects rows of the wrong length with their position", "[io]") {
@@ -346,58 +344,58 @@ TEST_CASE("the writer rejects inconsistent or non-finite data", "[io]") {
   Rng rng(23);
   PolicyFileData d = randomRbf(rng, 3, 2, 4);
   PolicyFileData bad = d;
-  bad.log_hyper.conservativeResize(4, 2);
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  bad.parameters["log_hyper"].conservativeResize(4, 2);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'log_hyper': 4 rows, expected 5 (3 log length-scales, the log "
                                  "signal std and the log noise std)"));
   bad = d;
-  bad.log_hyper.conservativeResize(5, 1);
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  bad.parameters["log_hyper"].conservativeResize(5, 1);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'log_hyper': row 1 has 1 number, expected 2 (one per column of "
                                  "'targets')"));
   bad = d;
-  bad.targets.conservativeResize(3, 2);
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  bad.parameters["targets"].conservativeResize(3, 2);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'targets': 3 rows, expected 4 (one per row of 'centres')"));
   bad = d;
-  bad.centres.conservativeResize(4, 2);
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  bad.parameters["centres"].conservativeResize(4, 2);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'centres': row 1 has 2 numbers, expected 3 (one per input)"));
   bad = d;
-  bad.targets(1, 0) = std::numeric_limits<double>::quiet_NaN();
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  bad.parameters["targets"](1, 0) = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'targets': row 2, entry 1: nan is not allowed (numbers must be "
                                  "finite)"));
   bad = d;
   bad.max_control(1) = std::numeric_limits<double>::infinity();
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'max_control': entry 2: inf is not allowed (numbers must be "
                                  "finite)"));
   bad = d;
-  bad.bias = Vec::Zero(2);
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  bad.parameters["bias"] = Vec::Zero(2);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'bias': must be empty for type 'rbf'"));
   bad = d;
   bad.type = "tanh";
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'type': expected 'linear' or 'rbf', got 'tanh'"));
   bad = d;
   bad.inputs[1] = "a: b";
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad), InvalidArgument,
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, policyFileLayouts()), InvalidArgument,
                          MessageContains("policy data: field 'inputs': entry 2: invalid name 'a: b'"));
 
   PolicyFileData linear;
   linear.type = "linear";
   linear.inputs = {"x"};
-  linear.weights = Mat::Ones(1, 1);
-  linear.bias = Vec::Zero(1);
-  linear.centres = Mat::Ones(1, 1);
-  REQUIRE_THROWS_MATCHES(formatPolicyYaml(linear), InvalidArgument,
+  linear.parameters["weights"] = Mat::Ones(1, 1);
+  linear.parameters["bias"] = Vec::Zero(1);
+  linear.parameters["centres"] = Mat::Ones(1, 1);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(linear, policyFileLayouts()), InvalidArgument,
                          Message("policy data: field 'centres': must be empty for type 'linear'"));
 
   ScratchDirectory dir;
   const fs::path target = dir / "policy.yaml";
-  REQUIRE_THROWS_MATCHES(writePolicyFile(target, linear), InvalidArgument,
+  REQUIRE_THROWS_MATCHES(writePolicyFile(target, linear, policyFileLayouts()), InvalidArgument,
                          Message("policy file '" + target.string() + "': field 'centres': must be empty for type "
                                  "'linear'"));
   CHECK(dir.entries().empty());
@@ -405,10 +403,76 @@ TEST_CASE("the writer rejects inconsistent or non-finite data", "[io]") {
 
 TEST_CASE("readPolicyFile names the file in its messages and reports a missing file as IoError", "[io]") {
   ScratchDirectory dir;
-  REQUIRE_THROWS_MATCHES(readPolicyFile(dir / "none.yaml"), IoError,
+  REQUIRE_THROWS_MATCHES(readPolicyFile(dir / "none.yaml", policyFileLayouts()), IoError,
                          Message("cannot open '" + (dir / "none.yaml").string() + "': No such file or directory"));
   writePlain(dir / "p.yaml", join(withLine(rbfLines(), 7, "  - [-1, 2, 3]")));
-  REQUIRE_THROWS_MATCHES(readPolicyFile(dir / "p.yaml"), InvalidArgument,
+  REQUIRE_THROWS_MATCHES(readPolicyFile(dir / "p.yaml", policyFileLayouts()), InvalidArgument,
                          Message((dir / "p.yaml").string() +
                                  ":7:5: field 'centres': row 2 has 3 numbers, expected 2 (one per input)"));
+}
+
+TEST_CASE("any declared layout is read and written: the type's keys, extents and messages", "[io]") {
+  using Rule = PolicyFileExtent::Rule;
+  // A made-up type beside the registered ones: its section has a gain matrix (E x D), an
+  // offset list (E) and a table of D + 1 rows with as many columns as the gain has rows.
+  std::vector<PolicyFileLayout> layouts(policyFileLayouts().begin(), policyFileLayouts().end());
+  layouts.push_back({.type = "made_up",
+                     .description = "a test type",
+                     .fields = {{.key = "gain",
+                                 .description = "E rows of D numbers",
+                                 .rows = {.reason = "one per control output"},
+                                 .columns = {.rule = Rule::Inputs, .reason = "one per input"}},
+                                {.key = "offset",
+                                 .description = "E numbers",
+                                 .numbers = true,
+                                 .rows = {.rule = Rule::RowsOf, .key = "gain", .reason = "one per row of 'gain'"}},
+                                {.key = "table",
+                                 .description = "D + 1 rows of E numbers",
+                                 .rows = {.rule = Rule::Inputs, .offset = 1, .reason = "{D} inputs and one more"},
+                                 .columns = {.rule = Rule::RowsOf, .key = "gain", .reason = "one per row of 'gain'"}}},
+                     .controlsKey = "gain"});
+  PolicyFileData d;
+  d.type = "made_up";
+  d.inputs = {"x", "v"};
+  d.max_control = Vec::Constant(1, 2.0);
+  d.parameters["gain"] = (Mat(1, 2) << 0.5, -0.0).finished();
+  d.parameters["offset"] = Mat::Constant(1, 1, 0.25);
+  d.parameters["table"] = (Mat(3, 1) << 1.0, 2.0, 1e-300).finished();
+  const std::string text = formatPolicyYaml(d, layouts);
+  CHECK(text ==
+        "# pilco policy file\n"
+        "type: made_up\n"
+        "inputs: [x, v]\n"
+        "max_control: [2]\n"
+        "gain:\n"
+        "  - [0.5, -0.0]\n"
+        "offset: [0.25]\n"
+        "table:\n"
+        "  - [1]\n"
+        "  - [2]\n"
+        "  - [1e-300]\n");
+  requireSamePolicy(parsePolicyYaml(text, "p.yaml", layouts), d);
+
+  PolicyFileData bad = d;
+  bad.parameters["table"].conservativeResize(2, 1);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, layouts), InvalidArgument,
+                         Message("policy data: field 'table': 2 rows, expected 3 (2 inputs and one more)"));
+  bad = d;
+  bad.parameters["offset"] = Mat::Zero(2, 1);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, layouts), InvalidArgument,
+                         Message("policy data: field 'offset': 2 numbers, expected 1 (one per row of 'gain')"));
+  bad = d;
+  bad.parameters["centres"] = Mat::Ones(1, 2);
+  REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, layouts), InvalidArgument,
+                         Message("policy data: field 'centres': must be empty for type 'made_up'"));
+  REQUIRE_THROWS_MATCHES(parsePolicyYaml(text + "bias: [1]\n", "p.yaml", layouts), InvalidArgument,
+                         Message("p.yaml:12:1: key 'bias' is not allowed for type 'made_up'"));
+  REQUIRE_THROWS_MATCHES(parsePolicyYaml("type: mlp\n", "p.yaml", layouts), InvalidArgument,
+                         Message("p.yaml:1:7: field 'type': expected 'linear', 'made_up' or 'rbf', got 'mlp'"));
+  // The registered types alone do not know the made-up one.
+  REQUIRE_THROWS_MATCHES(parsePolicyYaml(text, "p.yaml", policyFileLayouts()), InvalidArgument,
+                         MessageContains("unknown key 'gain'"));
+  const std::vector<std::string> keys = policyFileKeys(layouts);
+  CHECK(keys == std::vector<std::string>{"type", "inputs", "max_control", "weights", "bias", "gain", "offset",
+                                         "table", "centres", "targets", "log_hyper"});
 }

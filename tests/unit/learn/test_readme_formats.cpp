@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "pilco/scenario/registry.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/policy_file.hpp"
 #include "pilco/learn/learning_run.hpp"
@@ -65,7 +66,7 @@ TEST_CASE("the README's model-file example shows every key the reader knows", "[
 
 TEST_CASE("the README's policy-file example shows every key the reader knows", "[learn][readme]") {
   const std::string policy = section(readme(), "Policy files");
-  for (std::string_view key : policyFileKeys()) {
+  for (const std::string& key : policyFileKeys(policyFileLayouts())) {
     INFO(key);
     CHECK(hasKeyLine(policy, key));
   }

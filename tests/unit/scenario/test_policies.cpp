@@ -12,6 +12,7 @@
 #include "pilco/io/policy_file.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/registry.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "scenario_testing.hpp"
 
@@ -35,8 +36,8 @@ double sampleStd(const Vec& x) {
 /// The policy read back from its file text.
 std::unique_ptr<Policy> roundTrip(const Scenario& sc, const Policy& policy) {
   const PolicyFileData data = policyFileData(sc, policy);
-  const std::string text = formatPolicyYaml(data);
-  return policyFromFile(sc, parsePolicyYaml(text, "p.yaml"), "p.yaml");
+  const std::string text = formatPolicyYaml(data, policyFileLayouts());
+  return policyFromFile(sc, parsePolicyYaml(text, "p.yaml", policyFileLayouts()), "p.yaml");
 }
 
 void requireSameControls(const Scenario& sc, const Policy& a, const Policy& b) {
@@ -244,17 +245,17 @@ TEST_CASE("policy files must fit the scenario", "[scenario][policy][io]") {
                                    "not the scenario's indices.policy_inputs [x, v, dtheta, sin(theta), "
                                    "cos(theta)]"));
     data.inputs = {"x", "v", "dtheta", "theta"};
-    data.centres = good.centres.leftCols(4);
-    data.log_hyper = good.log_hyper.bottomRows(6);
+    data.parameters["centres"] = good.parameter("centres").leftCols(4);
+    data.parameters["log_hyper"] = good.parameter("log_hyper").bottomRows(6);
     CHECK_THROWS_MATCHES(policyFromFile(sc, data, "p.yaml"), InvalidArgument,
                          MessageHas("are not the scenario's indices.policy_inputs"));
   }
   SECTION("too many outputs") {
     PolicyFileData data = good;
-    data.targets = Mat(good.targets.rows(), 2);
-    data.targets << good.targets, good.targets;
-    data.log_hyper = Mat(good.log_hyper.rows(), 2);
-    data.log_hyper << good.log_hyper, good.log_hyper;
+    data.parameters["targets"] = Mat(good.parameter("targets").rows(), 2);
+    data.parameters["targets"] << good.parameter("targets"), good.parameter("targets");
+    data.parameters["log_hyper"] = Mat(good.parameter("log_hyper").rows(), 2);
+    data.parameters["log_hyper"] << good.parameter("log_hyper"), good.parameter("log_hyper");
     data.max_control = Vec::Constant(2, 10.0);
     CHECK_THROWS_MATCHES(policyFromFile(sc, data, "p.yaml"), InvalidArgument,
                          MessageAt("p.yaml: the policy has 2 outputs, but the cart_pole plant has 1 "
@@ -264,8 +265,8 @@ TEST_CASE("policy files must fit the scenario", "[scenario][policy][io]") {
     PolicyFileData data;
     data.type = "linear";
     data.inputs = sc.policyInputs;
-    data.weights = Mat::Zero(2, 5);
-    data.bias = Vec::Zero(2);
+    data.parameters["weights"] = Mat::Zero(2, 5);
+    data.parameters["bias"] = Mat::Zero(2, 1);
     CHECK_THROWS_MATCHES(policyFromFile(sc, data, "p.yaml"), InvalidArgument,
                          MessageHas("the policy has 2 outputs"));
   }
@@ -275,9 +276,9 @@ TEST_CASE("policy files must fit the scenario", "[scenario][policy][io]") {
     CHECK_THROWS_MATCHES(policyFromFile(sc, data, "p.yaml"), InvalidArgument,
                          MessageHas("p.yaml: unknown policy type 'mlp'"));
   }
-  SECTION("only linear and RBF policies can be written") {
+  SECTION("only policies of the registered types can be written") {
     const SquashedPolicy twice(policy->clone(), Vec::Constant(1, 5.0));
     CHECK_THROWS_MATCHES(policyFileData(sc, twice), InvalidArgument,
-                         MessageHas("only linear and RBF policies"));
+                         MessageHas("only policies of the registered types (rbf, linear)"));
   }
 }
