@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <variant>
 
 #include "command.hpp"
 #include "pilco/scenario/registry.hpp"
@@ -39,6 +40,14 @@ void printFields(const spec::Node& node, const std::string& indent) {
   }
 }
 
+void printExtra(const std::monostate&) {}
+
+/// A policy type's section of a policy file (--policy), from its declared layout.
+void printExtra(const PolicyFileFormat& format) {
+  std::cout << "    in a policy file (after type, inputs, max_control):\n";
+  for (const PolicyFileField& f : format.layout.fields) std::cout << "      " << f.key << ": " << f.description << "\n";
+}
+
 template <class RegistryT>
 void printFamily(const RegistryT& registry, const std::string& key,
                  const std::vector<spec::Property>& common = {}) {
@@ -56,6 +65,7 @@ void printFamily(const RegistryT& registry, const std::string& key,
     } else {
       printFields(*entry.block, "    ");
     }
+    printExtra(entry.extra);
   }
   std::cout << "\n";
 }

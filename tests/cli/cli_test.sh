@@ -137,6 +137,10 @@ case $case_name in
       grep -Eq "^  $type$" "$out" || fail "'$type' is not listed"
     done
     grep -q "pole_length (a number > 0), default 0.5" "$out" || fail "no parameter line with bound and default"
+    run list policy
+    expect_code 0
+    grep -q "^      log_hyper: D + 2 rows of E numbers" "$out" || fail "list policy does not show the rbf file layout"
+    grep -q "^      bias: E numbers" "$out" || fail "list policy does not show the linear file layout"
     run list cost
     expect_code 0
     grep -q "keys of every cost type" "$out" || fail "list cost does not show the keys of every cost"

@@ -329,12 +329,9 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
   if (q.separable) {
     const Mat& za = ta.zetaScaled;
     const Mat& zb = tb.zetaScaled;
-    // D x D results of n-long inner products: coefficient by coefficient (lazyProduct), not
-    // through the blocked matrix product, whose packing costs more than the products at these
-    // shapes.
-    const Mat AtRA = za.transpose().lazyProduct(r.asDiagonal() * za);
-    const Mat BtCB = zb.transpose().lazyProduct(c.asDiagonal() * zb);
-    const Mat cross = Rinv.transpose() * Mat(za.transpose().lazyProduct(sums.OmegaZ)) * Rinv;
+    const Mat AtRA = za.transpose() * r.asDiagonal() * za;
+    const Mat BtCB = zb.transpose() * c.asDiagonal() * zb;
+    const Mat cross = Rinv.transpose() * (za.transpose() * sums.OmegaZ) * Rinv;
     out.dm = Rinv.transpose() * (za.transpose() * r + zb.transpose() * c);
     out.ds = 0.5 * (Rinv.transpose() * (AtRA + BtCB) * Rinv + cross + cross.transpose());
   } else {
@@ -407,10 +404,7 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
     if (d) {
       tt.A = invEll.matrix().asDiagonal() * cholB.solve(Mat(invEll.matrix().asDiagonal())) ;
       tt.A = 0.5 * (tt.A + tt.A.transpose());
-      // D x D sums over the n centres, coefficient by coefficient (lazyProduct): at these
-      // shapes the blocked matrix product's packing costs more than the sums themselves.
-      const Mat LT = tt.lb.asDiagonal() * tt.T;
-      const Mat TlT = tt.T.transpose().lazyProduct(LT);
+      const Mat TlT = tt.T.transpose() * tt.lb.asDiagonal() * tt.T;
       g.dMdm.row(a) = g.C.col(a).transpose();
       const Mat dMds = 0.5 * (TlT - g.M(a) * tt.A);
       g.dMds.row(a) = vec(dMds).transpose();
@@ -418,7 +412,7 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
       // dV_i/ds_kl = -(A_ik V_l + A_il V_k)/2 + sum_p lb_p t_pi t_pk t_pl / 2 - V_i A_kl / 2
       const Vec& Va = g.C.col(a);
       for (Index i = 0; i < D; ++i) {
-        const Mat third = tt.T.transpose().lazyProduct(LT.col(i).asDiagonal() * tt.T);
+        const Mat third = tt.T.transpose() * (tt.lb.array() * tt.T.col(i).array()).matrix().asDiagonal() * tt.T;
         Mat dVi = 0.5 * third - 0.5 * Va(i) * tt.A;
         dVi -= 0.5 * (tt.A.row(i).transpose() * Va.transpose() + Va * tt.A.row(i));
         g.dCds.row(i + a * D) = vec(dVi).transpose();

@@ -14,12 +14,6 @@ namespace pilco::internal {
 // exp(x) for x <= 709, finite (the caller's guarantee): without exp4's blends for NaN, +Inf
 // and underflow. Below -708 it gives exp(-708) = 3.3e-308 instead of a smaller number or 0, an
 // absolute difference that no sum of kernel terms can notice.
-//
-// The series' terms of degree 4 to 12, whose rounding is far below the result's last bit, are
-// combined in a tree (Estrin's scheme, depth 4) and only the leading four by Horner's rule: a
-// chain of 8 dependent multiply-adds instead of 12, so that the fused kernels, which keep four
-// exponentials in flight, are not bound by the multiply-add latency (1.8 times the throughput
-// of plain Horner at the same largest error, 3.3e-16 relative).
 inline __attribute__((always_inline)) __m256d exp4Bounded(__m256d x) {
   const __m256d shifter = _mm256_set1_pd(6755399441055744.0);  // 1.5 * 2^52
   const __m256d xc = _mm256_max_pd(x, _mm256_set1_pd(-708.0));
@@ -27,22 +21,12 @@ inline __attribute__((always_inline)) __m256d exp4Bounded(__m256d x) {
   const __m256d k = _mm256_sub_pd(shifted, shifter);
   __m256d r = _mm256_fnmadd_pd(k, _mm256_set1_pd(6.93147180369123816490e-01), xc);
   r = _mm256_fnmadd_pd(k, _mm256_set1_pd(1.90821492927058770002e-10), r);
-  const auto c = [](double v) { return _mm256_set1_pd(v); };
-  const __m256d r2 = _mm256_mul_pd(r, r);
-  const __m256d r4 = _mm256_mul_pd(r2, r2);
-  // tail(r) = sum_{i = 4..12} r^(i - 4) / i!
-  const __m256d t45 = _mm256_fmadd_pd(r, c(1.0 / 120.0), c(1.0 / 24.0));
-  const __m256d t67 = _mm256_fmadd_pd(r, c(1.0 / 5040.0), c(1.0 / 720.0));
-  const __m256d t89 = _mm256_fmadd_pd(r, c(1.0 / 362880.0), c(1.0 / 40320.0));
-  const __m256d t1011 = _mm256_fmadd_pd(r, c(1.0 / 39916800.0), c(1.0 / 3628800.0));
-  const __m256d t47 = _mm256_fmadd_pd(r2, t67, t45);
-  const __m256d t811 = _mm256_fmadd_pd(r2, t1011, t89);
-  const __m256d t812 = _mm256_fmadd_pd(r4, c(1.0 / 479001600.0), t811);
-  __m256d p = _mm256_fmadd_pd(r4, t812, t47);
-  p = _mm256_fmadd_pd(p, r, c(1.0 / 6.0));
-  p = _mm256_fmadd_pd(p, r, c(0.5));
-  p = _mm256_fmadd_pd(p, r, c(1.0));
-  p = _mm256_fmadd_pd(p, r, c(1.0));
+  constexpr double c[13] = {1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0,
+                            1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,     1.0 / 120.0,
+                            1.0 / 24.0,        1.0 / 6.0,        0.5,             1.0,
+                            1.0};
+  __m256d p = _mm256_set1_pd(c[0]);
+  for (int i = 1; i < 13; ++i) p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(c[i]));
   const __m256i bits = _mm256_slli_epi64(
       _mm256_add_epi64(_mm256_castpd_si256(shifted), _mm256_set1_epi64x(1023)), 52);
   return _mm256_mul_pd(p, _mm256_castsi256_pd(bits));
