@@ -236,9 +236,32 @@ using JsonArray = std::vector<Json>;
 struct Raw {
   std::string text;  ///< a number or literal, written as is
 };
+// The special members are declared here and defined below, once Json is complete: left
+// implicit, checking whether Json can be built would instantiate the destructor of a list of
+// (key, Json) pairs while Json is still being defined (clang refuses that).
 struct Json {
+  Json();
+  Json(Raw v);
+  Json(std::string v);
+  Json(JsonArray v);
+  Json(JsonObject v);
+  Json(const Json&);
+  Json(Json&&) noexcept;
+  Json& operator=(const Json&);
+  Json& operator=(Json&&) noexcept;
+  ~Json();
   std::variant<Raw, std::string, JsonArray, JsonObject> value;
 };
+Json::Json() = default;
+Json::Json(Raw v) : value(std::move(v)) {}
+Json::Json(std::string v) : value(std::move(v)) {}
+Json::Json(JsonArray v) : value(std::move(v)) {}
+Json::Json(JsonObject v) : value(std::move(v)) {}
+Json::Json(const Json&) = default;
+Json::Json(Json&&) noexcept = default;
+Json& Json::operator=(const Json&) = default;
+Json& Json::operator=(Json&&) noexcept = default;
+Json::~Json() = default;
 
 std::string quote(const std::string& s) {
   std::string out = "\"";
