@@ -142,10 +142,22 @@ block()
   add_test(NAME "schema: broken sweep files are rejected"
            COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
                    ${PROJECT_SOURCE_DIR}/schemas/sweep.schema.json --expect-invalid ${pilco_broken_sweeps})
+  # Policy files: the readers' seed corpus (valid files of both types, block and flow style)
+  # validates, and broken ones are rejected, as pilco's reader rejects each.
+  file(GLOB pilco_policy_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/policy_file/*.yaml)
+  add_test(NAME "schema: valid policy files validate"
+           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+                   ${PROJECT_SOURCE_DIR}/schemas/policy.schema.json ${pilco_policy_files})
+  file(GLOB pilco_broken_policies CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_policies/*.yaml)
+  add_test(NAME "schema: broken policy files are rejected"
+           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+                   ${PROJECT_SOURCE_DIR}/schemas/policy.schema.json --expect-invalid ${pilco_broken_policies})
   set_tests_properties("schema: every config and example validates"
                        "schema: the broken files it can see are rejected"
                        "schema: every example sweep file validates"
-                       "schema: broken sweep files are rejected" PROPERTIES LABELS schema)
+                       "schema: broken sweep files are rejected"
+                       "schema: valid policy files validate"
+                       "schema: broken policy files are rejected" PROPERTIES LABELS schema)
 endblock()
 
 # The learning-run harness (tests/learning): its statistics on hand-made run folders, and the

@@ -1,6 +1,6 @@
-// `pilco schema`: prints the JSON Schema of scenario files or of sweep files, generated from the
-// same spec the reader validates against (schemas/*.schema.json are this output, checked by a
-// test).
+// `pilco schema`: prints the JSON Schema of scenario, sweep or policy files, generated from the
+// same spec (for policy files: the same layouts) the reader validates against
+// (schemas/*.schema.json are this output, checked by a test).
 #include <iostream>
 #include <memory>
 #include <string>
@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "output_paths.hpp"
 #include "pilco/io/atomic_file.hpp"
+#include "pilco/scenario/policy_io.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/sweep/sweep_plan.hpp"
 
@@ -15,7 +16,7 @@ namespace pilco::app {
 
 namespace {
 
-constexpr const char* kDescription = "Print the JSON Schema of scenario files (or of sweep files)";
+constexpr const char* kDescription = "Print the JSON Schema of scenario files (or of sweep or policy files)";
 
 struct SchemaOptions {
   std::string out;  ///< file to write; empty: stdout
@@ -23,7 +24,9 @@ struct SchemaOptions {
 };
 
 int runSchema(const SchemaOptions& options) {
-  const std::string schema = options.file == "sweep" ? sweepJsonSchema() : scenarioJsonSchema();
+  const std::string schema = options.file == "sweep"    ? sweepJsonSchema()
+                             : options.file == "policy" ? policyFileJsonSchema()
+                                                        : scenarioJsonSchema();
   if (options.out.empty() || options.out == "-") {
     std::cout << schema;
   } else {
@@ -39,12 +42,13 @@ Command setupSchema(CLI::App& parent) {
   auto options = std::make_shared<SchemaOptions>();
   auto* sub = parent.add_subcommand("schema", kDescription);
   sub->footer(
-      "Print the JSON Schema (draft-07) of scenario files (--file sweep: of sweep files), for\n"
-      "editors and validators. Files point to it with '# yaml-language-server: $schema=<path>';\n"
-      "schemas/ holds both.");
+      "Print the JSON Schema (draft-07) of scenario files (--file sweep: of sweep files; --file\n"
+      "policy: of policy files, from the registered policy types' layouts), for editors and\n"
+      "validators. Files point to it with '# yaml-language-server: $schema=<path>'; schemas/\n"
+      "holds all three.");
   sub->add_option("-o,--out", options->out, "Write the schema to this file (atomically) instead of stdout");
-  sub->add_option("--file", options->file, "Which files: scenario or sweep")
-      ->check(CLI::IsMember({"scenario", "sweep"}))
+  sub->add_option("--file", options->file, "Which files: scenario, sweep or policy")
+      ->check(CLI::IsMember({"scenario", "sweep", "policy"}))
       ->capture_default_str();
   return {sub, [options] { return runSchema(*options); }};
 }

@@ -152,7 +152,8 @@ case $case_name in
   schema)
     # The committed schemas are what the program generates (regenerate with
     # `pilco schema --out schemas/scenario.schema.json` and
-    # `pilco schema --file sweep --out schemas/sweep.schema.json`).
+    # `pilco schema --file sweep --out schemas/sweep.schema.json`,
+    # `pilco schema --file policy --out schemas/policy.schema.json`).
     run schema
     expect_code 0
     diff "$out" schemas/scenario.schema.json >/dev/null \
@@ -164,6 +165,10 @@ case $case_name in
     expect_code 0
     diff "$out" schemas/sweep.schema.json >/dev/null \
       || fail "schemas/sweep.schema.json differs from 'pilco schema --file sweep'; regenerate it"
+    run schema --file policy
+    expect_code 0
+    diff "$out" schemas/policy.schema.json >/dev/null \
+      || fail "schemas/policy.schema.json differs from 'pilco schema --file policy'; regenerate it"
     run schema --file sweeps
     expect_code 2
     ;;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Validates YAML scenario files against the JSON Schema of scenario files.
+"""Validates YAML files (scenario, sweep, policy) against their JSON Schema.
 
 usage: validate.py SCHEMA [--expect-invalid] FILE...
 
@@ -7,10 +7,23 @@ Without --expect-invalid every file must be valid; with it every file must be re
 (invalid YAML counts as rejected). Prints one line per file and exits 1 on any surprise.
 """
 import json
+import re
 import sys
 
 import jsonschema
 import yaml
+
+
+class Yaml12Loader(yaml.SafeLoader):
+    """PyYAML's safe loader with YAML 1.2's floats: '1e-3' is a number, as pilco reads it
+    (YAML 1.1, PyYAML's default, wants a dot in the mantissa and reads '1e-3' as text)."""
+
+
+Yaml12Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?$"),
+    list("-+0123456789."),
+)
 
 
 def main(argv):
@@ -30,7 +43,7 @@ def main(argv):
     for path in files:
         try:
             with open(path, encoding="utf-8") as f:
-                document = yaml.safe_load(f)
+                document = yaml.load(f, Loader=Yaml12Loader)
             errors = sorted(validator.iter_errors(document), key=lambda e: list(e.path))
         except yaml.YAMLError as e:
             errors = [e]

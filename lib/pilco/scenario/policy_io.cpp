@@ -89,4 +89,31 @@ void writePolicy(const std::filesystem::path& path, const Scenario& scenario, co
   writePolicyFile(path, policyFileData(scenario, policy), policyFileLayouts());
 }
 
+spec::NodePtr policyFileSpec() {
+  std::vector<std::pair<std::string, spec::NodePtr>> types;
+  for (const auto& e : policies().entries()) {
+    const PolicyFileLayout& layout = e.extra.layout;
+    std::vector<spec::Property> keys{
+        spec::required("inputs", spec::array("the policy's input variables, in order (the scenario's "
+                                             "indices.policy_inputs)",
+                                             spec::string("an input name"), 1)),
+        spec::required("max_control", spec::numbers("squashing amplitudes, one per control output; [] "
+                                                    "for an unsquashed policy",
+                                                    spec::Range{0.0, {}, true}))};
+    for (const PolicyFileField& f : layout.fields) {
+      keys.push_back(spec::required(f.key, f.numbers ? spec::numbers(f.description) : spec::matrix(f.description)));
+    }
+    auto section = spec::object(layout.description, std::move(keys));
+    types.emplace_back(layout.type, section);
+  }
+  return spec::choice("a pilco policy file: the policy type, its inputs and control limits, and the "
+                      "type's parameters",
+                      std::move(types));
+}
+
+std::string policyFileJsonSchema() {
+  return spec::toJsonSchema(*policyFileSpec(), "pilco policy file",
+                            "https://pilco.invalid/schemas/policy.schema.json");
+}
+
 }  // namespace pilco

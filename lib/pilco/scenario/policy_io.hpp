@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pilco/io/policy_file.hpp"
+#include "pilco/io/spec.hpp"
 #include "pilco/policy/policy.hpp"
 #include "pilco/scenario/scenario.hpp"
 
@@ -25,5 +26,12 @@ std::unique_ptr<Policy> readPolicy(const Scenario& scenario, const std::filesyst
 
 /// policyFileData written atomically to `path`.
 void writePolicy(const std::filesystem::path& path, const Scenario& scenario, const Policy& policy);
+
+/// The structure of policy files as a spec, from the registered types' layouts (the keys,
+/// their kinds and descriptions; the extents between keys only the reader checks).
+spec::NodePtr policyFileSpec();
+
+/// policyFileSpec as a JSON Schema (schemas/policy.schema.json).
+std::string policyFileJsonSchema();
 
 }  // namespace pilco
