@@ -111,18 +111,22 @@ if(TARGET pilco_bench)
 endif()
 
 # ------------------------------------------------------------------------------------------------
-# Scenario files against the JSON Schema, with a real validator (python3-jsonschema). Label: schema.
+# Scenario, sweep and policy files against their JSON Schemas, with a real validator
+# (python3-jsonschema). Label: schema.
 # ------------------------------------------------------------------------------------------------
+# pilco_schema_test(TITLE SCHEMA [--expect-invalid] FILE...): the files against schemas/SCHEMA.
+function(pilco_schema_test title schema)
+  add_test(NAME "schema: ${title}"
+           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
+                   ${PROJECT_SOURCE_DIR}/schemas/${schema}.schema.json ${ARGN})
+  set_tests_properties("schema: ${title}" PROPERTIES LABELS schema)
+endfunction()
 block()
   file(GLOB pilco_scenario_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/*.yaml
        ${PROJECT_SOURCE_DIR}/examples/*.yaml)
-  add_test(NAME "schema: every config and example validates"
-           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
-                   ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json ${pilco_scenario_files})
+  pilco_schema_test("every config and example validates" scenario ${pilco_scenario_files})
   file(GLOB pilco_sweep_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/sweeps/*.yaml)
-  add_test(NAME "schema: every example sweep file validates"
-           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
-                   ${PROJECT_SOURCE_DIR}/schemas/sweep.schema.json ${pilco_sweep_files})
+  pilco_schema_test("every example sweep file validates" sweep ${pilco_sweep_files})
   # The broken files a schema can see (their "# schema: rejects" line); the others break
   # cross-field rules that only the loader checks (see each file's second line).
   file(GLOB pilco_broken_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken/*.yaml)
@@ -133,31 +137,16 @@ block()
       list(APPEND pilco_schema_broken ${file})
     endif()
   endforeach()
-  add_test(NAME "schema: the broken files it can see are rejected"
-           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
-                   ${PROJECT_SOURCE_DIR}/schemas/scenario.schema.json --expect-invalid
-                   ${pilco_schema_broken})
+  pilco_schema_test("the broken files it can see are rejected" scenario --expect-invalid ${pilco_schema_broken})
   # Broken sweep files: the schema rejects each, as pilco sweep does (the CLI tests).
   file(GLOB pilco_broken_sweeps CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_sweeps/*.yaml)
-  add_test(NAME "schema: broken sweep files are rejected"
-           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
-                   ${PROJECT_SOURCE_DIR}/schemas/sweep.schema.json --expect-invalid ${pilco_broken_sweeps})
+  pilco_schema_test("broken sweep files are rejected" sweep --expect-invalid ${pilco_broken_sweeps})
   # Policy files: the readers' seed corpus (valid files of both types, block and flow style)
   # validates, and broken ones are rejected, as pilco's reader rejects each.
   file(GLOB pilco_policy_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/policy_file/*.yaml)
-  add_test(NAME "schema: valid policy files validate"
-           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
-                   ${PROJECT_SOURCE_DIR}/schemas/policy.schema.json ${pilco_policy_files})
+  pilco_schema_test("valid policy files validate" policy ${pilco_policy_files})
   file(GLOB pilco_broken_policies CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_policies/*.yaml)
-  add_test(NAME "schema: broken policy files are rejected"
-           COMMAND ${PILCO_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate.py
-                   ${PROJECT_SOURCE_DIR}/schemas/policy.schema.json --expect-invalid ${pilco_broken_policies})
-  set_tests_properties("schema: every config and example validates"
-                       "schema: the broken files it can see are rejected"
-                       "schema: every example sweep file validates"
-                       "schema: broken sweep files are rejected"
-                       "schema: valid policy files validate"
-                       "schema: broken policy files are rejected" PROPERTIES LABELS schema)
+  pilco_schema_test("broken policy files are rejected" policy --expect-invalid ${pilco_broken_policies})
 endblock()
 
 # The learning-run harness (tests/learning): its statistics on hand-made run folders, and the

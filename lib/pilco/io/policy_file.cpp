@@ -81,21 +81,13 @@ Index expectedSize(const PolicyFileExtent& extent, const PolicyFileData& d, Inde
   return -1;
 }
 
-void checkFinite(const Mat& a, const PolicyFileField& field, const Where& at) {
+/// `numbers`: a list of numbers (its entries named alone), not rows of numbers.
+void checkFinite(const Mat& a, std::string_view key, bool numbers, const Where& at) {
   for (Index i = 0; i < a.rows(); ++i) {
     for (Index j = 0; j < a.cols(); ++j) {
       if (std::isfinite(a(i, j))) continue;
-      const std::string position = field.numbers ? entryText(i) : rowText(i) + ", " + entryText(j);
-      throw InvalidArgument(at(field.key, static_cast<int>(i)) + position + ": " + formatShortest(a(i, j)) +
-                            " is not allowed (numbers must be finite)");
-    }
-  }
-}
-
-void checkVector(const Vec& v, std::string_view field, const Where& at) {
-  for (Index i = 0; i < v.size(); ++i) {
-    if (!std::isfinite(v(i))) {
-      throw InvalidArgument(at(field, static_cast<int>(i)) + entryText(i) + ": " + formatShortest(v(i)) +
+      const std::string position = numbers ? entryText(i) : rowText(i) + ", " + entryText(j);
+      throw InvalidArgument(at(key, static_cast<int>(i)) + position + ": " + formatShortest(a(i, j)) +
                             " is not allowed (numbers must be finite)");
     }
   }
@@ -166,7 +158,7 @@ const PolicyFileLayout& checkData(const PolicyFileData& d, PolicyFileLayouts lay
   checkInputs(d.inputs, at);
   const auto D = static_cast<Index>(d.inputs.size());
   for (const PolicyFileField& field : layout->fields) checkShape(field, d, D, at);
-  for (const PolicyFileField& field : layout->fields) checkFinite(d.parameter(field.key), field, at);
+  for (const PolicyFileField& field : layout->fields) checkFinite(d.parameter(field.key), field.key, field.numbers, at);
 
   const Mat& controls = d.parameter(layout->controlsKey);
   const Index E = layout->controlsInColumns ? controls.cols() : controls.rows();
@@ -174,7 +166,7 @@ const PolicyFileLayout& checkData(const PolicyFileData& d, PolicyFileLayouts lay
     throw InvalidArgument(at("max_control", -1) + count(d.max_control.size(), "number") + ", expected 0 " +
                           "(unsquashed) or " + std::to_string(E) + " (one per control output)");
   }
-  checkVector(d.max_control, "max_control", at);
+  checkFinite(d.max_control, "max_control", true, at);
   for (Index i = 0; i < d.max_control.size(); ++i) {
     if (!(d.max_control(i) > 0.0)) {
       throw InvalidArgument(at("max_control", static_cast<int>(i)) + entryText(i) + ": " +

@@ -94,7 +94,6 @@ struct PolicyFileField {
 /// follow from it.
 struct PolicyFileLayout {
   std::string type;
-  std::string description;
   std::vector<PolicyFileField> fields;  ///< in the order they are written
   /// The parameter whose rows (or, with controlsInColumns, whose row length) give the number
   /// of control outputs E, which max_control must match.

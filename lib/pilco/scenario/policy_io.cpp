@@ -24,9 +24,7 @@ std::unique_ptr<Policy> policyFromFile(const Scenario& scenario, const PolicyFil
                           " are not the scenario's indices.policy_inputs " +
                           "[" + spec::joinNames(scenario.policyInputs) + "]");
   }
-  const PolicyRegistry::Entry* entry = nullptr;
-  for (const auto& e : policies().entries())
-    if (e.type == data.type) entry = &e;
+  const PolicyRegistry::Entry* entry = policies().lookup(data.type);
   if (entry == nullptr) throw InvalidArgument(source + ": unknown policy type '" + data.type + "'");
   std::unique_ptr<Policy> inner = entry->extra.read(data);
   if (inner->outputDim() != scenario.controlDim()) {
@@ -75,9 +73,7 @@ PolicyFileData policyFileData(const Scenario& scenario, const Policy& policy) {
       return data;
     }
   }
-  std::string known;
-  for (const auto& e : policies().entries()) known += (known.empty() ? "" : ", ") + e.type;
-  throw InvalidArgument("policy file: only policies of the registered types (" + known +
+  throw InvalidArgument("policy file: only policies of the registered types (" + policies().typeList() +
                         "), squashed or not, can be written");
 }
 
@@ -103,7 +99,7 @@ spec::NodePtr policyFileSpec() {
     for (const PolicyFileField& f : layout.fields) {
       keys.push_back(spec::required(f.key, f.numbers ? spec::numbers(f.description) : spec::matrix(f.description)));
     }
-    auto section = spec::object(layout.description, std::move(keys));
+    auto section = spec::object(e.description, std::move(keys));
     types.emplace_back(layout.type, section);
   }
   return spec::choice("a pilco policy file: the policy type, its inputs and control limits, and the "

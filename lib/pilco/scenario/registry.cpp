@@ -293,7 +293,6 @@ void registerPolicies(PolicyRegistry& r) {
            },
            PolicyFileFormat{
                .layout = {.type = "rbf",
-                          .description = "GP-mean policy (RbfPolicy)",
                           .fields = {{.key = "centres",
                                       .description = "n rows of D numbers, one per basis function",
                                       .rows = {.reason = "one per basis function"},
@@ -342,7 +341,6 @@ void registerPolicies(PolicyRegistry& r) {
            },
            PolicyFileFormat{
                .layout = {.type = "linear",
-                          .description = "u = weights x + bias (LinearPolicy)",
                           .fields = {{.key = "weights",
                                       .description = "E rows of D numbers",
                                       .rows = {.reason = "one per control output"},

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -73,14 +74,22 @@ class Registry {
   void add(Entry entry) { entries_.push_back(std::move(entry)); }
   [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
   [[nodiscard]] const std::string& family() const { return family_; }
+  /// The entry of `type`, or nullptr.
+  [[nodiscard]] const Entry* lookup(std::string_view type) const {
+    for (const auto& e : entries_)
+      if (e.type == type) return &e;
+    return nullptr;
+  }
+  /// The entries' types in registration order: "a, b, c".
+  [[nodiscard]] std::string typeList() const {
+    std::string known;
+    for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.type;
+    return known;
+  }
   /// The entry of `type`; throws InvalidArgument listing the known types.
   [[nodiscard]] const Entry& find(const std::string& type) const {
-    std::string known;
-    for (const auto& e : entries_) {
-      if (e.type == type) return e;
-      known += (known.empty() ? "" : ", ") + e.type;
-    }
-    throw InvalidArgument("unknown " + family_ + " type '" + type + "'; known types: " + known);
+    if (const Entry* e = lookup(type)) return *e;
+    throw InvalidArgument("unknown " + family_ + " type '" + type + "'; known types: " + typeList());
   }
   /// The spec of a block choosing one of the entries by `type`; `common` keys are accepted
   /// by every type (after the type's own keys).

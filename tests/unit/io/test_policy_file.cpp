@@ -417,7 +417,6 @@ TEST_CASE("any declared layout is read and written: the type's keys, extents and
   // offset list (E) and a table of D + 1 rows with as many columns as the gain has rows.
   std::vector<PolicyFileLayout> layouts(policyFileLayouts().begin(), policyFileLayouts().end());
   layouts.push_back({.type = "made_up",
-                     .description = "a test type",
                      .fields = {{.key = "gain",
                                  .description = "E rows of D numbers",
                                  .rows = {.reason = "one per control output"},
