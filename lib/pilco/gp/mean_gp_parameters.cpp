@@ -514,4 +514,122 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
   return g;
 }
 
+Vec meanGpParameterGradient(const GpModel& model, const Vec& m, const Mat& sIn, const Vec& wM,
+                            const Mat& wS, const Mat& wC) {
+  const ModelCache& cache = modelCache(model);  // validates the model when it is new
+  requireVectorSize(m, model.inputDim(), "mean-only GP: input mean");
+  Mat repaired;
+  const Mat& s = admitGaussian(m, sIn, "mean-only GP: input", repaired);
+  const Index D = model.inputDim(), E = model.outputDim(), n = model.size();
+  requireVectorSize(wM, E, "mean-only GP: weights of M");
+  requireSize(wS, E, E, "mean-only GP: weights of S");
+  requireSize(wC, D, E, "mean-only GP: weights of C");
+
+  const Index hypCols = (D + 2) * E, inputCol0 = hypCols, targetCol0 = hypCols + n * D;
+  const auto hypCol = [&](Index row, Index a) { return row + a * (D + 2); };
+  const Mat& X = model.inputs;
+  const Mat zeta = X.rowwise() - m.transpose();
+  const std::vector<ModelTerms>& terms = cache.terms;
+
+  std::vector<InputTerms> in;
+  in.reserve(static_cast<std::size_t>(E));
+  Vec M(E);
+  for (Index a = 0; a < E; ++a) {
+    in.push_back(inputTerms(terms[static_cast<std::size_t>(a)], zeta, s));
+    M(a) = in.back().bq.sum();
+  }
+
+  Vec grad = Vec::Zero(targetCol0 + n * E);
+  auto inputGrad = grad.segment(inputCol0, n * D);  // column-major n x D
+  // sum_ab wS_ab dS_ab = sum_ab wS_ab dF_ab - sum_a dM_a sum_b (wS_ab + wS_ba) M_b: the direct
+  // parts of M enter with these weights.
+  const Mat wSym = wS + wS.transpose();
+  const Vec cM = wM - wSym * M;
+
+  // Weights of the columns of G_a (gradients with respect to beta_a: [M_a, V(:, a), S(a, :)]).
+  const Index K = 1 + D + E;
+  std::vector<Vec> omega(static_cast<std::size_t>(E), Vec(K));
+  std::vector<Mat> G(static_cast<std::size_t>(E), Mat(n, K));
+
+  // Direct parts of M and V (= C).
+  for (Index a = 0; a < E; ++a) {
+    const InputTerms& it = in[static_cast<std::size_t>(a)];
+    const Vec& bq = it.bq;
+    const Vec wc = wC.col(a);
+    const Vec V = it.t.transpose() * bq;
+    const Vec Vl = it.tl.transpose() * bq;
+    Mat gl = it.tl.array().square().matrix();
+    gl.rowwise() += (Vec::Ones(D) - it.Binv.diagonal()).transpose();
+    const RowVec dMdEll = bq.transpose() * gl;
+    // sum_i wc_i dV_i/dlog ell_d = sum_p bq_p gl_pd (t wc)_p
+    const Vec tw = it.t * wc;
+    const RowVec dVwdEll = (bq.cwiseProduct(tw)).transpose() * gl;
+    const Vec invEllW = it.invEll.cwiseProduct(wc);
+    for (Index d = 0; d < D; ++d) {
+      grad(hypCol(d, a)) += cM(a) * dMdEll(d) + dVwdEll(d) - 2.0 * invEllW.dot(it.Binv.col(d)) * Vl(d);
+    }
+    grad(hypCol(D, a)) += 2.0 * cM(a) * M(a) + 2.0 * wc.dot(V);
+    // dM/dx_pd = -bq_p t_pd; dV_i/dx_pd = bq_p A_id - bq_p t_pd t_pi
+    const RowVec Aw = wc.transpose() * it.A;
+    for (Index d = 0; d < D; ++d) {
+      inputGrad.segment(d * n, n).array() +=
+          bq.array() * (Aw(d) - it.t.col(d).array() * (cM(a) + tw.array()));
+    }
+    Mat& Ga = G[static_cast<std::size_t>(a)];
+    Ga.col(0) = it.q;
+    Ga.middleCols(1, D) = it.t.array().colwise() * it.q.array();
+    Vec& om = omega[static_cast<std::size_t>(a)];
+    om(0) = wM(a);
+    om.segment(1, D) = wc;
+  }
+
+  // Direct parts of F_ab (rows (a, b) and (b, a) are equal).
+  for (Index a = 0; a < E; ++a) {
+    for (Index b = 0; b <= a; ++b) {
+      const ModelTerms& oa = terms[static_cast<std::size_t>(a)];
+      const ModelTerms& ob = terms[static_cast<std::size_t>(b)];
+      const PairTerms pt = pairTerms(oa, ob, X, zeta, s);
+      const double w = a == b ? wS(a, a) : wSym(a, b);
+      for (Index d = 0; d < D; ++d) {
+        grad(hypCol(d, a)) += w * pt.dFdEllA(d);
+        grad(hypCol(d, b)) += w * pt.dFdEllB(d);
+        inputGrad.segment(d * n, n) += w * pt.dFdX.col(d);
+      }
+      grad(hypCol(D, a)) += 2.0 * w * pt.F;
+      grad(hypCol(D, b)) += 2.0 * w * pt.F;
+
+      const Vec& qa = in[static_cast<std::size_t>(a)].q;
+      const Vec& qb = in[static_cast<std::size_t>(b)].q;
+      if (a == b) {
+        G[static_cast<std::size_t>(a)].col(1 + D + a) = 2.0 * (pt.Qbb - qa * M(a));
+      } else {
+        G[static_cast<std::size_t>(a)].col(1 + D + b) = pt.Qbb - qa * M(b);
+        G[static_cast<std::size_t>(b)].col(1 + D + a) = pt.Qtba - qb * M(a);
+      }
+      omega[static_cast<std::size_t>(a)](1 + D + b) = w;
+      omega[static_cast<std::size_t>(b)](1 + D + a) = w;
+    }
+  }
+
+  // Parts through beta_a: g' dbeta_a = w' (dy_a - dK_a beta_a), w = K_a^{-1} G_a omega_a.
+  for (Index a = 0; a < E; ++a) {
+    const ModelTerms& o = terms[static_cast<std::size_t>(a)];
+    const Vec ga = G[static_cast<std::size_t>(a)] * omega[static_cast<std::size_t>(a)];
+    Vec w(n);
+    w.noalias() = o.invK * ga;
+    grad.segment(targetCol0 + a * n, n) += w;
+    const RowVec wH = w.transpose() * o.H;
+    for (Index d = 0; d < D; ++d) grad(hypCol(d, a)) -= wH(d) / o.lambda(d);
+    grad(hypCol(D, a)) -= 2.0 * w.dot(o.B0);
+    grad(hypCol(D + 1, a)) -= 2.0 * o.sn2 * w.dot(o.beta);
+    Vec kdw(n);
+    for (Index d = 0; d < D; ++d) {
+      kdw.noalias() = o.kd[static_cast<std::size_t>(d)] * w;
+      inputGrad.segment(d * n, n).array() +=
+          (w.array() * o.xB.col(d).array() + o.beta.array() * kdw.array()) / o.lambda(d);
+    }
+  }
+  return grad;
+}
+
 }  // namespace pilco

@@ -77,4 +77,11 @@ GaussianMap gpPredict(const GpModel& model, GpKind kind, const Vec& m, const Mat
 GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Vec& m,
                                                   const Mat& s);
 
+/// The same derivatives contracted with weights (reverse mode): returns
+///   sum_a wM_a dM_a/dp + sum_ab wS_ab dS_ab/dp + sum_ia wC_ia dC_ia/dp
+/// (wM: E, wS: E x E, wC: D x E), without forming the E^2 + DE + E rows of dXdp. Its cost is
+/// about that of one prediction with parameter derivatives of a single output quantity.
+Vec meanGpParameterGradient(const GpModel& model, const Vec& m, const Mat& s, const Vec& wM,
+                            const Mat& wS, const Mat& wC);
+
 }  // namespace pilco

@@ -3,6 +3,7 @@
 // and C = s^{-1} cov(x, u), with derivatives with respect to the state distribution and to
 // the policy's own parameters (seed, chapter 3.2). All derivative blocks follow
 // gaussian_map.hpp; dXdp columns follow each policy's parameter order.
+#include <functional>
 #include <memory>
 
 #include "pilco/core/gaussian_map.hpp"
@@ -28,6 +29,20 @@ class Policy {
   [[nodiscard]] GaussianMap predict(const Vec& m, const Mat& s,
                                     Derivatives derivs = Derivatives::None) const;
 
+  /// The contraction of one prediction's parameter derivatives with weights (reverse mode):
+  ///   w -> w' d[M; vec(S); vec(C)] / dp   (w: E + E^2 + DE entries; P numbers out).
+  using ParameterPullback = std::function<Vec(const Vec& w)>;
+
+  /// predict(m, s, Derivatives::Input), and in `pullback` the contraction of its parameter
+  /// derivatives, what the adjoint of a policy evaluation needs of each step; valid while the
+  /// policy lives with unchanged parameters. It equals contracting the dXdp of
+  /// predict(m, s, Derivatives::All), which the default implementation keeps; policies with
+  /// many parameters keep what the contraction needs instead, at the cost of about one output
+  /// quantity's derivatives when it is called.
+  [[nodiscard]] GaussianMap predictWithPullback(const Vec& m, const Mat& s, ParameterPullback& pullback) const;
+  /// pullback(w) of predictWithPullback(m, s, pullback).
+  [[nodiscard]] Vec parameterGradient(const Vec& m, const Mat& s, const Vec& w) const;
+
   /// The control at a known state: the mean of predict(x, 0), as the original package applies
   /// its policies in rollouts. (For the RBF policy this keeps its 1e-6 output variance, so a
   /// squashed RBF policy returns E[sat(v)] for v ~ N(pi(x), 1e-6).) Computed on the mean path:
@@ -44,6 +59,9 @@ class Policy {
  protected:
   [[nodiscard]] virtual GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const = 0;
   [[nodiscard]] virtual PointControl doPointControl(const Vec& x) const = 0;
+  /// m and s as predict() admits them.
+  [[nodiscard]] virtual GaussianMap doPredictWithPullback(const Vec& m, const Mat& s,
+                                                          ParameterPullback& pullback) const;
 };
 
 /// conlin: u = w x + b. Parameters ordered [b (E); vec(w) (E x D, column-major)].
@@ -99,6 +117,8 @@ class RbfPolicy final : public Policy {
   [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
   /// The network's value pi(x), with the 1e-6 variance of every prediction of the policy.
   [[nodiscard]] PointControl doPointControl(const Vec& x) const override;
+  [[nodiscard]] GaussianMap doPredictWithPullback(const Vec& m, const Mat& s,
+                                                  ParameterPullback& pullback) const override;
 
  private:
   Mat centres_, targets_, hyp_;
@@ -131,6 +151,10 @@ class SquashedPolicy final : public Policy {
   /// The saturation acts on each control dimension alone, so the mean and variance of u_e
   /// need only the inner policy's mean and variance of v_e (closed form, see the .cpp).
   [[nodiscard]] PointControl doPointControl(const Vec& x) const override;
+  /// The weights pulled back through the saturation and the joint moments onto the inner
+  /// policy's moments, then the inner policy's own contraction.
+  [[nodiscard]] GaussianMap doPredictWithPullback(const Vec& m, const Mat& s,
+                                                  ParameterPullback& pullback) const override;
 
  private:
   std::unique_ptr<Policy> inner_;

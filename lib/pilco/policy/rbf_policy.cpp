@@ -109,4 +109,21 @@ GaussianMap RbfPolicy::doPredict(const Vec& m, const Mat& s, Derivatives derivs)
   return g;
 }
 
+GaussianMap RbfPolicy::doPredictWithPullback(const Vec& m, const Mat& s, ParameterPullback& pullback) const {
+  pullback = [this, m, s](const Vec& w) {
+    const Index D = centres_.cols(), E = targets_.cols();
+    const Vec wM = w.head(E);
+    const Mat wS = unvec(w.segment(E, E * E), E, E);
+    const Mat wC = unvec(w.tail(D * E), D, E);
+    Vec g = meanGpParameterGradient(model(), m, s, wM, wS, wC);
+    const Index rows = hyp_.rows();
+    for (Index a = 0; a < E; ++a) {
+      g(vecIndex(D, a, rows)) = 0.0;  // the fixed signal and noise hyper-parameters
+      g(vecIndex(D + 1, a, rows)) = 0.0;
+    }
+    return g;
+  };
+  return cachedPredictor(model()).predict(m, s, Derivatives::Input);
+}
+
 }  // namespace pilco

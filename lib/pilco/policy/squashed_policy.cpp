@@ -87,6 +87,84 @@ void chainProduct(const Mat& z, const Mat& dMv, const Mat& dSv, const Mat& dCv, 
   dC = t.rightCols(DE).transpose();
 }
 
+/// The saturation of the joint Gaussian of [x; v] (x ~ N(m, s), v the inner policy's moments):
+/// cov(x, v) = s Cv.
+GaussianMap saturateJoint(const Vec& m, const Mat& s, const GaussianMap& v, const Vec& maxU,
+                          Derivatives derivs) {
+  const Index D = m.size(), E = v.M.size(), F = D + E;
+  Vec Mj(F);
+  Mj << m, v.M;
+  Mat Sj(F, F);
+  Sj.topLeftCorner(D, D) = s;
+  Sj.topRightCorner(D, E).noalias() = s * v.C;
+  Sj.bottomLeftCorner(E, D) = Sj.topRightCorner(D, E).transpose();
+  Sj.bottomRightCorner(E, E) = v.S;
+  std::vector<Index> idx(static_cast<std::size_t>(E));
+  for (Index e = 0; e < E; ++e) idx[static_cast<std::size_t>(e)] = D + e;
+  return saturate(Mj, Sj, idx, maxU, derivs);
+}
+
+/// The chain rule's sensitivities of the outputs (rows [M (E); S (E^2); C (DE)]) to the joint
+/// moments, for the saturation `u` of the joint built from s and the inner policy's Cv.
+/// dC = [I Cv] dR + dCv R_v: the first term is the chain rule for T dR (projectRows); the
+/// second, vec(dCv R_v) (block e' of rows gets sum_e R_v(e, e') dCv(block e)), is linear in dCv
+/// and joins the cross columns of z.
+Sensitivity outputSensitivity(const GaussianMap& u, const Mat& s, const Mat& Cv) {
+  const Index D = s.rows(), E = Cv.cols(), F = D + E;
+  Mat Ym(E + E * E + D * E, F), Ys(Ym.rows(), F * F);
+  Ym << u.dMdm, u.dSdm, projectRows(u.dCdm, Cv);
+  Ys << u.dMds, u.dSds, projectRows(u.dCds, Cv);
+  Sensitivity y = sensitivity(Ym, Ys, s, Cv);
+  const Mat& R = u.C;
+  const Index rowC = E + E * E;
+  for (Index e2 = 0; e2 < E; ++e2) {
+    for (Index e = 0; e < E; ++e) {
+      y.z.block(rowC + e2 * D, E + e * D, D, D).diagonal().array() += R(D + e, e2);
+    }
+  }
+  return y;
+}
+
+/// The moments of u = sat(v) from those of the inner policy's v at x ~ N(m, s); with `z`, also
+/// the chain rule's sensitivities to the inner moments (Sensitivity::z), which the contraction
+/// of the parameter derivatives needs.
+GaussianMap squash(const Vec& m, const Mat& s, const GaussianMap& v, const Vec& maxU, Derivatives derivs,
+                   Mat* z) {
+  const Index D = m.size(), E = maxU.size();
+  if (!v.M.allFinite() || !v.S.allFinite() || !v.C.allFinite()) {
+    throw NumericalError("squashed policy: the inner policy produced non-finite moments");
+  }
+  const bool input = derivs != Derivatives::None;
+  const GaussianMap u = saturateJoint(m, s, v, maxU, input ? Derivatives::Input : Derivatives::None);
+
+  // C = s^{-1} cov(x, u) = [I Cv] R with R = Sj^{-1} cov([x; v], u).
+  const Mat& R = u.C;
+  GaussianMap g;
+  g.M = u.M;
+  g.S = u.S;
+  g.C = R.topRows(D);
+  g.C.noalias() += v.C * R.bottomRows(E);
+  if (!input) return g;
+
+  // Chain rule through the joint moments, for the three outputs at once.
+  Sensitivity y = outputSensitivity(u, s, v.C);
+  // Direct dependence on m and s through the x blocks of the joint moments.
+  const auto addDirect = [&](const Mat& direct, Mat& dM, Mat& dS, Mat& dC) {
+    dM += direct.topRows(E);
+    dS += direct.middleRows(E, E * E);
+    dC += direct.bottomRows(D * E);
+  };
+  chainProduct(y.z, v.dMdm, v.dSdm, v.dCdm, g.dMdm, g.dSdm, g.dCdm);
+  addDirect(y.dx, g.dMdm, g.dSdm, g.dCdm);
+  chainProduct(y.z, v.dMds, v.dSds, v.dCds, g.dMds, g.dSds, g.dCds);
+  addDirect(y.xx, g.dMds, g.dSds, g.dCds);
+  if (derivs == Derivatives::All) {
+    chainProduct(y.z, v.dMdp, v.dSdp, v.dCdp, g.dMdp, g.dSdp, g.dCdp);
+  }
+  if (z != nullptr) *z = std::move(y.z);
+  return g;
+}
+
 }  // namespace
 
 SquashedPolicy::SquashedPolicy(std::unique_ptr<Policy> inner, Vec maxU)
@@ -101,63 +179,22 @@ SquashedPolicy::SquashedPolicy(const SquashedPolicy& other)
     : Policy(other), inner_(other.inner_->clone()), maxU_(other.maxU_) {}
 
 GaussianMap SquashedPolicy::doPredict(const Vec& m, const Mat& s, Derivatives derivs) const {
-  const Index D = inputDim(), E = outputDim(), F = D + E;
-  const GaussianMap v = inner_->predict(m, s, derivs);
-  if (!v.M.allFinite() || !v.S.allFinite() || !v.C.allFinite()) {
-    throw NumericalError("squashed policy: the inner policy produced non-finite moments");
-  }
+  return squash(m, s, inner_->predict(m, s, derivs), maxU_, derivs, nullptr);
+}
 
-  // Joint Gaussian of [x; v]: cov(x, v) = s Cv.
-  Vec Mj(F);
-  Mj << m, v.M;
-  Mat Sj(F, F);
-  Sj.topLeftCorner(D, D) = s;
-  Sj.topRightCorner(D, E).noalias() = s * v.C;
-  Sj.bottomLeftCorner(E, D) = Sj.topRightCorner(D, E).transpose();
-  Sj.bottomRightCorner(E, E) = v.S;
-  std::vector<Index> idx(static_cast<std::size_t>(E));
-  for (Index e = 0; e < E; ++e) idx[static_cast<std::size_t>(e)] = D + e;
-
-  const bool input = derivs != Derivatives::None;
-  const GaussianMap u =
-      saturate(Mj, Sj, idx, maxU_, input ? Derivatives::Input : Derivatives::None);
-
-  // C = s^{-1} cov(x, u) = [I Cv] R with R = Sj^{-1} cov([x; v], u).
-  const Mat& R = u.C;
-  GaussianMap g;
-  g.M = u.M;
-  g.S = u.S;
-  g.C = R.topRows(D);
-  g.C.noalias() += v.C * R.bottomRows(E);
-  if (!input) return g;
-
-  // Chain rule through the joint moments, for the three outputs at once (rows [M (E); S (E^2);
-  // C (DE)]). dC = [I Cv] dR + dCv R_v: the first term is the chain rule for T dR
-  // (projectRows); the second, vec(dCv R_v) (block e' of rows gets sum_e R_v(e, e') dCv(block
-  // e)), is linear in dCv and joins the cross columns of z.
-  Mat Ym(E + E * E + D * E, F), Ys(Ym.rows(), F * F);
-  Ym << u.dMdm, u.dSdm, projectRows(u.dCdm, v.C);
-  Ys << u.dMds, u.dSds, projectRows(u.dCds, v.C);
-  Sensitivity y = sensitivity(Ym, Ys, s, v.C);
-  const Index rowC = E + E * E;
-  for (Index e2 = 0; e2 < E; ++e2) {
-    for (Index e = 0; e < E; ++e) {
-      y.z.block(rowC + e2 * D, E + e * D, D, D).diagonal().array() += R(D + e, e2);
-    }
-  }
-  // Direct dependence on m and s through the x blocks of the joint moments.
-  const auto addDirect = [&](const Mat& direct, Mat& dM, Mat& dS, Mat& dC) {
-    dM += direct.topRows(E);
-    dS += direct.middleRows(E, E * E);
-    dC += direct.bottomRows(D * E);
+GaussianMap SquashedPolicy::doPredictWithPullback(const Vec& m, const Mat& s, ParameterPullback& pullback) const {
+  ParameterPullback inner;
+  const GaussianMap v = inner_->predictWithPullback(m, s, inner);
+  Mat z;
+  GaussianMap g = squash(m, s, v, maxU_, Derivatives::Input, &z);
+  const Index E = outputDim(), EE = E * E, DE = inputDim() * E;
+  // w' z has the order of z's columns, [Mv; Cv; Sv]; the inner policy's weights are [M; S; C].
+  pullback = [E, EE, DE, z = std::move(z), inner = std::move(inner)](const Vec& w) {
+    const Vec wz = z.transpose() * w;
+    Vec innerWeights(E + EE + DE);
+    innerWeights << wz.head(E), wz.tail(EE), wz.segment(E, DE);
+    return inner(innerWeights);
   };
-  chainProduct(y.z, v.dMdm, v.dSdm, v.dCdm, g.dMdm, g.dSdm, g.dCdm);
-  addDirect(y.dx, g.dMdm, g.dSdm, g.dCdm);
-  chainProduct(y.z, v.dMds, v.dSds, v.dCds, g.dMds, g.dSds, g.dCds);
-  addDirect(y.xx, g.dMds, g.dSds, g.dCds);
-  if (derivs == Derivatives::All) {
-    chainProduct(y.z, v.dMdp, v.dSdp, v.dCdp, g.dMdp, g.dSdp, g.dCdp);
-  }
   return g;
 }
 

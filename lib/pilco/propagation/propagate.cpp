@@ -61,7 +61,7 @@ Index policyOutputMoments(const StateLayout& layout, const Policy& policy) {
 StepResult propagateFromRoots(const Vec& m, const Mat& sIn, const Mat& dMdTheta,
                               const Mat& dSdTheta, Index policyParamOffset,
                               const StateLayout& layout, const GpPredictor& dynamics,
-                              const Policy& policy, Mat* policyDp) {
+                              const Policy& policy, Policy::ParameterPullback* policyPullback) {
   // The state covariance of the previous step carries its rounding: repaired once, here, so
   // that the joint and every block see the same matrix.
   Mat repaired;
@@ -84,19 +84,21 @@ StepResult propagateFromRoots(const Vec& m, const Mat& sIn, const Mat& dMdTheta,
   if (Da > 0) joint.append(state, trigAugment(m, s, layout.angles, Vec(), inputDerivs));
 
   // 2) control distribution (the policy sees the predicted state itself, as the original does)
-  GaussianMap u =
-      policy.predict(joint.mean(layout.policyInputs), joint.covariance(layout.policyInputs), policyDerivs);
-  if (policyDp != nullptr && policyDerivs == Derivatives::All) {
-    // The output moments become roots: identity derivatives, the real ones handed out.
+  GaussianMap u;
+  if (policyPullback != nullptr && policyDerivs == Derivatives::All) {
+    // The output moments become roots: identity derivatives; the parameter derivatives are
+    // taken later, contracted, by the pullback.
+    u = policy.predictWithPullback(joint.mean(layout.policyInputs), joint.covariance(layout.policyInputs),
+                                   *policyPullback);
     const Index r = policyOutputMoments(layout, policy), UU = U * U, CU = r - U - UU;
-    policyDp->resize(r, u.dMdp.cols());
-    *policyDp << u.dMdp, u.dSdp, u.dCdp;
     u.dMdp.setZero(U, r);
     u.dSdp.setZero(UU, r);
     u.dCdp.setZero(CU, r);
     u.dMdp.leftCols(U).setIdentity();
     u.dSdp.middleCols(U, UU).setIdentity();
     u.dCdp.rightCols(CU).setIdentity();
+  } else {
+    u = policy.predict(joint.mean(layout.policyInputs), joint.covariance(layout.policyInputs), policyDerivs);
   }
   const std::vector<Index> control =
       joint.append(layout.policyInputs, u, policyDerivs == Derivatives::All ? policyParamOffset : -1);

@@ -31,7 +31,7 @@ void validateValueArguments(const Mat& m0, const Mat& S0, const StateLayout& lay
 /// What the backward pass needs of step t.
 struct StepRecord {
   Mat dM, dS;     ///< d(m_t, s_t) / d[m_{t-1}; vec(s_{t-1}); policy outputs]
-  Mat policyDp;   ///< d(policy outputs) / dp, r x P
+  Policy::ParameterPullback policyPullback;  ///< w -> w' d(policy outputs) / dp
   RowVec dLdm, dLds;  ///< the cost's derivatives at (m_t, s_t), discounted
 };
 
@@ -51,7 +51,7 @@ double reverseValue(const Vec& m0, const Mat& S0, const StateLayout& layout, con
   for (int t = 1; t <= horizon; ++t) {
     StepRecord& rec = steps[static_cast<std::size_t>(t - 1)];
     detail::StepResult step =
-        detail::propagateFromRoots(m, s, roots, rootsS, D + D * D, layout, dynamics, policy, &rec.policyDp);
+        detail::propagateFromRoots(m, s, roots, rootsS, D + D * D, layout, dynamics, policy, &rec.policyPullback);
     m = std::move(step.M);
     s = std::move(step.S);
     rec.dM = std::move(step.dM);
@@ -67,12 +67,13 @@ double reverseValue(const Vec& m0, const Mat& S0, const StateLayout& layout, con
   RowVec lambda = RowVec::Zero(DS);
   RowVec row;
   for (int t = horizon; t >= 1; --t) {
-    const StepRecord& rec = steps[static_cast<std::size_t>(t - 1)];
+    StepRecord& rec = steps[static_cast<std::size_t>(t - 1)];
     lambda.head(D) += rec.dLdm;
     lambda.tail(D * D) += rec.dLds;
     row.noalias() = lambda.head(D) * rec.dM;
     row.noalias() += lambda.tail(D * D) * rec.dS;
-    dJdp.noalias() += (row.tail(row.size() - DS) * rec.policyDp).transpose();
+    dJdp += rec.policyPullback(row.tail(row.size() - DS).transpose());
+    rec.policyPullback = nullptr;  // it refers to the policy: not kept past this evaluation
     lambda = row.head(DS);
   }
   return J;

@@ -16,16 +16,17 @@ struct StepResult {
 /// roots (empty: values only). The policy parameters are the roots policyParamOffset ..
 /// policyParamOffset + P - 1 (-1: not roots).
 ///
-/// With `policyDp` given, the roots at policyParamOffset are instead the policy's output
+/// With `policyPullback` given, the roots at policyParamOffset are instead the policy's output
 /// moments themselves, r = U + U^2 + (policy inputs) U of them, stacked [M; vec(S); vec(C)],
-/// and *policyDp receives their direct derivatives with respect to the policy parameters
-/// (r x P, rows in the same order). The step's derivatives with respect to the parameters are
-/// then (dM, dS) restricted to those roots times *policyDp: the split the reverse-mode
-/// gradient uses, since r is much smaller than P.
+/// and *policyPullback receives the contraction of their parameter derivatives
+/// (Policy::predictWithPullback). A row w' of (dM, dS) restricted to those roots gives the
+/// step's parameter derivatives as policyPullback(w): the split the reverse-mode gradient
+/// uses, since r is much smaller than P.
 StepResult propagateFromRoots(const Vec& m, const Mat& s, const Mat& dMdTheta,
                               const Mat& dSdTheta, Index policyParamOffset,
                               const StateLayout& layout, const GpPredictor& dynamics,
-                              const Policy& policy, Mat* policyDp = nullptr);
+                              const Policy& policy,
+                              Policy::ParameterPullback* policyPullback = nullptr);
 
 /// r, the number of policy output moments (see propagateFromRoots).
 Index policyOutputMoments(const StateLayout& layout, const Policy& policy);
