@@ -29,14 +29,10 @@ Vec Policy::parameterGradient(const Vec& m, const Mat& s, const Vec& w) const {
 
 GaussianMap Policy::doPredictWithPullback(const Vec& m, const Mat& s, ParameterPullback& pullback) const {
   GaussianMap g = doPredict(m, s, Derivatives::All);
-  const Index E = outputDim(), EE = E * E;
-  pullback = [E, EE, dM = std::move(g.dMdp), dS = std::move(g.dSdp), dC = std::move(g.dCdp)](const Vec& w) {
-    Vec out(dM.cols());
-    out.noalias() = dM.transpose() * w.head(E);
-    out.noalias() += dS.transpose() * w.segment(E, EE);
-    out.noalias() += dC.transpose() * w.tail(w.size() - E - EE);
-    return out;
-  };
+  // The Jacobian stacked [dM; dS; dC] (r x P) and contracted in one product.
+  Mat jacobian(g.dMdp.rows() + g.dSdp.rows() + g.dCdp.rows(), g.dMdp.cols());
+  jacobian << g.dMdp, g.dSdp, g.dCdp;
+  pullback = [jacobian = std::move(jacobian)](const Vec& w) -> Vec { return (w.transpose() * jacobian).transpose(); };
   g.dMdp.resize(0, 0);
   g.dSdp.resize(0, 0);
   g.dCdp.resize(0, 0);

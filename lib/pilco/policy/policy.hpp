@@ -42,6 +42,10 @@ class Policy {
   [[nodiscard]] GaussianMap predictWithPullback(const Vec& m, const Mat& s, ParameterPullback& pullback) const;
   /// pullback(w) of predictWithPullback(m, s, pullback).
   [[nodiscard]] Vec parameterGradient(const Vec& m, const Mat& s, const Vec& w) const;
+  /// Whether predictWithPullback contracts the parameter derivatives in its pullback rather
+  /// than keeping the forward Jacobian (the default's way, bit for bit what the forward
+  /// Jacobian gives).
+  [[nodiscard]] virtual bool contractsInPullback() const { return false; }
 
   /// The control at a known state: the mean of predict(x, 0), as the original package applies
   /// its policies in rollouts. (For the RBF policy this keeps its 1e-6 output variance, so a
@@ -120,6 +124,13 @@ class RbfPolicy final : public Policy {
   [[nodiscard]] GaussianMap doPredictWithPullback(const Vec& m, const Mat& s,
                                                   ParameterPullback& pullback) const override;
 
+ public:
+  /// From this many centres on, the parameter derivatives are contracted in the pullback; below
+  /// it the contraction saves little (3% of J with dJ/dp at 10 centres against 21% at 100, at
+  /// cart-pole sizes) and the forward Jacobian keeps the results of earlier releases bit for bit.
+  static constexpr Index kPullbackCentres = 50;
+  [[nodiscard]] bool contractsInPullback() const override { return centres_.rows() >= kPullbackCentres; }
+
  private:
   Mat centres_, targets_, hyp_;
 };
@@ -155,6 +166,9 @@ class SquashedPolicy final : public Policy {
   /// policy's moments, then the inner policy's own contraction.
   [[nodiscard]] GaussianMap doPredictWithPullback(const Vec& m, const Mat& s,
                                                   ParameterPullback& pullback) const override;
+
+ public:
+  [[nodiscard]] bool contractsInPullback() const override { return inner_->contractsInPullback(); }
 
  private:
   std::unique_ptr<Policy> inner_;

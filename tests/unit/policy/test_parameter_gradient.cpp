@@ -1,7 +1,8 @@
 // Policy::parameterGradient, the contracted parameter derivatives the reverse-mode gradient of J
 // uses, against the contraction of the full dXdp of predict(..., Derivatives::All): linear
-// (the default implementation), RBF and squashed policies with one and two outputs, and an RBF
-// policy whose short length-scales take the term-by-term pair sums.
+// (the default implementation), RBF and squashed policies with one and two outputs on both
+// sides of the size from which the RBF policy contracts in its pullback, and an RBF policy whose
+// short length-scales take the term-by-term pair sums.
 #include <catch2/catch.hpp>
 
 #include <memory>
@@ -48,24 +49,38 @@ TEST_CASE("policy parameter gradient equals the contracted parameter Jacobian", 
   SECTION("linear (the default contraction)") {
     checkAgainstFullJacobian("linear", *randomLinear(rng, 3, 2), rng);
   }
-  SECTION("RBF, one and two outputs") {
-    checkAgainstFullJacobian("RBF 1 output", *randomRbf(rng, 4, 1, 15), rng);
-    checkAgainstFullJacobian("RBF 2 outputs", *randomRbf(rng, 3, 2, 12), rng);
+  const Index many = RbfPolicy::kPullbackCentres;
+  SECTION("RBF, one and two outputs, contracted in the pullback") {
+    const auto one = randomRbf(rng, 5, 1, many);
+    const auto two = randomRbf(rng, 5, 2, many + 5);
+    REQUIRE(one->contractsInPullback());
+    checkAgainstFullJacobian("RBF 1 output", *one, rng);
+    checkAgainstFullJacobian("RBF 2 outputs", *two, rng);
+  }
+  SECTION("RBF below that size: the forward Jacobian") {
+    const auto few = randomRbf(rng, 3, 2, 12);
+    CHECK_FALSE(few->contractsInPullback());
+    checkAgainstFullJacobian("RBF 12 centres", *few, rng);
   }
   SECTION("squashed RBF and linear, one and two outputs") {
-    checkAgainstFullJacobian("squashed RBF 1",
-                             SquashedPolicy(randomRbf(rng, 5, 1, 20), Vec::Constant(1, 3.0)), rng);
+    const SquashedPolicy one(randomRbf(rng, 5, 1, many + 10), Vec::Constant(1, 3.0));
+    REQUIRE(one.contractsInPullback());
+    checkAgainstFullJacobian("squashed RBF 1", one, rng);
     checkAgainstFullJacobian("squashed RBF 2",
+                             SquashedPolicy(randomRbf(rng, 5, 2, many), Vec::Constant(2, 2.0)), rng);
+    checkAgainstFullJacobian("squashed RBF 2, 10 centres",
                              SquashedPolicy(randomRbf(rng, 4, 2, 10), Vec::Constant(2, 2.0)), rng);
     checkAgainstFullJacobian("squashed linear 2",
                              SquashedPolicy(randomLinear(rng, 4, 2), Vec::Constant(2, 2.0)), rng);
   }
   SECTION("RBF at short and overflowing length-scales (term-by-term pair sums)") {
-    auto policy = randomRbf(rng, 3, 2, 10);
+    auto policy = randomRbf(rng, 4, 2, many);
     Mat hyp = policy->hyp();
     hyp(0, 0) = -4.0;   // short: the separable pair sums would cancel their digits
     hyp(2, 1) = 800.0;  // ell^2 overflows: a kernel constant along that input
-    checkAgainstFullJacobian("RBF extreme", RbfPolicy(policy->centres(), policy->targets(), hyp), rng);
+    const RbfPolicy extreme(policy->centres(), policy->targets(), hyp);
+    REQUIRE(extreme.contractsInPullback());
+    checkAgainstFullJacobian("RBF extreme", extreme, rng);
   }
 }
 
