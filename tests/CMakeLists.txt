@@ -111,7 +111,7 @@ if(TARGET pilco_bench)
 endif()
 
 # ------------------------------------------------------------------------------------------------
-# Scenario, sweep and policy files against their JSON Schemas, with a real validator
+# Scenario, sweep, policy and model files against their JSON Schemas, with a real validator
 # (python3-jsonschema). Label: schema.
 # ------------------------------------------------------------------------------------------------
 # pilco_schema_test(TITLE SCHEMA [--expect-invalid] FILE...): the files against schemas/SCHEMA.
@@ -147,6 +147,12 @@ block()
   pilco_schema_test("valid policy files validate" policy ${pilco_policy_files})
   file(GLOB pilco_broken_policies CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_policies/*.yaml)
   pilco_schema_test("broken policy files are rejected" policy --expect-invalid ${pilco_broken_policies})
+  # Model files: the same, with the model reader's seed corpus (the reader's unit tests read
+  # every broken model file too, and expect each refused).
+  file(GLOB pilco_model_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/model_file/*.yaml)
+  pilco_schema_test("valid model files validate" model ${pilco_model_files})
+  file(GLOB pilco_broken_models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_models/*.yaml)
+  pilco_schema_test("broken model files are rejected" model --expect-invalid ${pilco_broken_models})
 endblock()
 
 # The learning-run harness (tests/learning): its statistics on hand-made run folders, and the

@@ -153,7 +153,8 @@ case $case_name in
     # The committed schemas are what the program generates (regenerate with
     # `pilco schema --out schemas/scenario.schema.json` and
     # `pilco schema --file sweep --out schemas/sweep.schema.json`,
-    # `pilco schema --file policy --out schemas/policy.schema.json`).
+    # `pilco schema --file policy --out schemas/policy.schema.json`,
+    # `pilco schema --file model --out schemas/model.schema.json`).
     run schema
     expect_code 0
     diff "$out" schemas/scenario.schema.json >/dev/null \
@@ -169,6 +170,10 @@ case $case_name in
     expect_code 0
     diff "$out" schemas/policy.schema.json >/dev/null \
       || fail "schemas/policy.schema.json differs from 'pilco schema --file policy'; regenerate it"
+    run schema --file model
+    expect_code 0
+    diff "$out" schemas/model.schema.json >/dev/null \
+      || fail "schemas/model.schema.json differs from 'pilco schema --file model'; regenerate it"
     run schema --file sweeps
     expect_code 2
     ;;

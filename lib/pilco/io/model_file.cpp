@@ -5,29 +5,19 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <unordered_set>
 
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/number_text.hpp"
-#include "pilco/io/internal/strict_yaml.hpp"
+#include "pilco/io/internal/file_reading.hpp"
 #include "pilco/io/internal/yaml_text.hpp"
+#include "pilco/io/spec.hpp"
 #include "pilco/io/trajectory_file.hpp"
 
 namespace pilco {
 namespace {
-
-constexpr std::array<std::string_view, 9> kKeys = {
-    "inputs",           "outputs",         "hyper_parameters", "training_inputs",
-    "training_targets", "inducing_inputs", "training_seconds", "inducing_training",
-    "diagnostics"};
-
-constexpr std::array<std::string_view, 5> kInducingTrainingKeys = {
-    "objective_before", "objective_after", "iterations", "evaluations", "status"};
-
-constexpr std::array<std::string_view, 9> kDiagnosticsKeys = {
-    "output",          "noise_std",  "signal_std", "signal_to_noise", "objective_before",
-    "objective_after", "iterations", "status",     "seconds"};
 
 /// The numeric members of a diagnostics entry, in file order.
 struct DiagnosticsNumber {
@@ -44,11 +34,11 @@ const std::array<DiagnosticsNumber, 6> kDiagnosticsNumbers = {{
     {"seconds", &ModelOutputDiagnostics::seconds, true},
 }};
 
-using strict_yaml::count;
-using strict_yaml::entryText;
-using strict_yaml::inQuotes;
-using strict_yaml::lead;
-using strict_yaml::rowText;
+using file_reading::count;
+using file_reading::entryText;
+using file_reading::inQuotes;
+using file_reading::lead;
+using file_reading::rowText;
 
 std::string setText(std::size_t s) { return "set " + std::to_string(s + 1); }
 
@@ -352,90 +342,68 @@ std::string format(const ModelFileData& d, std::string_view what) {
 }
 
 // ------------------------------------------------------------------------------------------
-// Reading
+// Reading: the spec checks the structure, kinds and keys; the shapes that tie one field to
+// another are checked here, on the validated document, at the positions of its nodes.
 // ------------------------------------------------------------------------------------------
 
-class Reader {
- public:
-  explicit Reader(std::string_view source) : doc_(source, kKeys) {}
-
-  ModelFileData read(std::string_view text);
-
- private:
-  /// A list of rows of `columns` numbers each; `set` >= 0: the list is that inducing set.
-  Mat matrix(std::string_view field, const YAML::Node& node, Index columns, std::string_view reason, int set) const {
-    return doc_.matrix(field, node, columns, reason, set >= 0 ? setText(static_cast<std::size_t>(set)) : std::string());
-  }
-  ModelOutputDiagnostics diagnosticsEntry(const YAML::Node& node, std::size_t i) const;
-  InducingTraining inducingTraining(const YAML::Node& node) const;
-
-  strict_yaml::Reader doc_;
-};
-
-ModelOutputDiagnostics Reader::diagnosticsEntry(const YAML::Node& node, std::size_t i) const {
-  const std::string entry = entryText(i);
-  const auto values = doc_.keyedValues("diagnostics", node, kDiagnosticsKeys, entry + ": ");
-
-  ModelOutputDiagnostics g;
-  const YAML::Node& output = values.find("output")->second;
-  if (!output.IsScalar()) throw InvalidArgument(doc_.at("diagnostics", output) + entry + ", output: expected a name");
-  g.output = output.Scalar();
-  for (const DiagnosticsNumber& n : kDiagnosticsNumbers) {
-    g.*n.member = doc_.number("diagnostics", values.find(n.key)->second, [&] { return entry + ", " + std::string(n.key); });
-  }
-  g.iterations = doc_.wholeNumber("diagnostics", values.find("iterations")->second, entry + ", iterations");
-  g.status = doc_.text("diagnostics", values.find("status")->second, entry + ", status");
-  return g;
+std::vector<std::string> keysOf(const spec::Node& object) {
+  std::vector<std::string> keys;
+  for (const spec::Property& p : object.properties) keys.push_back(p.name);
+  return keys;
 }
 
-InducingTraining Reader::inducingTraining(const YAML::Node& node) const {
-  const auto values = doc_.keyedValues("inducing_training", node, kInducingTrainingKeys, "");
-  InducingTraining t;
-  t.objective_before = doc_.number("inducing_training", values.find("objective_before")->second, "objective_before");
-  t.objective_after = doc_.number("inducing_training", values.find("objective_after")->second, "objective_after");
-  t.iterations = doc_.wholeNumber("inducing_training", values.find("iterations")->second, "iterations");
-  t.evaluations = doc_.wholeNumber("inducing_training", values.find("evaluations")->second, "evaluations");
-  t.status = doc_.text("inducing_training", values.find("status")->second, "status");
-  return t;
+const spec::Node& propertySpec(const spec::Node& object, std::string_view key) {
+  for (const spec::Property& p : object.properties)
+    if (p.name == key) return *p.spec;
+  throw std::logic_error("model file spec: no key " + std::string(key));
 }
 
-ModelFileData Reader::read(std::string_view text) {
-  doc_.load(text);
-  const Where where = [this](std::string_view field, int entry, std::string_view key) {
-    return doc_.atField(field, entry, key);
+std::vector<std::string> namesOf(const YAML::Node& list) {
+  std::vector<std::string> names;
+  for (const YAML::Node& name : list) names.push_back(name.Scalar());
+  return names;
+}
+
+/// The data of a document validated against modelFileSpec, once its shapes are checked.
+ModelFileData dataOf(const std::string& source, const YAML::Node& root) {
+  const Where where = [&](std::string_view field, int entry, std::string_view key) {
+    return file_reading::atField(source, root, field, entry, key);
   };
   ModelFileData d;
-  d.inputs = doc_.names("inputs", doc_.require("inputs", " (the model's input names)"));
-  d.outputs = doc_.names("outputs", doc_.require("outputs", " (the model's output names)"));
+  d.inputs = namesOf(root["inputs"]);
+  d.outputs = namesOf(root["outputs"]);
   // Before the matrices, whose row lengths are checked against the numbers of names.
   checkNames(d.inputs, "inputs", "input", where);
   checkNames(d.outputs, "outputs", "output", where);
   const auto D = static_cast<Index>(d.inputs.size());
   const auto E = static_cast<Index>(d.outputs.size());
 
-  d.hyper_parameters = matrix("hyper_parameters", doc_.require("hyper_parameters", ""), E, "one per output", -1);
-  d.training_inputs = matrix("training_inputs", doc_.require("training_inputs", ""), D, "one per input", -1);
-  d.training_targets = matrix("training_targets", doc_.require("training_targets", ""), E, "one per output", -1);
-
-  const YAML::Node& inducing = doc_.require("inducing_inputs", " (use [] for a full GP)");
-  if (!inducing.IsSequence()) {
-    throw InvalidArgument(doc_.at("inducing_inputs", inducing) +
-                          "expected a list of sets of inducing inputs ([] for a full GP)");
-  }
-  for (const YAML::Node& set : inducing) {
-    const int s = position(d.inducing_inputs.size());
-    d.inducing_inputs.push_back(matrix("inducing_inputs", set, D, "one per input", s));
+  using file_reading::matrix;
+  d.hyper_parameters = matrix(source, "hyper_parameters", root["hyper_parameters"], E, "one per output");
+  d.training_inputs = matrix(source, "training_inputs", root["training_inputs"], D, "one per input");
+  d.training_targets = matrix(source, "training_targets", root["training_targets"], E, "one per output");
+  for (const YAML::Node& set : root["inducing_inputs"]) {
+    d.inducing_inputs.push_back(
+        matrix(source, "inducing_inputs", set, D, "one per input", setText(d.inducing_inputs.size())));
   }
 
-  if (const YAML::Node* seconds = doc_.find("training_seconds")) {
-    d.training_seconds = doc_.number("training_seconds", *seconds, [] { return std::string(); });
+  if (const YAML::Node seconds = root["training_seconds"]) d.training_seconds = spec::numberOf(seconds);
+  if (const YAML::Node t = root["inducing_training"]) {
+    d.inducing_training = InducingTraining{spec::numberOf(t["objective_before"]),
+                                           spec::numberOf(t["objective_after"]),
+                                           static_cast<long>(spec::wholeNumberOf(t["iterations"])),
+                                           static_cast<long>(spec::wholeNumberOf(t["evaluations"])),
+                                           t["status"].Scalar()};
   }
-  if (const YAML::Node* record = doc_.find("inducing_training")) d.inducing_training = inducingTraining(*record);
-  if (const YAML::Node* list = doc_.find("diagnostics")) {
-    if (!list->IsSequence()) {
-      throw InvalidArgument(doc_.at("diagnostics", *list) + "expected a list of entries, one per output");
+  if (const YAML::Node list = root["diagnostics"]) {
+    for (const YAML::Node& entry : list) {
+      ModelOutputDiagnostics g;
+      g.output = entry["output"].Scalar();
+      for (const DiagnosticsNumber& n : kDiagnosticsNumbers) g.*n.member = spec::numberOf(entry[std::string(n.key)]);
+      g.iterations = static_cast<long>(spec::wholeNumberOf(entry["iterations"]));
+      g.status = entry["status"].Scalar();
+      d.diagnostics.push_back(std::move(g));
     }
-    for (const YAML::Node& entry : *list) d.diagnostics.push_back(diagnosticsEntry(entry, d.diagnostics.size()));
   }
   checkData(d, where);
   return d;
@@ -450,12 +418,83 @@ void writeModelFile(const std::filesystem::path& path, const ModelFileData& data
 }
 
 ModelFileData parseModelYaml(std::string_view text, std::string_view sourceName) {
-  return Reader(sourceName).read(text);
+  const std::string source(sourceName);
+  const spec::Node& format = *modelFileSpec();
+  const YAML::Node root = file_reading::loadMapping(text, source, keysOf(format));
+  (void)spec::validate(root, format, source);
+  return dataOf(source, root);
 }
 
-std::span<const std::string_view> modelFileKeys() { return kKeys; }
-std::span<const std::string_view> modelDiagnosticsKeys() { return kDiagnosticsKeys; }
-std::span<const std::string_view> modelInducingTrainingKeys() { return kInducingTrainingKeys; }
+std::vector<std::string> modelFileKeys() { return keysOf(*modelFileSpec()); }
+std::vector<std::string> modelDiagnosticsKeys() {
+  return keysOf(*propertySpec(*modelFileSpec(), "diagnostics").items);
+}
+std::vector<std::string> modelInducingTrainingKeys() {
+  return keysOf(propertySpec(*modelFileSpec(), "inducing_training"));
+}
+
+spec::NodePtr modelFileSpec() {
+  using namespace spec;
+  static const NodePtr format = [] {
+    const auto names = [](std::string description, std::string one) {
+      return labelled("entry", expecting("a list of at least one name",
+                                         array(std::move(description), expecting("a name", string(std::move(one))), 1)));
+    };
+    const auto status = [] { return expecting("a text", string("the optimiser's final status, e.g. Solve_Succeeded")); };
+    // Messages about an entry that is no mapping list what it should hold.
+    const auto record = [](std::string description, std::vector<Property> keys) {
+      const NodePtr fields = object(std::move(description), std::move(keys));
+      std::vector<std::string> names;
+      for (const Property& p : fields->properties) names.push_back(p.name);
+      return expecting("a mapping with the keys " + joinNames(names), fields);
+    };
+    const NodePtr diagnosticsEntry = record(
+        "how the training of one output's GP went",
+        {required("output", expecting("a name", string("the output's name, as at the same place in 'outputs'"))),
+         required("noise_std", number("exp(log noise std)")),
+         required("signal_std", number("exp(log signal std)")),
+         required("signal_to_noise", number("signal_std / noise_std")),
+         required("objective_before", number("the penalised negative log marginal likelihood before the optimisation")),
+         required("objective_after", number("the same after the optimisation")),
+         required("iterations", wholeNumber("the optimiser's iterations")),
+         required("status", status()),
+         required("seconds", number("the wall-clock time of this output's optimisation"))});
+    auto inducing = std::make_shared<Node>(*labelled(
+        "set", expecting("a list of sets of inducing inputs ([] for a full GP)",
+                         array("the FITC inducing inputs: [] for a full GP, 1 set shared by all outputs or one set "
+                               "per output, each m rows of D numbers",
+                               numberRows("a set of inducing inputs")))));
+    inducing->inPlace = true;
+    return object(
+        "a pilco dynamics model file: a trained GP model (hyper-parameters, training set, optional FITC inducing "
+        "inputs) with the diagnostics of its training",
+        {required("inputs", names("the model's input names: the dynamics inputs, then the controls", "an input name")),
+         required("outputs", names("the model's output names, the predicted variables", "an output name")),
+         required("hyper_parameters", numberRows("D + 2 rows of E numbers: the log length-scales, the log signal "
+                                                 "std and the log noise std, one column per output")),
+         required("training_inputs", numberRows("n rows of D numbers, one per training point")),
+         required("training_targets", numberRows("n rows of E numbers, one per training point")),
+         required("inducing_inputs", inducing),
+         optional("training_seconds", number("the total training time in seconds (0 when absent: unknown)")),
+         optional("inducing_training",
+                  record("FITC only: the optimisation of the inducing inputs (the FITC negative log evidence)",
+                         {required("objective_before", number("the objective before the optimisation")),
+                          required("objective_after", number("the objective after the optimisation")),
+                          required("iterations", wholeNumber("the optimiser's iterations")),
+                          required("evaluations", wholeNumber("the objective's evaluations")),
+                          required("status", status())})),
+         optional("diagnostics",
+                  labelled("entry", expecting("a list of entries, one per output",
+                                              array("[] or one entry per output, in the order of 'outputs'",
+                                                    diagnosticsEntry))))});
+  }();
+  return format;
+}
+
+std::string modelFileJsonSchema() {
+  return spec::toJsonSchema(*modelFileSpec(), "pilco dynamics model file",
+                            "https://pilco.invalid/schemas/model.schema.json");
+}
 
 ModelFileData readModelFile(const std::filesystem::path& path) { return parseModelYaml(readFile(path, kMaxModelFileBytes), path.string()); }
 

@@ -46,6 +46,10 @@
 // (number_text.hpp; -0.0 is written "-0.0"), so a file round-trips bit for bit. Writing and
 // reading take time linear in the size of the file.
 //
+// modelFileSpec() describes this layout once: the reader validates a file against it (keys,
+// kinds of values, numbers), then checks the shapes that tie fields together; it is also the
+// JSON Schema (`pilco schema --file model`, schemas/model.schema.json).
+//
 // Reading is strict; every problem is an InvalidArgument whose message starts with
 // "<source>:<line>:<column>:" (1-based) where the position is known, and names the field:
 //   "model.yaml:25:5: field 'training_inputs': row 12 has 5 numbers, expected 6 (one per input)"
@@ -63,12 +67,12 @@
 // inducing_training record without inducing inputs, or with unknown, duplicate or missing keys.
 #include <filesystem>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "pilco/core/types.hpp"
+#include "pilco/io/spec.hpp"
 
 namespace pilco {
 
@@ -120,10 +124,18 @@ void writeModelFile(const std::filesystem::path& path, const ModelFileData& data
 /// the file cannot be read.
 [[nodiscard]] ModelFileData readModelFile(const std::filesystem::path& path);
 
+/// What a model file may contain: the one description that reads it (spec::validate checks the
+/// structure, kinds and keys; the reader then checks the shapes above that tie fields together)
+/// and gives its JSON Schema.
+[[nodiscard]] spec::NodePtr modelFileSpec();
+
+/// The JSON Schema of model files (`pilco schema --file model`, schemas/model.schema.json).
+[[nodiscard]] std::string modelFileJsonSchema();
+
 /// The keys of a model file, of a diagnostics entry and of the inducing-inputs record, as the
-/// reader knows them (for documentation and its checks).
-[[nodiscard]] std::span<const std::string_view> modelFileKeys();
-[[nodiscard]] std::span<const std::string_view> modelDiagnosticsKeys();
-[[nodiscard]] std::span<const std::string_view> modelInducingTrainingKeys();
+/// spec lists them (for documentation and its checks).
+[[nodiscard]] std::vector<std::string> modelFileKeys();
+[[nodiscard]] std::vector<std::string> modelDiagnosticsKeys();
+[[nodiscard]] std::vector<std::string> modelInducingTrainingKeys();
 
 }  // namespace pilco

@@ -11,8 +11,9 @@
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
 #include "pilco/io/number_text.hpp"
-#include "pilco/io/internal/strict_yaml.hpp"
+#include "pilco/io/internal/file_reading.hpp"
 #include "pilco/io/internal/yaml_text.hpp"
+#include "pilco/io/spec.hpp"
 #include "pilco/io/trajectory_file.hpp"
 
 namespace pilco {
@@ -21,10 +22,10 @@ namespace {
 /// The keys every policy file has, before its type's own.
 constexpr std::array<std::string_view, 3> kCommonKeys = {"type", "inputs", "max_control"};
 
-using strict_yaml::count;
-using strict_yaml::entryText;
-using strict_yaml::inQuotes;
-using strict_yaml::rowText;
+using file_reading::count;
+using file_reading::entryText;
+using file_reading::inQuotes;
+using file_reading::rowText;
 
 /// The start of a message about `field`; `entry` >= 0 points at that row or entry of the
 /// field's list (used for the position in a file), -1 at the field as a whole.
@@ -224,67 +225,42 @@ std::string format(const PolicyFileData& d, PolicyFileLayouts layouts, std::stri
 // Reading
 // ------------------------------------------------------------------------------------------
 
-std::vector<std::string_view> keyViews(PolicyFileLayouts layouts) {
-  std::vector<std::string_view> keys(kCommonKeys.begin(), kCommonKeys.end());
+std::vector<std::string> keyList(PolicyFileLayouts layouts) {
+  std::vector<std::string> keys(kCommonKeys.begin(), kCommonKeys.end());
   for (const PolicyFileLayout* l : sortedLayouts(layouts))
     for (const PolicyFileField& f : l->fields)
       if (std::find(keys.begin(), keys.end(), f.key) == keys.end()) keys.push_back(f.key);
   return keys;
 }
 
-class Reader {
- public:
-  Reader(std::string_view source, PolicyFileLayouts layouts)
-      : layouts_(layouts), keys_(keyViews(layouts)), doc_(source, keys_) {}
-
-  PolicyFileData read(std::string_view text);
-
- private:
-  PolicyFileLayouts layouts_;
-  std::vector<std::string_view> keys_;  // views into the layouts and kCommonKeys; before doc_
-  strict_yaml::Reader doc_;
-};
-
-PolicyFileData Reader::read(std::string_view text) {
-  doc_.load(text);
+/// The data of a document validated against policyFileSpec(layouts), once the extents of its
+/// type's layout are checked, at the positions of the offending values.
+PolicyFileData dataOf(const std::string& source, const YAML::Node& root, PolicyFileLayouts layouts) {
   PolicyFileData d;
-  const std::string choices = typeChoices(layouts_);
-  const YAML::Node& type = doc_.require("type", " (" + choices + ")");
-  const PolicyFileLayout* layout = type.IsScalar() ? findLayout(layouts_, type.Scalar()) : nullptr;
-  if (layout == nullptr) {
-    throw InvalidArgument(doc_.at("type", type) + "expected " + choices +
-                          (type.IsScalar() ? ", got " + inQuotes(type.Scalar()) : std::string()));
-  }
-  d.type = type.Scalar();
-  for (const auto& [key, entry] : doc_.fields()) {
-    const bool common = std::find(kCommonKeys.begin(), kCommonKeys.end(), key) != kCommonKeys.end();
-    if (!common && !isFieldOf(*layout, key)) {
-      throw InvalidArgument(doc_.at(entry.first.Mark()) + "key " + inQuotes(key) + " is not allowed for type " +
-                            inQuotes(d.type));
-    }
-  }
-
-  const Where where = [this](std::string_view field, int entry) { return doc_.atField(field, entry); };
-  d.inputs = doc_.names("inputs", doc_.require("inputs", ""));
+  d.type = root["type"].Scalar();
+  const PolicyFileLayout& layout = *findLayout(layouts, d.type);  // the spec knows only these types
+  const Where where = [&](std::string_view field, int entry) {
+    return file_reading::atField(source, root, field, entry);
+  };
+  for (const YAML::Node& name : root["inputs"]) d.inputs.push_back(name.Scalar());
   // Before the matrices, whose row lengths are checked against the number of inputs.
   checkInputs(d.inputs, where);
-  d.max_control = doc_.vector("max_control", doc_.require("max_control", " (use [] for an unsquashed policy)"));
+  d.max_control = file_reading::vector(root["max_control"]);
   const auto D = static_cast<Index>(d.inputs.size());
-  const std::string forType = " (required for type " + inQuotes(d.type) + ")";
-  for (const PolicyFileField& field : layout->fields) {
-    const YAML::Node& node = doc_.require(field.key, forType);
+  for (const PolicyFileField& field : layout.fields) {
+    const YAML::Node node = root[field.key];
     if (field.numbers) {
-      d.parameters[field.key] = doc_.vector(field.key, node);
+      d.parameters[field.key] = file_reading::vector(node);
       continue;
     }
-    // The row length is checked while parsing where it is known by now (the inputs, or an
-    // earlier parameter with rows); otherwise the rows must agree with the first.
+    // The row length is checked here where it is known by now (the inputs, or an earlier
+    // parameter with rows); otherwise the rows must agree with the first.
     Index columns = expectedSize(field.columns, d, D);
     if (field.columns.rule != PolicyFileExtent::Rule::Inputs && columns == 0) columns = -1;
     d.parameters[field.key] =
-        doc_.matrix(field.key, node, columns, columns >= 0 ? reasonText(field.columns, D) : std::string());
+        file_reading::matrix(source, field.key, node, columns, columns >= 0 ? reasonText(field.columns, D) : "");
   }
-  checkData(d, layouts_, where);
+  checkData(d, layouts, where);
   return d;
 }
 
@@ -305,12 +281,35 @@ void writePolicyFile(const std::filesystem::path& path, const PolicyFileData& da
 }
 
 PolicyFileData parsePolicyYaml(std::string_view text, std::string_view sourceName, PolicyFileLayouts layouts) {
-  return Reader(sourceName, layouts).read(text);
+  const std::string source(sourceName);
+  const YAML::Node root = file_reading::loadMapping(text, source, keyList(layouts));
+  (void)spec::validate(root, *policyFileSpec(layouts), source);
+  return dataOf(source, root, layouts);
 }
 
-std::vector<std::string> policyFileKeys(PolicyFileLayouts layouts) {
-  const auto views = keyViews(layouts);
-  return {views.begin(), views.end()};
+std::vector<std::string> policyFileKeys(PolicyFileLayouts layouts) { return keyList(layouts); }
+
+spec::NodePtr policyFileSpec(PolicyFileLayouts layouts, const std::function<std::string(const PolicyFileLayout&)>& describe) {
+  std::vector<std::pair<std::string, spec::NodePtr>> types;
+  for (const PolicyFileLayout* layout : sortedLayouts(layouts)) {
+    std::vector<spec::Property> keys{
+        spec::required("inputs", spec::labelled("entry", spec::expecting("a list of at least one name",
+                                                                         spec::array("the policy's input variables, in "
+                                                                                     "order (the scenario's "
+                                                                                     "indices.policy_inputs)",
+                                                                                     spec::expecting("a name",
+                                                                                                     spec::string("an input name")),
+                                                                                     1)))),
+        spec::required("max_control", spec::numberList("squashing amplitudes, one per control output; [] for an "
+                                                       "unsquashed policy",
+                                                       spec::Range{0.0, {}, true}))};
+    for (const PolicyFileField& f : layout->fields) {
+      keys.push_back(spec::required(f.key, f.numbers ? spec::numberList(f.description) : spec::numberRows(f.description)));
+    }
+    types.emplace_back(layout->type, spec::object(describe ? describe(*layout) : std::string(), std::move(keys)));
+  }
+  return spec::choice("a pilco policy file: the policy type, its inputs and control limits, and the type's parameters",
+                      std::move(types));
 }
 
 PolicyFileData readPolicyFile(const std::filesystem::path& path, PolicyFileLayouts layouts) {

@@ -43,6 +43,7 @@
 // centres rows, log_hyper rows != D + 2, log_hyper columns != targets columns, no rows at all)
 // and max_control entries that are not positive.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <span>
 #include <string>
@@ -50,6 +51,7 @@
 #include <vector>
 
 #include "pilco/core/types.hpp"
+#include "pilco/io/spec.hpp"
 
 namespace pilco {
 
@@ -123,5 +125,12 @@ void writePolicyFile(const std::filesystem::path& path, const PolicyFileData& da
 /// The keys of a policy file, as the reader knows them: the common ones, then each layout's
 /// (the types in alphabetical order).
 [[nodiscard]] std::vector<std::string> policyFileKeys(PolicyFileLayouts layouts);
+
+/// What a policy file of these layouts may contain: a choice of the types (in alphabetical
+/// order), each with the common keys and its own. The reader validates against it (the spec
+/// checks keys and kinds, the reader then the layouts' extents); `describe` gives each type's
+/// description for the JSON Schema (none without it).
+[[nodiscard]] spec::NodePtr policyFileSpec(PolicyFileLayouts layouts,
+                                           const std::function<std::string(const PolicyFileLayout&)>& describe = {});
 
 }  // namespace pilco

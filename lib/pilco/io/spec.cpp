@@ -28,14 +28,39 @@ std::shared_ptr<Node> make(Kind kind, std::string description) {
   return node;
 }
 
-std::string fieldName(const std::string& path) {
-  return path.empty() ? std::string("the top level") : "field '" + path + "'";
+/// Where a value sits: the field ("a.b", "a[2]") and, below an array with an item label, its
+/// place inside that field ("row 2, entry 3"), which messages give after the field's name.
+struct Path {
+  std::string field;
+  std::string position;
+};
+
+Path member(const Path& path, const std::string& name) {
+  if (!path.position.empty()) return {path.field, path.position + ", " + name};
+  return {path.field.empty() ? name : path.field + "." + name, {}};
 }
 
-[[noreturn]] void fail(const std::string& source, const YAML::Mark& mark, const std::string& path,
+Path item(const Path& path, const Node& array, std::size_t i) {
+  const std::string index = std::to_string(i);
+  if (!array.itemLabel.empty()) {
+    const std::string place = array.itemLabel + " " + std::to_string(i + 1);
+    return {path.field, path.position.empty() ? place : path.position + ", " + place};
+  }
+  if (!path.position.empty()) return {path.field, path.position + "[" + index + "]"};
+  return {path.field + "[" + index + "]", {}};
+}
+
+std::string fieldName(const Path& path) {
+  if (path.field.empty()) return "the top level";
+  return "field '" + path.field + "'" + (path.position.empty() ? "" : ": " + path.position);
+}
+
+[[noreturn]] void fail(const std::string& source, const YAML::Mark& mark, const Path& path,
                        const std::string& message) {
   throw InputError(location(source, mark) + ": " + fieldName(path) + ": " + message);
 }
+
+YAML::Node validateAt(const YAML::Node& input, const Node& spec, const std::string& source, const Path& path);
 
 std::string join(const std::vector<std::string>& items, const std::string& separator) {
   std::string out;
@@ -116,7 +141,7 @@ bool inRange(double v, const Range& r) {
 }
 
 YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::string& source,
-                          const std::string& path) {
+                          const Path& path) {
   const auto bad = [&](const std::string& what) {
     throw InputError(location(source, input.Mark()) + ": " + fieldName(path) + ": expected " +
                      expected(spec) + ", got " + what);
@@ -133,6 +158,16 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
         std::uint64_t value = 0;
         const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
         if (ec != std::errc() || end != t.data() + t.size()) bad("'" + t + "', too large");
+        return YAML::Node(t);
+      }
+      if (spec.signed64) {
+        if (const std::string form = yamlScalarFormProblem(input, YamlScalarType::integer); !form.empty()) bad(form);
+        const std::string& t = input.Scalar();
+        if (hasLeadingZero(t)) fail(source, input.Mark(), path, leadingZeroText(t));
+        long long value = 0;
+        const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+        if (ec == std::errc::result_out_of_range) bad("'" + t + "', out of range");
+        if (ec != std::errc() || end != t.data() + t.size()) bad(describeValue(input));
         return YAML::Node(t);
       }
       const std::string form = yamlScalarFormProblem(
@@ -190,7 +225,7 @@ YAML::Node validateScalar(const YAML::Node& input, const Node& spec, const std::
 }
 
 YAML::Node validateObject(const YAML::Node& input, const Node& spec, const std::string& source,
-                          const std::string& path) {
+                          const Path& path) {
   if (!input.IsMap()) {
     fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
   }
@@ -200,7 +235,7 @@ YAML::Node validateObject(const YAML::Node& input, const Node& spec, const std::
   for (const auto& entry : input) {
     const YAML::Node key = entry.first;
     const std::string name = key.IsScalar() ? key.Scalar() : std::string("?");
-    const std::string keyPath = path.empty() ? name : path + "." + name;
+    const Path keyPath = member(path, name);
     if (!key.IsScalar()) fail(source, key.Mark(), path, "keys must be plain names");
     if (!seen.insert(name).second) fail(source, key.Mark(), keyPath, "appears twice");
     if (std::find(known.begin(), known.end(), name) == known.end()) {
@@ -210,14 +245,14 @@ YAML::Node validateObject(const YAML::Node& input, const Node& spec, const std::
   }
   YAML::Node out(YAML::NodeType::Map);
   for (const auto& p : spec.properties) {
-    const std::string childPath = path.empty() ? p.name : path + "." + p.name;
+    const Path childPath = member(path, p.name);
     const YAML::Node child = input[p.name];
     if (child.IsDefined()) {
       if (child.IsNull()) {
         fail(source, child.Mark(), childPath,
              "expected " + expected(*p.spec) + ", got an empty value");
       }
-      out[p.name] = validate(child, *p.spec, source, childPath);
+      out[p.name] = validateAt(child, *p.spec, source, childPath);
     } else if (p.spec->defaultValue) {
       out[p.name] = YAML::Clone(*p.spec->defaultValue);
     } else if (p.required) {
@@ -375,6 +410,10 @@ Json schemaOf(const Node& spec) {
       if (r.min) out.emplace_back(r.exclusiveMin ? "exclusiveMinimum" : "minimum", Json{Raw{formatShortest(*r.min)}});
       if (r.max) out.emplace_back(r.exclusiveMax ? "exclusiveMaximum" : "maximum", Json{Raw{formatShortest(*r.max)}});
       if (spec.unsigned64) out.emplace_back("maximum", Json{Raw{"18446744073709551615"}});
+      if (spec.signed64) {
+        out.emplace_back("minimum", Json{Raw{"-9223372036854775808"}});
+        out.emplace_back("maximum", Json{Raw{"9223372036854775807"}});
+      }
       withDefault();
       return {out};
     }
@@ -542,6 +581,26 @@ NodePtr matrix(std::string description, std::optional<YAML::Node> def) {
                std::move(def));
 }
 
+NodePtr numberList(std::string description, Range range) {
+  auto n = std::make_shared<Node>(*labelled("entry", numbers(std::move(description), range)));
+  n->inPlace = true;
+  n->expectation = "a list of numbers";
+  return n;
+}
+
+NodePtr numberRows(std::string description) {
+  auto n = std::make_shared<Node>(*labelled("row", array(std::move(description), numberList("a row"))));
+  n->inPlace = true;
+  n->expectation = "a list of rows, each a list of numbers";
+  return n;
+}
+
+NodePtr labelled(std::string label, NodePtr array) {
+  auto n = std::make_shared<Node>(*array);
+  n->itemLabel = std::move(label);
+  return n;
+}
+
 NodePtr object(std::string description, std::vector<Property> properties) {
   auto n = make(Kind::Object, std::move(description));
   n->properties = std::move(properties);
@@ -596,6 +655,13 @@ NodePtr seed(std::string description) {
   return n;
 }
 
+NodePtr wholeNumber(std::string description) {
+  auto n = make(Kind::Integer, std::move(description));
+  n->signed64 = true;
+  n->expectation = "a whole number";
+  return n;
+}
+
 NodePtr expecting(std::string expectation, NodePtr node) {
   auto n = std::make_shared<Node>(*node);
   n->expectation = std::move(expectation);
@@ -609,6 +675,22 @@ Eigen::VectorXd vectorOf(const YAML::Node& list) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(list.size()));
   for (std::size_t i = 0; i < list.size(); ++i) v(static_cast<Eigen::Index>(i)) = list[i].as<double>();
   return v;
+}
+
+double numberOf(const YAML::Node& number) {
+  const auto value = parseDouble(number);
+  if (!value) throw std::logic_error("spec::numberOf: '" + number.Scalar() + "' was not validated as a number");
+  return *value;
+}
+
+long long wholeNumberOf(const YAML::Node& number) {
+  const std::string& t = number.Scalar();
+  long long value = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (ec != std::errc() || end != t.data() + t.size()) {
+    throw std::logic_error("spec::wholeNumberOf: '" + t + "' was not validated as a whole number");
+  }
+  return value;
 }
 
 std::string joinNames(const std::vector<std::string>& names) { return join(names, ", "); }
@@ -658,12 +740,53 @@ std::string expected(const Node& spec) {
   return "a value";
 }
 
-YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string& source,
-                    const std::string& path) {
+namespace {
+
+/// A number validateScalar accepts as is, told without building any text; anything else goes
+/// through validateScalar, which accepts it or says why not.
+bool isPlainNumber(const YAML::Node& node, const Node& spec) {
+  if (spec.kind != Kind::Number || !node.IsScalar() || node.Tag() != "?" || hasLeadingZero(node.Scalar())) {
+    return false;
+  }
+  const auto value = parseDouble(node);
+  return value && inRange(*value, spec.range);
+}
+
+/// The checks of validateAt on a list of numbers, or of lists of them, without building the
+/// effective value: large matrices stay cheap, and the caller keeps the input's marks.
+void checkInPlace(const YAML::Node& input, const Node& spec, const std::string& source, const Path& path) {
+  if (spec.kind != Kind::Array) {
+    if (!isPlainNumber(input, spec)) (void)validateScalar(input, spec, source, path);
+    return;
+  }
+  if (!input.IsSequence()) {
+    fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
+  }
+  const std::size_t n = input.size();
+  if ((spec.minItems && n < *spec.minItems) || (spec.maxItems && n > *spec.maxItems)) {
+    fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + std::to_string(n) + " items");
+  }
+  const Node& items = *spec.items;
+  std::size_t i = 0;
+  for (const YAML::Node& entry : input) {
+    if (entry.IsNull()) {
+      fail(source, entry.Mark(), item(path, spec, i), "expected " + expected(items) + ", got an empty value");
+    }
+    // Numbers are checked without their path, which is only spelled out for a message.
+    if (items.kind == Kind::Array || !isPlainNumber(entry, items)) checkInPlace(entry, items, source, item(path, spec, i));
+    ++i;
+  }
+}
+
+YAML::Node validateAt(const YAML::Node& input, const Node& spec, const std::string& source, const Path& path) {
   switch (spec.kind) {
     case Kind::Array: {
       if (!input.IsSequence()) {
         fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
+      }
+      if (spec.inPlace) {
+        checkInPlace(input, spec, source, path);
+        return input;
       }
       const std::size_t n = input.size();
       if ((spec.minItems && n < *spec.minItems) || (spec.maxItems && n > *spec.maxItems)) {
@@ -672,12 +795,12 @@ YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string
       }
       YAML::Node out(YAML::NodeType::Sequence);
       for (std::size_t i = 0; i < n; ++i) {
-        const YAML::Node item = input[i];
-        const std::string itemPath = path + "[" + std::to_string(i) + "]";
-        if (item.IsNull()) {
-          fail(source, item.Mark(), itemPath, "expected " + expected(*spec.items) + ", got an empty value");
+        const YAML::Node entry = input[i];
+        const Path itemPath = item(path, spec, i);
+        if (entry.IsNull()) {
+          fail(source, entry.Mark(), itemPath, "expected " + expected(*spec.items) + ", got an empty value");
         }
-        out.push_back(validate(item, *spec.items, source, itemPath));
+        out.push_back(validateAt(entry, *spec.items, source, itemPath));
       }
       return out;
     }
@@ -694,13 +817,13 @@ YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string
       for (const auto& entry : input) {
         const YAML::Node key = entry.first;
         if (!key.IsScalar() || key.Scalar().empty()) fail(source, key.Mark(), path, "keys must be plain names");
-        const std::string keyPath = path.empty() ? key.Scalar() : path + "." + key.Scalar();
+        const Path keyPath = member(path, key.Scalar());
         if (!seen.insert(key.Scalar()).second) fail(source, key.Mark(), keyPath, "appears twice");
         if (entry.second.IsNull()) {
           fail(source, entry.second.Mark().is_null() ? key.Mark() : entry.second.Mark(), keyPath,
                "expected " + expected(*spec.items) + ", got an empty value");
         }
-        out[key.Scalar()] = validate(entry.second, *spec.items, source, keyPath);
+        out[key.Scalar()] = validateAt(entry.second, *spec.items, source, keyPath);
       }
       return out;
     }
@@ -718,7 +841,7 @@ YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string
         }
       };
       for (const auto& option : spec.options) {
-        if (option->kind == Kind::Any || shapeOf(option->kind) == input.Type()) return validate(input, *option, source, path);
+        if (option->kind == Kind::Any || shapeOf(option->kind) == input.Type()) return validateAt(input, *option, source, path);
       }
       fail(source, input.Mark(), path, "expected " + expected(spec) + ", got " + describeValue(input));
     }
@@ -729,10 +852,13 @@ YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string
       const YAML::Node type = input["type"];
       std::vector<std::string> names;
       for (const auto& a : spec.alternatives) names.push_back(a.first);
-      const std::string typePath = path.empty() ? "type" : path + ".type";
-      if (!type.IsDefined() || !type.IsScalar()) {
+      const Path typePath = member(path, "type");
+      if (!type.IsDefined()) {
         fail(source, input.Mark(), typePath,
              "missing required field (the component type; one of: " + join(names, ", ") + ")");
+      }
+      if (!type.IsScalar()) {
+        fail(source, type.Mark(), typePath, "expected one of: " + join(names, ", ") + ", got " + describeValue(type));
       }
       for (const auto& [name, alternative] : spec.alternatives) {
         if (name == type.Scalar()) return validateObject(input, *alternative, source, path);
@@ -743,6 +869,13 @@ YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string
     }
     default: return validateScalar(input, spec, source, path);
   }
+}
+
+}  // namespace
+
+YAML::Node validate(const YAML::Node& input, const Node& spec, const std::string& source,
+                    const std::string& path) {
+  return validateAt(input, spec, source, Path{path, {}});
 }
 
 std::string jsonQuote(const std::string& text) { return quote(text); }

@@ -1,6 +1,7 @@
 #pragma once
-// A declarative description of what a file pilco reads may contain (scenario files, sweep
-// files): one tree of fields with types, bounds, defaults and descriptions. The same tree drives
+// A declarative description of what a file pilco reads may contain (scenario, sweep, policy
+// and model files): one tree of fields with types, bounds, defaults and descriptions. The same
+// tree drives
 //  * the strict reader (validate: unknown keys, missing required keys, wrong types and
 //    out-of-range values are errors naming file:line:column and the field path),
 //  * the effective document (validate also fills in every default, in the tree's order),
@@ -55,7 +56,15 @@ struct Node {
   std::vector<std::string> choices;        ///< strings: the allowed values (empty: any)
   bool safeName = false;                   ///< strings: only a name that is safe as a file name
   bool unsigned64 = false;                 ///< integers: any whole number from 0 to 2^64 - 1, kept as written
+  bool signed64 = false;                   ///< integers: any whole number from -2^63 to 2^63 - 1, kept as written
   NodePtr items;                           ///< arrays: the element; maps: every value
+  /// Arrays: messages name an item "<label> N" (from 1) after the field ("field 'a': row 2,
+  /// entry 3: ..."), not "a[1][2]"; empty: by index.
+  std::string itemLabel;
+  /// Arrays of numbers (or of such arrays, at any depth): checked in place and returned as the
+  /// input itself, marks included, instead of being rebuilt value by value, which would make
+  /// files of thousands of rows slow to read.
+  bool inPlace = false;
   std::optional<std::size_t> minItems, maxItems;  ///< arrays: items; maps: entries
   std::vector<Property> properties;        ///< objects: the allowed keys, in order
   /// Choice: an object whose "type" key selects one of these objects (each lists "type").
@@ -84,6 +93,12 @@ NodePtr numbers(std::string description, Range range = {}, std::optional<std::si
                 std::optional<YAML::Node> def = {});
 /// A list of rows of numbers (a matrix).
 NodePtr matrix(std::string description, std::optional<YAML::Node> def = {});
+/// A list of numbers whose items messages call "entry N", checked in place (large data).
+NodePtr numberList(std::string description, Range range = {});
+/// A list of rows of numbers, "row N, entry M" in messages, checked in place (large data).
+NodePtr numberRows(std::string description);
+/// `array` with its items called "<label> N" in messages.
+NodePtr labelled(std::string label, NodePtr array);
 NodePtr object(std::string description, std::vector<Property> properties);
 /// An object whose every field has a default, so the whole block may be omitted.
 NodePtr defaultedObject(std::string description, std::vector<Property> properties);
@@ -97,6 +112,8 @@ NodePtr any(std::string description);
 NodePtr oneOf(std::string description, std::vector<NodePtr> options);
 /// A seed: a whole number from 0 to 2^64 - 1.
 NodePtr seed(std::string description);
+/// A count such as an optimiser's iterations: any whole number of a 64-bit integer, exactly.
+NodePtr wholeNumber(std::string description);
 /// `node` with the text messages give for what it expects.
 NodePtr expecting(std::string expectation, NodePtr node);
 Property required(std::string name, NodePtr spec);
@@ -104,6 +121,11 @@ Property optional(std::string name, NodePtr spec);
 
 /// The numbers of a validated list node.
 Eigen::VectorXd vectorOf(const YAML::Node& list);
+/// The value of a number or integer as validate accepts it, in the input or in the effective
+/// document (exactly the double its text denotes).
+double numberOf(const YAML::Node& number);
+/// The value of a validated wholeNumber.
+long long wholeNumberOf(const YAML::Node& number);
 
 /// "a, b, c".
 std::string joinNames(const std::vector<std::string>& names);

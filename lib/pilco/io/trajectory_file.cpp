@@ -8,7 +8,7 @@
 
 #include "pilco/core/error.hpp"
 #include "pilco/io/atomic_file.hpp"
-#include "pilco/io/internal/strict_yaml.hpp"
+#include "pilco/io/internal/file_reading.hpp"
 #include "pilco/io/number_text.hpp"
 
 namespace pilco {
@@ -19,7 +19,7 @@ bool isColumnNameCharacter(char c) {
          c == '(' || c == ')' || c == '[' || c == ']' || c == '-';
 }
 
-using strict_yaml::inQuotes;
+using file_reading::inQuotes;
 
 /// Checks the names of a header; `where` prefixes the messages.
 void checkColumnNames(const std::vector<std::string_view>& names, const std::string& where) {
@@ -199,9 +199,9 @@ TrajectoryTable parseCsv(std::string_view text, std::string_view sourceName, Mis
     }
     const std::size_t expected = table.columns.size() + (indexColumn ? 1 : 0);
     if (fields.size() != expected) {
-      throw InvalidArgument(where + strict_yaml::count(fields.size(), "field") + ", expected " +
+      throw InvalidArgument(where + file_reading::count(fields.size(), "field") + ", expected " +
                             std::to_string(expected) + " (header has " +
-                            strict_yaml::count(expected, "column") + (indexColumn ? ", the first unnamed" : "") + ")");
+                            file_reading::count(expected, "column") + (indexColumn ? ", the first unnamed" : "") + ")");
     }
     if (indexColumn) fields.erase(fields.begin());
     for (std::size_t j = 0; j < fields.size(); ++j) {

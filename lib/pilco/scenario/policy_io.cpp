@@ -86,25 +86,8 @@ void writePolicy(const std::filesystem::path& path, const Scenario& scenario, co
 }
 
 spec::NodePtr policyFileSpec() {
-  std::vector<std::pair<std::string, spec::NodePtr>> types;
-  for (const auto& e : policies().entries()) {
-    const PolicyFileLayout& layout = e.extra.layout;
-    std::vector<spec::Property> keys{
-        spec::required("inputs", spec::array("the policy's input variables, in order (the scenario's "
-                                             "indices.policy_inputs)",
-                                             spec::string("an input name"), 1)),
-        spec::required("max_control", spec::numbers("squashing amplitudes, one per control output; [] "
-                                                    "for an unsquashed policy",
-                                                    spec::Range{0.0, {}, true}))};
-    for (const PolicyFileField& f : layout.fields) {
-      keys.push_back(spec::required(f.key, f.numbers ? spec::numbers(f.description) : spec::matrix(f.description)));
-    }
-    auto section = spec::object(e.description, std::move(keys));
-    types.emplace_back(layout.type, section);
-  }
-  return spec::choice("a pilco policy file: the policy type, its inputs and control limits, and the "
-                      "type's parameters",
-                      std::move(types));
+  return policyFileSpec(policyFileLayouts(),
+                        [](const PolicyFileLayout& layout) { return policies().lookup(layout.type)->description; });
 }
 
 std::string policyFileJsonSchema() {

@@ -27,8 +27,9 @@ std::unique_ptr<Policy> readPolicy(const Scenario& scenario, const std::filesyst
 /// policyFileData written atomically to `path`.
 void writePolicy(const std::filesystem::path& path, const Scenario& scenario, const Policy& policy);
 
-/// The structure of policy files as a spec, from the registered types' layouts (the keys,
-/// their kinds and descriptions; the extents between keys only the reader checks).
+/// The structure of policy files as a spec: the one the reader validates against, from the
+/// registered types' layouts, with the registry entries' descriptions (the extents between
+/// keys only the reader checks).
 spec::NodePtr policyFileSpec();
 
 /// policyFileSpec as a JSON Schema (schemas/policy.schema.json).

@@ -359,17 +359,18 @@ TEST_CASE("the inducing inputs' training record is read and checked", "[io][mode
                     Catch::Contains("field 'inducing_training': given for a full GP"));
   std::string unknown = record;
   unknown.replace(unknown.find("evaluations"), 11, "evals");
-  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), unknown)), Catch::Contains("unknown key 'evals'"));
+  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), unknown)), Catch::Contains("field 'inducing_training.evals': unknown field"));
   std::string missing = record;
   missing.erase(missing.find(", iterations: 307"), 17);
-  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), missing)), Catch::Contains("missing key 'iterations'"));
+  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), missing)), Catch::Contains("field 'inducing_training.iterations': missing required field"));
   std::string negative = record;
   negative.replace(negative.find("325"), 3, "-1");
   CHECK_THROWS_WITH(parse(withExtra(sharedLines(), negative)),
                     Catch::Contains("field 'inducing_training': evaluations: -1 is negative"));
   std::string notFinite = record;
   notFinite.replace(notFinite.find("-3239.75"), 8, ".nan");
-  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), notFinite)), Catch::Contains("numbers must be finite"));
+  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), notFinite)),
+                    Catch::Contains("field 'inducing_training.objective_after': expected a number, got '.nan'"));
 }
 
 TEST_CASE("any YAML spelling of the model is read, keys in any order", "[io][model_file]") {
@@ -479,109 +480,116 @@ TEST_CASE("the model reader rejects inconsistent shapes across fields", "[io][mo
 
 TEST_CASE("the model reader rejects unknown, duplicate and missing keys", "[io][model_file]") {
   REQUIRE_THROWS_MATCHES(parse(withExtra(fullLines(), "colour: blue")), InvalidArgument,
-                         Message("model.yaml:23:1: unknown key 'colour' (known keys: inputs, outputs, "
+                         Message("model.yaml:23:1: field 'colour': unknown field; allowed here: inputs, outputs, "
                                  "hyper_parameters, training_inputs, training_targets, inducing_inputs, "
-                                 "training_seconds, inducing_training, diagnostics)"));
+                                 "training_seconds, inducing_training, diagnostics"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(fullLines(), "training_seconds: 2")), InvalidArgument,
-                         Message("model.yaml:23:1: duplicate key 'training_seconds'"));
+                         Message("model.yaml:23:1: field 'training_seconds': appears twice"));
   REQUIRE_THROWS_MATCHES(parse(without(fullLines(), 2, 2)), InvalidArgument,
-                         Message("model.yaml: missing key 'inputs' (the model's input names)"));
+                         Message("model.yaml:2:1: field 'inputs': missing required field (the model's input names: "
+                                 "the dynamics inputs, then the controls; a list of at least one name)"));
   REQUIRE_THROWS_MATCHES(parse(without(fullLines(), 3, 3)), InvalidArgument,
-                         Message("model.yaml: missing key 'outputs' (the model's output names)"));
+                         Message("model.yaml:2:1: field 'outputs': missing required field (the model's output "
+                                 "names, the predicted variables; a list of at least one name)"));
   REQUIRE_THROWS_MATCHES(parse(without(fullLines(), 4, 9)), InvalidArgument,
-                         Message("model.yaml: missing key 'hyper_parameters'"));
+                         MessageContains("model.yaml:2:1: field 'hyper_parameters': missing required field (D + 2 "
+                                         "rows of E numbers"));
   REQUIRE_THROWS_MATCHES(parse(without(fullLines(), 10, 13)), InvalidArgument,
-                         Message("model.yaml: missing key 'training_inputs'"));
+                         Message("model.yaml:2:1: field 'training_inputs': missing required field (n rows of D "
+                                 "numbers, one per training point; a list of rows, each a list of numbers)"));
   REQUIRE_THROWS_MATCHES(parse(without(fullLines(), 14, 17)), InvalidArgument,
-                         Message("model.yaml: missing key 'training_targets'"));
+                         Message("model.yaml:2:1: field 'training_targets': missing required field (n rows of E "
+                                 "numbers, one per training point; a list of rows, each a list of numbers)"));
   REQUIRE_THROWS_MATCHES(parse(without(fullLines(), 18, 18)), InvalidArgument,
-                         Message("model.yaml: missing key 'inducing_inputs' (use [] for a full GP)"));
+                         MessageContains("model.yaml:2:1: field 'inducing_inputs': missing required field (the "
+                                         "FITC inducing inputs: [] for a full GP"));
 
   const std::string& line = kDiagnosticsX;
   std::string unknown = line;
   unknown.replace(unknown.find("status"), 6, "state");
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 21, unknown)), InvalidArgument,
                          Message("model.yaml:21:" + column(unknown, "state") +
-                                 ": field 'diagnostics': entry 1: unknown key 'state' (known keys: output, noise_std, "
-                                 "signal_std, signal_to_noise, objective_before, objective_after, iterations, "
-                                 "status, seconds)"));
+                                 ": field 'diagnostics': entry 1, state: unknown field (did you mean 'status'?); "
+                                 "allowed here: output, noise_std, signal_std, signal_to_noise, objective_before, "
+                                 "objective_after, iterations, status, seconds"));
   std::string duplicate = line;
   duplicate.replace(duplicate.find("seconds"), 7, "noise_std");
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 21, duplicate)), InvalidArgument,
                          Message("model.yaml:21:" + std::to_string(duplicate.rfind("noise_std") + 1) +
-                                 ": field 'diagnostics': entry 1: duplicate key 'noise_std'"));
+                                 ": field 'diagnostics': entry 1, noise_std: appears twice"));
   std::string missing = line;
   missing.erase(missing.find(", iterations: 42"), 16);
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 21, missing)), InvalidArgument,
-                         Message("model.yaml:21:5: field 'diagnostics': entry 1: missing key 'iterations'"));
+                         Message("model.yaml:21:5: field 'diagnostics': entry 1, iterations: missing required field (the "
+                                 "optimiser's iterations; a whole number)"));
 }
 
 TEST_CASE("the model reader rejects values of the wrong kind", "[io][model_file]") {
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 2, "inputs: x")), InvalidArgument,
-                         Message("model.yaml:2:9: field 'inputs': expected a list of names"));
+                         Message("model.yaml:2:9: field 'inputs': expected a list of at least one name, got 'x'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 3, "outputs: [x, [v]]")), InvalidArgument,
-                         Message("model.yaml:3:14: field 'outputs': entry 2: expected a name"));
+                         Message("model.yaml:3:14: field 'outputs': entry 2: expected a name, got a list"));
   REQUIRE_THROWS_MATCHES(parse(withLine(without(fullLines(), 5, 9), 4, "hyper_parameters: 3")), InvalidArgument,
                          Message("model.yaml:4:19: field 'hyper_parameters': expected a list of rows, each a "
-                                         "list of numbers"));
+                                 "list of numbers, got '3'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 11, "  - 7")), InvalidArgument,
-                         Message("model.yaml:11:5: field 'training_inputs': row 1: expected a list of numbers"));
+                         Message("model.yaml:11:5: field 'training_inputs': row 1: expected a list of numbers, got '7'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 15, "  - [0.1, \"0.2\"]")), InvalidArgument,
                          Message("model.yaml:15:11: field 'training_targets': row 1, entry 2: expected a number, got "
                                  "the quoted string '0.2'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 15, "  - [0.1, abc]")), InvalidArgument,
-                         Message("model.yaml:15:11: field 'training_targets': row 1, entry 2: 'abc' is not a number"));
+                         Message("model.yaml:15:11: field 'training_targets': row 1, entry 2: expected a number, got 'abc'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 15, "  - [[0.1], 0.2]")), InvalidArgument,
-                         Message("model.yaml:15:6: field 'training_targets': row 1, entry 1: expected a number"));
+                         Message("model.yaml:15:6: field 'training_targets': row 1, entry 1: expected a number, got a list"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 15, "  - [1e999, 0.2]")), InvalidArgument,
-                         Message("model.yaml:15:6: field 'training_targets': row 1, entry 1: '1e999' is out of the "
-                                 "range of double"));
+                         Message("model.yaml:15:6: field 'training_targets': row 1, entry 1: expected a number, got "
+                                 "'1e999'"));
 
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 18, "inducing_inputs: {a: 1}")), InvalidArgument,
                          Message("model.yaml:18:18: field 'inducing_inputs': expected a list of sets of inducing "
-                                 "inputs ([] for a full GP)"));
+                                 "inputs ([] for a full GP), got a mapping"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 18, "inducing_inputs:")), InvalidArgument,
                          MessageContains("field 'inducing_inputs': expected a list of sets of inducing inputs"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 18, "inducing_inputs: [5]")), InvalidArgument,
                          Message("model.yaml:18:19: field 'inducing_inputs': set 1: expected a list of rows, each a "
-                                 "list of numbers"));
+                                 "list of numbers, got '5'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 18, "inducing_inputs: [[5]]")), InvalidArgument,
                          Message("model.yaml:18:20: field 'inducing_inputs': set 1, row 1: expected a list of "
-                                 "numbers"));
+                                 "numbers, got '5'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(perOutputLines(), 24, "    - [-3, 3, x]")), InvalidArgument,
-                         Message("model.yaml:24:15: field 'inducing_inputs': set 2, row 2, entry 3: 'x' is not a "
-                                 "number"));
+                         Message("model.yaml:24:15: field 'inducing_inputs': set 2, row 2, entry 3: expected a "
+                                 "number, got 'x'"));
 
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 19, "training_seconds: [1]")), InvalidArgument,
-                         Message("model.yaml:19:19: field 'training_seconds': expected a number"));
+                         Message("model.yaml:19:19: field 'training_seconds': expected a number, got a list"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 19, "training_seconds: fast")), InvalidArgument,
-                         Message("model.yaml:19:19: field 'training_seconds': 'fast' is not a number"));
+                         Message("model.yaml:19:19: field 'training_seconds': expected a number, got 'fast'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 19, "training_seconds:")), InvalidArgument,
                          MessageContains("field 'training_seconds': expected a number"));
 
   REQUIRE_THROWS_MATCHES(parse(withLines(without(fullLines(), 21, 22), 20, {"diagnostics: 5"})), InvalidArgument,
-                         Message("model.yaml:20:14: field 'diagnostics': expected a list of entries, one per output"));
+                         Message("model.yaml:20:14: field 'diagnostics': expected a list of entries, one per output, got '5'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 21, "  - 5")), InvalidArgument,
                          Message("model.yaml:21:5: field 'diagnostics': entry 1: expected a mapping with the keys "
                                  "output, noise_std, signal_std, signal_to_noise, objective_before, objective_after, "
-                                 "iterations, status, seconds"));
+                                 "iterations, status, seconds, got '5'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 21, "  - {[a]: 1}")), InvalidArgument,
-                         Message("model.yaml:21:6: field 'diagnostics': entry 1: expected a key name"));
+                         Message("model.yaml:21:6: field 'diagnostics': entry 1: keys must be plain names"));
 
   // One value of the first diagnostics entry replaced: {original, replacement, text at the reported
   // column, message after "entry 1, "}.
   const std::vector<std::tuple<std::string, std::string, std::string, std::string>> cases = {
-      {"output: x", "output: [x]", "[x]", "output: expected a name"},
-      {"noise_std: 0.01", "noise_std: abc", "abc", "noise_std: 'abc' is not a number"},
+      {"output: x", "output: [x]", "[x]", "output: expected a name, got a list"},
+      {"noise_std: 0.01", "noise_std: abc", "abc", "noise_std: expected a number, got 'abc'"},
       {"signal_std: 2.5", "signal_std: '2.5'", "'2.5'", "signal_std: expected a number, got the quoted string '2.5'"},
-      {"iterations: 42", "iterations: 4.5", "4.5", "iterations: '4.5' is not a whole number"},
-      {"iterations: 42", "iterations: 1e3", "1e3", "iterations: '1e3' is not a whole number"},
+      {"iterations: 42", "iterations: 4.5", "4.5", "iterations: expected a whole number, got '4.5'"},
+      {"iterations: 42", "iterations: 1e3", "1e3", "iterations: expected a whole number, got '1e3'"},
       {"iterations: 42", "iterations: \"42\"", "\"42\"",
        "iterations: expected a whole number, got the quoted string '42'"},
-      {"iterations: 42", "iterations: [42]", "[42]", "iterations: expected a whole number"},
+      {"iterations: 42", "iterations: [42]", "[42]", "iterations: expected a whole number, got a list"},
       {"iterations: 42", "iterations: 99999999999999999999", "9999",
-       "iterations: '99999999999999999999' is out of range"},
-      {"status: Solve_Succeeded", "status: [ok]", "[ok]", "status: expected a text"},
+       "iterations: expected a whole number, got '99999999999999999999', out of range"},
+      {"status: Solve_Succeeded", "status: [ok]", "[ok]", "status: expected a text, got a list"},
   };
   for (const auto& [original, replacement, at, message] : cases) {
     INFO(replacement);
@@ -595,7 +603,7 @@ TEST_CASE("the model reader rejects values of the wrong kind", "[io][model_file]
 TEST_CASE("the model reader rejects non-finite numbers everywhere", "[io][model_file]") {
   for (const std::string bad : {".nan", ".NaN", ".inf", "-.Inf", "+.INF", "nan", "inf", "-infinity"}) {
     INFO(bad);
-    const std::string notAllowed = "'" + bad + "' is not allowed (numbers must be finite)";
+    const std::string notAllowed = "expected a number, got '" + bad + "'";
     REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 8, "  - [1, " + bad + "]")), InvalidArgument,
                            Message("model.yaml:8:9: field 'hyper_parameters': row 4, entry 2: " + notAllowed));
     REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 13, "  - [" + bad + ", -2, 0.25]")), InvalidArgument,
@@ -623,9 +631,9 @@ TEST_CASE("the model reader checks names, signs and statuses", "[io][model_file]
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 3, "outputs: [v, v]")), InvalidArgument,
                          Message("model.yaml:3:14: field 'outputs': entry 2: duplicate name 'v'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 3, "outputs: []")), InvalidArgument,
-                         Message("model.yaml:3:10: field 'outputs': at least one output is required"));
+                         Message("model.yaml:3:10: field 'outputs': expected a list of at least one name, got 0 items"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 2, "inputs: []")), InvalidArgument,
-                         Message("model.yaml:2:9: field 'inputs': at least one input is required"));
+                         Message("model.yaml:2:9: field 'inputs': expected a list of at least one name, got 0 items"));
   REQUIRE_THROWS_MATCHES(parse(withLine(fullLines(), 19, "training_seconds: -1")), InvalidArgument,
                          Message("model.yaml:19:19: field 'training_seconds': -1 is negative"));
 
@@ -671,7 +679,7 @@ TEST_CASE("the model reader rejects invalid YAML and documents that are not one 
   REQUIRE_THROWS_MATCHES(parse(join(fullLines()) + "---\n" + join(fullLines())), InvalidArgument,
                          MessageContains("a second YAML document; the file holds exactly one"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(fullLines(), "[a]: 1")), InvalidArgument,
-                         Message("model.yaml:23:1: expected a key name"));
+                         Message("model.yaml:23:1: the top level: keys must be plain names"));
 }
 
 TEST_CASE("the model writer rejects inconsistent or non-finite data", "[io][model_file]") {
@@ -787,4 +795,24 @@ TEST_CASE("readModelFile names the file in its messages and reports a missing fi
   REQUIRE_THROWS_MATCHES(readModelFile(dir / "m.yaml"), InvalidArgument,
                          Message((dir / "m.yaml").string() +
                                  ":12:5: field 'training_inputs': row 2 has 2 numbers, expected 3 (one per input)"));
+}
+
+TEST_CASE("the reader reads the seed corpus and refuses every broken model file", "[io][model_file]") {
+  // The same files the model schema's tests validate: what the schema accepts or rejects, the
+  // reader does too.
+  const fs::path data = fs::path(PILCO_REFERENCE_DIR).parent_path();
+  std::size_t good = 0;
+  for (const auto& entry : fs::directory_iterator(data.parent_path() / "fuzz" / "corpus" / "model_file")) {
+    INFO(entry.path().string());
+    CHECK_NOTHROW(readModelFile(entry.path()));
+    ++good;
+  }
+  CHECK(good >= 4);
+  std::size_t broken = 0;
+  for (const auto& entry : fs::directory_iterator(data / "broken_models")) {
+    INFO(entry.path().string());
+    REQUIRE_THROWS_MATCHES(readModelFile(entry.path()), InvalidArgument, MessageContains(entry.path().string() + ":"));
+    ++broken;
+  }
+  CHECK(broken >= 5);
 }

@@ -235,54 +235,63 @@ TEST_CASE("the reader rejects inconsistent row counts and lengths across fields"
 
 TEST_CASE("the reader rejects unknown, duplicate, missing and misplaced keys", "[io]") {
   REQUIRE_THROWS_MATCHES(parse(withExtra(rbfLines(), "colour: blue")), InvalidArgument,
-                         Message("policy.yaml:16:1: unknown key 'colour' (known keys: type, inputs, max_control, "
-                                 "weights, bias, centres, targets, log_hyper)"));
+                         Message("policy.yaml:16:1: field 'colour': unknown field; allowed here: type, inputs, "
+                                 "max_control, centres, targets, log_hyper"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(rbfLines(), "type: rbf")), InvalidArgument,
-                         Message("policy.yaml:16:1: duplicate key 'type'"));
+                         Message("policy.yaml:16:1: field 'type': appears twice"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(rbfLines(), "bias: [0]")), InvalidArgument,
-                         Message("policy.yaml:16:1: key 'bias' is not allowed for type 'rbf'"));
+                         Message("policy.yaml:16:1: field 'bias': unknown field; allowed here: type, inputs, "
+                                 "max_control, centres, targets, log_hyper"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(linearLines(), "centres: [[1, 2]]")), InvalidArgument,
-                         Message("policy.yaml:7:1: key 'centres' is not allowed for type 'linear'"));
+                         Message("policy.yaml:7:1: field 'centres': unknown field; allowed here: type, inputs, "
+                                 "max_control, weights, bias"));
   REQUIRE_THROWS_MATCHES(parse(without(rbfLines(), 8, 10)), InvalidArgument,
-                         Message("policy.yaml: missing key 'targets' (required for type 'rbf')"));
+                         Message("policy.yaml:2:1: field 'targets': missing required field (n rows of E numbers; a "
+                                 "list of rows, each a list of numbers)"));
   REQUIRE_THROWS_MATCHES(parse(without(linearLines(), 6, 6)), InvalidArgument,
-                         Message("policy.yaml: missing key 'bias' (required for type 'linear')"));
+                         Message("policy.yaml:1:1: field 'bias': missing required field (E numbers; a list of "
+                                 "numbers)"));
   REQUIRE_THROWS_MATCHES(parse(without(rbfLines(), 4, 4)), InvalidArgument,
-                         Message("policy.yaml: missing key 'max_control' (use [] for an unsquashed policy)"));
+                         Message("policy.yaml:2:1: field 'max_control': missing required field (squashing "
+                                 "amplitudes, one per control output; [] for an unsquashed policy; a list of "
+                                 "numbers)"));
   REQUIRE_THROWS_MATCHES(parse(without(rbfLines(), 3, 3)), InvalidArgument,
-                         Message("policy.yaml: missing key 'inputs'"));
+                         Message("policy.yaml:2:1: field 'inputs': missing required field (the policy's input "
+                                 "variables, in order (the scenario's indices.policy_inputs); a list of at least one "
+                                 "name)"));
   REQUIRE_THROWS_MATCHES(parse(without(rbfLines(), 2, 2)), InvalidArgument,
-                         Message("policy.yaml: missing key 'type' ('linear' or 'rbf')"));
+                         Message("policy.yaml:2:1: field 'type': missing required field (the component type; one "
+                                 "of: linear, rbf)"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 2, "type: tanh")), InvalidArgument,
-                         Message("policy.yaml:2:7: field 'type': expected 'linear' or 'rbf', got 'tanh'"));
+                         Message("policy.yaml:2:7: field 'type': unknown type 'tanh'; known types: linear, rbf"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 2, "type: [rbf]")), InvalidArgument,
-                         Message("policy.yaml:2:7: field 'type': expected 'linear' or 'rbf'"));
+                         Message("policy.yaml:2:7: field 'type': expected one of: linear, rbf, got a list"));
 }
 
 TEST_CASE("the reader rejects values of the wrong kind", "[io]") {
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 3, "inputs: x")), InvalidArgument,
-                         Message("policy.yaml:3:9: field 'inputs': expected a list of names"));
+                         Message("policy.yaml:3:9: field 'inputs': expected a list of at least one name, got 'x'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 3, "inputs: [x, [v]]")), InvalidArgument,
-                         Message("policy.yaml:3:13: field 'inputs': entry 2: expected a name"));
+                         Message("policy.yaml:3:13: field 'inputs': entry 2: expected a name, got a list"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control: 10")), InvalidArgument,
-                         Message("policy.yaml:4:14: field 'max_control': expected a list of numbers"));
+                         Message("policy.yaml:4:14: field 'max_control': expected a list of numbers, got '10'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control:")), InvalidArgument,
                          MessageContains("field 'max_control': expected a list of numbers"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control: [\"10\"]")), InvalidArgument,
-                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number, got the quoted "
-                                 "string '10'"));
+                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number > 0, got the "
+                                 "quoted string '10'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control: [[10]]")), InvalidArgument,
-                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number"));
+                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number > 0, got a list"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 6, "  - 7")), InvalidArgument,
-                         Message("policy.yaml:6:5: field 'centres': row 1: expected a list of numbers"));
+                         Message("policy.yaml:6:5: field 'centres': row 1: expected a list of numbers, got '7'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(without(rbfLines(), 6, 7), 5, "centres: {a: 1}")), InvalidArgument,
                          Message("policy.yaml:5:10: field 'centres': expected a list of rows, each a list of "
-                                 "numbers"));
+                                 "numbers, got a mapping"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 6, "  - [0.5, abc]")), InvalidArgument,
-                         Message("policy.yaml:6:11: field 'centres': row 1, entry 2: 'abc' is not a number"));
+                         Message("policy.yaml:6:11: field 'centres': row 1, entry 2: expected a number, got 'abc'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 6, "  - [0.5, 1e999]")), InvalidArgument,
-                         Message("policy.yaml:6:11: field 'centres': row 1, entry 2: '1e999' is out of the range of "
-                                 "double"));
+                         Message("policy.yaml:6:11: field 'centres': row 1, entry 2: expected a number, got "
+                                 "'1e999'"));
 }
 
 TEST_CASE("the reader reads numbers as they look: no leading zeros, tags respected", "[io]") {
@@ -290,7 +299,7 @@ TEST_CASE("the reader reads numbers as they look: no leading zeros, tags respect
                          Message("policy.yaml:4:15: field 'max_control': entry 1: '010' has a leading zero (octal "
                                  "to some YAML readers); write it without"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control: [!!str 10]")), InvalidArgument,
-                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number, got '10' "
+                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number > 0, got '10' "
                                  "tagged !!str"));
   CHECK(parse(withLine(rbfLines(), 4, "max_control: [!!float 10]")).max_control(0) == 10.0);
   CHECK(parse(withLine(rbfLines(), 4, "max_control: [0.5]")).max_control(0) == 0.5);
@@ -300,12 +309,11 @@ TEST_CASE("the reader rejects non-finite numbers", "[io]") {
   for (const std::string bad : {".nan", ".NaN", ".inf", "-.Inf", "+.INF", "nan", "inf", "-infinity"}) {
     INFO(bad);
     REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 9, "  - [" + bad + "]")), InvalidArgument,
-                           Message("policy.yaml:9:6: field 'targets': row 1, entry 1: '" + bad +
-                                   "' is not allowed (numbers must be finite)"));
+                           Message("policy.yaml:9:6: field 'targets': row 1, entry 1: expected a number, got '" +
+                                   bad + "'"));
   }
   REQUIRE_THROWS_MATCHES(parse(withLine(linearLines(), 6, "bias: [.nan]")), InvalidArgument,
-                         Message("policy.yaml:6:8: field 'bias': entry 1: '.nan' is not allowed (numbers must be "
-                                 "finite)"));
+                         Message("policy.yaml:6:8: field 'bias': entry 1: expected a number, got '.nan'"));
 }
 
 TEST_CASE("the reader checks the input names and the squashing amplitudes", "[io]") {
@@ -315,11 +323,11 @@ TEST_CASE("the reader checks the input names and the squashing amplitudes", "[io
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 3, "inputs: [x, x]")), InvalidArgument,
                          Message("policy.yaml:3:13: field 'inputs': entry 2: duplicate name 'x'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 3, "inputs: []")), InvalidArgument,
-                         Message("policy.yaml:3:9: field 'inputs': at least one input is required"));
+                         Message("policy.yaml:3:9: field 'inputs': expected a list of at least one name, got 0 items"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control: [0]")), InvalidArgument,
-                         Message("policy.yaml:4:15: field 'max_control': entry 1: 0 is not positive"));
+                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number > 0, got '0'"));
   REQUIRE_THROWS_MATCHES(parse(withLine(rbfLines(), 4, "max_control: [-3]")), InvalidArgument,
-                         Message("policy.yaml:4:15: field 'max_control': entry 1: -3 is not positive"));
+                         Message("policy.yaml:4:15: field 'max_control': entry 1: expected a number > 0, got '-3'"));
 }
 
 TEST_CASE("the reader rejects invalid YAML and documents that are not one mapping", "[io]") {
@@ -337,7 +345,7 @@ TEST_CASE("the reader rejects invalid YAML and documents that are not one mappin
   REQUIRE_THROWS_MATCHES(parse(join(rbfLines()) + "---\n" + join(rbfLines())), InvalidArgument,
                          MessageContains("a second YAML document; the file holds exactly one"));
   REQUIRE_THROWS_MATCHES(parse(withExtra(rbfLines(), "[a]: 1")), InvalidArgument,
-                         Message("policy.yaml:16:1: expected a key name"));
+                         Message("policy.yaml:16:1: the top level: keys must be plain names"));
 }
 
 TEST_CASE("the writer rejects inconsistent or non-finite data", "[io]") {
@@ -465,12 +473,13 @@ TEST_CASE("any declared layout is read and written: the type's keys, extents and
   REQUIRE_THROWS_MATCHES(formatPolicyYaml(bad, layouts), InvalidArgument,
                          Message("policy data: field 'centres': must be empty for type 'made_up'"));
   REQUIRE_THROWS_MATCHES(parsePolicyYaml(text + "bias: [1]\n", "p.yaml", layouts), InvalidArgument,
-                         Message("p.yaml:12:1: key 'bias' is not allowed for type 'made_up'"));
+                         Message("p.yaml:12:1: field 'bias': unknown field; allowed here: type, inputs, max_control, gain, "
+                                 "offset, table"));
   REQUIRE_THROWS_MATCHES(parsePolicyYaml("type: mlp\n", "p.yaml", layouts), InvalidArgument,
-                         Message("p.yaml:1:7: field 'type': expected 'linear', 'made_up' or 'rbf', got 'mlp'"));
+                         Message("p.yaml:1:7: field 'type': unknown type 'mlp'; known types: linear, made_up, rbf"));
   // The registered types alone do not know the made-up one.
   REQUIRE_THROWS_MATCHES(parsePolicyYaml(text, "p.yaml", policyFileLayouts()), InvalidArgument,
-                         MessageContains("unknown key 'gain'"));
+                         MessageContains("field 'type': unknown type 'made_up'; known types: linear, rbf"));
   const std::vector<std::string> keys = policyFileKeys(layouts);
   CHECK(keys == std::vector<std::string>{"type", "inputs", "max_control", "weights", "bias", "gain", "offset",
                                          "table", "centres", "targets", "log_hyper"});

@@ -21,3 +21,4 @@ training_targets:
   - [0.5, 0.12]
   - [-0.5, -0.12]
   - [0.4, 0.22]
+inducing_inputs: []

@@ -1,0 +1,16 @@
+# A model file with a key no model file has.
+inputs: [theta, u]
+outputs: [theta]
+hyper_parameters:
+  - [0.5]
+  - [1.0]
+  - [0.5]
+  - [-4.0]
+training_inputs:
+  - [0.0, 1.0]
+  - [0.5, -1.0]
+training_targets:
+  - [0.1]
+  - [-0.2]
+inducing_inputs: []
+colour: blue
