@@ -365,28 +365,65 @@ PairTerms directPairTerms(const ModelTerms& oa, const ModelTerms& ob, const Mat&
   return pt;
 }
 
+/// What the parameter Jacobian and its contraction both start from: the model's cached terms,
+/// the admitted input covariance, the inputs centred on the mean and each output's input terms,
+/// with the layout of the parameter vector [vec(hyp), vec(inputs), vec(targets)].
+struct AtInput {
+  const ModelCache* cache = nullptr;
+  Mat s;
+  Mat zeta;
+  std::vector<InputTerms> in;
+  Index D = 0, E = 0, n = 0;
+  Index inputCol0 = 0, targetCol0 = 0, size = 0;
+  [[nodiscard]] Index hypCol(Index row, Index a) const { return row + a * (D + 2); }
+};
+
+AtInput atInput(const GpModel& model, const Vec& m, const Mat& sIn) {
+  AtInput at;
+  at.cache = &modelCache(model);  // validates the model when it is new
+  requireVectorSize(m, model.inputDim(), "mean-only GP: input mean");
+  Mat repaired;
+  at.s = admitGaussian(m, sIn, "mean-only GP: input", repaired);
+  at.D = model.inputDim();
+  at.E = model.outputDim();
+  at.n = model.size();
+  at.inputCol0 = (at.D + 2) * at.E;
+  at.targetCol0 = at.inputCol0 + at.n * at.D;
+  at.size = at.targetCol0 + at.n * at.E;
+  at.zeta = model.inputs.rowwise() - m.transpose();
+  at.in.reserve(static_cast<std::size_t>(at.E));
+  for (const ModelTerms& o : at.cache->terms) at.in.push_back(inputTerms(o, at.zeta, at.s));
+  return at;
+}
+
+/// The columns of G (gradients with respect to beta) of S(a, b) and S(b, a): with
+/// S_ab = beta_a' Q_ab beta_b - M_a M_b, dS_ab / dbeta_a = Q_ab beta_b - q_a M_b.
+void setCovarianceGradients(const PairTerms& pt, const std::vector<InputTerms>& in, const Vec& M, Index D,
+                            Index a, Index b, std::vector<Mat>& G) {
+  const Vec& qa = in[static_cast<std::size_t>(a)].q;
+  const Vec& qb = in[static_cast<std::size_t>(b)].q;
+  if (a == b) {
+    G[static_cast<std::size_t>(a)].col(1 + D + a) = 2.0 * (pt.Qbb - qa * M(a));
+  } else {
+    G[static_cast<std::size_t>(a)].col(1 + D + b) = pt.Qbb - qa * M(b);
+    G[static_cast<std::size_t>(b)].col(1 + D + a) = pt.Qtba - qb * M(a);
+  }
+}
+
 }  // namespace
 
 GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Vec& m,
                                                   const Mat& sIn) {
-  const ModelCache& cache = modelCache(model);  // validates the model when it is new
-  requireVectorSize(m, model.inputDim(), "mean-only GP: input mean");
-  Mat repaired;
-  const Mat& s = admitGaussian(m, sIn, "mean-only GP: input", repaired);
+  const AtInput at = atInput(model, m, sIn);
+  const Mat& s = at.s;
+  const Mat& zeta = at.zeta;
+  const std::vector<InputTerms>& in = at.in;
+  const std::vector<ModelTerms>& terms = at.cache->terms;
+  GaussianMap g = at.cache->predictor->predict(m, s, Derivatives::Input);
 
-  GaussianMap g = cache.predictor->predict(m, s, Derivatives::Input);
-
-  const Index D = model.inputDim(), E = model.outputDim(), n = model.size();
-  const Index hypCols = (D + 2) * E, inputCol0 = hypCols, targetCol0 = hypCols + n * D;
-  const Index P = targetCol0 + n * E;
-  const auto hypCol = [&](Index row, Index a) { return row + a * (D + 2); };
+  const Index D = at.D, E = at.E, n = at.n, inputCol0 = at.inputCol0, targetCol0 = at.targetCol0, P = at.size;
+  const auto hypCol = [&](Index row, Index a) { return at.hypCol(row, a); };
   const Mat& X = model.inputs;
-  const Mat zeta = X.rowwise() - m.transpose();
-  const std::vector<ModelTerms>& terms = cache.terms;
-
-  std::vector<InputTerms> in;
-  in.reserve(static_cast<std::size_t>(E));
-  for (Index a = 0; a < E; ++a) in.push_back(inputTerms(terms[static_cast<std::size_t>(a)], zeta, s));
 
   Mat dMdp = Mat::Zero(E, P);
   Mat dSdp = Mat::Zero(E * E, P);
@@ -450,14 +487,7 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
       dSdp.row(a + b * E) = row;
       dSdp.row(b + a * E) = row;
 
-      const Vec& qa = in[static_cast<std::size_t>(a)].q;
-      const Vec& qb = in[static_cast<std::size_t>(b)].q;
-      if (a == b) {
-        G[static_cast<std::size_t>(a)].col(1 + D + a) = 2.0 * (pt.Qbb - qa * M(a));
-      } else {
-        G[static_cast<std::size_t>(a)].col(1 + D + b) = pt.Qbb - qa * M(b);
-        G[static_cast<std::size_t>(b)].col(1 + D + a) = pt.Qtba - qb * M(a);
-      }
+      setCovarianceGradients(pt, in, M, D, a, b, G);
     }
   }
 
@@ -516,30 +546,21 @@ GaussianMap meanGpPredictWithParameterDerivatives(const GpModel& model, const Ve
 
 Vec meanGpParameterGradient(const GpModel& model, const Vec& m, const Mat& sIn, const Vec& wM,
                             const Mat& wS, const Mat& wC) {
-  const ModelCache& cache = modelCache(model);  // validates the model when it is new
-  requireVectorSize(m, model.inputDim(), "mean-only GP: input mean");
-  Mat repaired;
-  const Mat& s = admitGaussian(m, sIn, "mean-only GP: input", repaired);
-  const Index D = model.inputDim(), E = model.outputDim(), n = model.size();
+  const AtInput at = atInput(model, m, sIn);
+  const Mat& s = at.s;
+  const Mat& zeta = at.zeta;
+  const std::vector<InputTerms>& in = at.in;
+  const std::vector<ModelTerms>& terms = at.cache->terms;
+  const Index D = at.D, E = at.E, n = at.n, inputCol0 = at.inputCol0;
+  const auto hypCol = [&](Index row, Index a) { return at.hypCol(row, a); };
+  const Mat& X = model.inputs;
   requireVectorSize(wM, E, "mean-only GP: weights of M");
   requireSize(wS, E, E, "mean-only GP: weights of S");
   requireSize(wC, D, E, "mean-only GP: weights of C");
-
-  const Index hypCols = (D + 2) * E, inputCol0 = hypCols, targetCol0 = hypCols + n * D;
-  const auto hypCol = [&](Index row, Index a) { return row + a * (D + 2); };
-  const Mat& X = model.inputs;
-  const Mat zeta = X.rowwise() - m.transpose();
-  const std::vector<ModelTerms>& terms = cache.terms;
-
-  std::vector<InputTerms> in;
-  in.reserve(static_cast<std::size_t>(E));
   Vec M(E);
-  for (Index a = 0; a < E; ++a) {
-    in.push_back(inputTerms(terms[static_cast<std::size_t>(a)], zeta, s));
-    M(a) = in.back().bq.sum();
-  }
+  for (Index a = 0; a < E; ++a) M(a) = in[static_cast<std::size_t>(a)].bq.sum();
 
-  Vec grad = Vec::Zero(targetCol0 + n * E);
+  Vec grad = Vec::Zero(at.size);
   auto inputGrad = grad.segment(inputCol0, n * D);  // column-major n x D
   // sum_ab wS_ab dS_ab = sum_ab wS_ab dF_ab - sum_a dM_a sum_b (wS_ab + wS_ba) M_b: the direct
   // parts of M enter with these weights.
@@ -598,14 +619,7 @@ Vec meanGpParameterGradient(const GpModel& model, const Vec& m, const Mat& sIn, 
       grad(hypCol(D, a)) += 2.0 * w * pt.F;
       grad(hypCol(D, b)) += 2.0 * w * pt.F;
 
-      const Vec& qa = in[static_cast<std::size_t>(a)].q;
-      const Vec& qb = in[static_cast<std::size_t>(b)].q;
-      if (a == b) {
-        G[static_cast<std::size_t>(a)].col(1 + D + a) = 2.0 * (pt.Qbb - qa * M(a));
-      } else {
-        G[static_cast<std::size_t>(a)].col(1 + D + b) = pt.Qbb - qa * M(b);
-        G[static_cast<std::size_t>(b)].col(1 + D + a) = pt.Qtba - qb * M(a);
-      }
+      setCovarianceGradients(pt, in, M, D, a, b, G);
       omega[static_cast<std::size_t>(a)](1 + D + b) = w;
       omega[static_cast<std::size_t>(b)](1 + D + a) = w;
     }
@@ -617,7 +631,7 @@ Vec meanGpParameterGradient(const GpModel& model, const Vec& m, const Mat& sIn, 
     const Vec ga = G[static_cast<std::size_t>(a)] * omega[static_cast<std::size_t>(a)];
     Vec w(n);
     w.noalias() = o.invK * ga;
-    grad.segment(targetCol0 + a * n, n) += w;
+    grad.segment(at.targetCol0 + a * n, n) += w;
     const RowVec wH = w.transpose() * o.H;
     for (Index d = 0; d < D; ++d) grad(hypCol(d, a)) -= wH(d) / o.lambda(d);
     grad(hypCol(D, a)) -= 2.0 * w.dot(o.B0);
