@@ -77,18 +77,18 @@ struct PolicyFileExtent {
   };
   Rule rule = Rule::AtLeastOne;
   Index offset = 0;
-  std::string key;
+  std::string key{};
   /// Why, in messages ("one per input"); "{D}" stands for the number of inputs.
-  std::string reason;
+  std::string reason{};
 };
 
 /// One parameter of a policy type's section of the file.
 struct PolicyFileField {
   std::string key;
-  std::string description;
+  std::string description{};
   bool numbers = false;  ///< a list of numbers (its length is `rows`), not a list of rows
-  PolicyFileExtent rows;
-  PolicyFileExtent columns;  ///< rows of numbers only
+  PolicyFileExtent rows{};
+  PolicyFileExtent columns{};  ///< rows of numbers only
 };
 
 /// What a policy type's section of a policy file holds. Each registered policy type declares
@@ -99,7 +99,7 @@ struct PolicyFileLayout {
   std::vector<PolicyFileField> fields;  ///< in the order they are written
   /// The parameter whose rows (or, with controlsInColumns, whose row length) give the number
   /// of control outputs E, which max_control must match.
-  std::string controlsKey;
+  std::string controlsKey{};
   bool controlsInColumns = false;
 };
 
