@@ -20,6 +20,17 @@ struct GpTrainingOptions {
   double fullStallTolerance = 1e-6;
   Index fullLineSearchEvaluations = 20;
   Index sparseIterations = 500;   ///< optimiser iterations, inducing inputs
+  /// The inducing inputs' optimisation stops once the FITC objective improved by less than
+  /// sparseStallTolerance of itself over sparseStallIterations iterations (0: never).
+  Index sparseStallIterations = 20;
+  double sparseStallTolerance = 1e-4;
+  /// Quasi-Newton pairs the inducing inputs' search keeps, and its scaling: the gradient
+  /// curvature y'y / s'y (false) or the step curvature s'y / s's (true, Ipopt's scalar1). More
+  /// pairs and the step scaling, without the stall rule, reach a lower FITC objective with
+  /// several times the evaluations (docs/performance-history.md, "FITC training against the
+  /// original's").
+  Index sparseMemory = 10;
+  bool sparseStepScaling = false;
   double signalToNoise = 1000;    ///< hypCurb's snr
   double lengthScaleRatio = 100;  ///< hypCurb's ls
 };

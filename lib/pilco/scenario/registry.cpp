@@ -573,6 +573,23 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
               spec::optional("sparse_iterations",
                              spec::integer("maximum optimiser iterations when training the sparse GP",
                                            Range{1.0, limits::kMaxTrainingIterations}, 500)),
+              spec::optional("sparse_stall_iterations",
+                             spec::integer("stop the inducing inputs' training once the FITC "
+                                           "objective improved by less than sparse_stall_tolerance "
+                                           "of itself over this many iterations (0: never)",
+                                           Range{0.0, limits::kMaxTrainingIterations}, 20)),
+              spec::optional("sparse_stall_tolerance",
+                             spec::number("relative improvement of the FITC objective over "
+                                          "sparse_stall_iterations below which the inducing inputs' "
+                                          "training stops",
+                                          Range{0.0, std::nullopt}, 1e-4)),
+              spec::optional("sparse_memory",
+                             spec::integer("quasi-Newton pairs kept by the inducing inputs' training",
+                                           Range{1.0, 1000.0}, 10)),
+              spec::optional("sparse_scaling",
+                             spec::string("the inducing inputs' quasi-Newton scaling: gradient "
+                                          "(y'y/s'y) or step (s'y/s's, Ipopt's scalar1)",
+                                          {"gradient", "step"}, "gradient")),
               spec::optional("signal_to_noise",
                              spec::number("signal-to-noise ratio above which the hyper-parameter "
                                           "penalty sets in (hypCurb's snr)",
@@ -590,6 +607,10 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
            s.fullStallTolerance = b["full_stall_tolerance"].as<double>();
            s.fullLineSearchEvaluations = b["full_line_search_evaluations"].as<Index>();
            s.sparseIterations = b["sparse_iterations"].as<Index>();
+           s.sparseStallIterations = b["sparse_stall_iterations"].as<Index>();
+           s.sparseStallTolerance = b["sparse_stall_tolerance"].as<double>();
+           s.sparseMemory = b["sparse_memory"].as<Index>();
+           s.sparseStepScaling = b["sparse_scaling"].Scalar() == "step";
            s.signalToNoise = b["signal_to_noise"].as<double>();
            s.lengthScaleRatio = b["length_scale_ratio"].as<double>();
            return s;

@@ -246,7 +246,9 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     // Hundreds of inducing inputs have curvatures far apart; with the other scaling Ipopt
     // backtracked 3-4 times per iteration (cart-pole sizes: 4.5 evaluations per iteration,
     // against 1.05 this way, and to a better evidence).
-    ms.initialScaling = QuasiNewtonScaling::GradientCurvature;
+    ms.initialScaling = settings.sparseStepScaling ? QuasiNewtonScaling::StepCurvature
+                                                   : QuasiNewtonScaling::GradientCurvature;
+    ms.memory = settings.sparseMemory;
     ms.tolerance = settings.tolerance;
     // Hundreds of inducing inputs improve the evidence by ever smaller steps: stop once five
     // iterations in a row change it by less than 1e-8 of its size.

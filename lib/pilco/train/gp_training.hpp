@@ -38,10 +38,6 @@ struct TrainingProgress {
 
 /// The scenario's options (GpTrainingOptions) and what only the caller sets.
 struct GpTrainingSettings : GpTrainingOptions {
-  /// The inducing inputs' optimisation stops once the FITC objective improved by less than
-  /// sparseStallTolerance of itself over sparseStallIterations iterations (0: never).
-  Index sparseStallIterations = 20;
-  double sparseStallTolerance = 1e-4;
   double tolerance = 1e-8;       ///< optimiser convergence tolerance
   std::uint64_t seed = 1;        ///< k-means initialisation of the inducing inputs
   /// When set and it becomes true, every optimisation stops at its next iteration and the

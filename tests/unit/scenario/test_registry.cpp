@@ -383,7 +383,8 @@ TEST_CASE("the cost's common keys and the dynamics model's settings are typed on
   const std::string dynmodel = "  inducing_points: 300";
   REQUIRE(text.find(dynmodel) != std::string::npos);
   text.replace(text.find(dynmodel), dynmodel.size(),
-               "  inducing_points: 120\n  sparse_iterations: 77\n  signal_to_noise: 250");
+               "  inducing_points: 120\n  sparse_iterations: 77\n  signal_to_noise: 250\n"
+               "  sparse_memory: 50\n  sparse_scaling: step\n  sparse_stall_iterations: 0");
   const std::string costType = "  type: pendulum_distance";
   REQUIRE(text.find(costType) != std::string::npos);
   text.replace(text.find(costType), costType.size(), costType + "\n  discount: 0.9\n  exploration: -0.2");
@@ -393,8 +394,12 @@ TEST_CASE("the cost's common keys and the dynamics model's settings are typed on
   CHECK(sc.dynamicsModel.inducingPoints == 120);
   CHECK(sc.dynamicsModel.sparseIterations == 77);
   CHECK(sc.dynamicsModel.signalToNoise == 250);
+  CHECK(sc.dynamicsModel.sparseMemory == 50);
+  CHECK(sc.dynamicsModel.sparseStepScaling);
+  CHECK(sc.dynamicsModel.sparseStallIterations == 0);
   // Defaults are filled in from the one declaration.
   CHECK(sc.dynamicsModel.fullIterations == 300);
+  CHECK(sc.dynamicsModel.sparseStallTolerance == 1e-4);
   CHECK(sc.dynamicsModel.sharedInducing);
   CHECK(sc.dynamicsModel.lengthScaleRatio == 100);
   const Scenario plain = loadScenario(configPath("pendulum.yaml"));
