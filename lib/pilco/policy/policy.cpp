@@ -16,7 +16,8 @@ GaussianMap Policy::predictWithPullback(const Vec& m, const Mat& sIn, ParameterP
   requireVectorSize(m, inputDim(), "policy: state mean");
   Mat repaired;
   const Mat& s = admitGaussian(m, sIn, "policy: state", repaired);
-  return doPredictWithPullback(m, s, pullback);
+  return contractsInPullback() ? doPredictWithPullback(m, s, pullback)
+                               : Policy::doPredictWithPullback(m, s, pullback);
 }
 
 Vec Policy::parameterGradient(const Vec& m, const Mat& s, const Vec& w) const {

@@ -42,9 +42,9 @@ class Policy {
   [[nodiscard]] GaussianMap predictWithPullback(const Vec& m, const Mat& s, ParameterPullback& pullback) const;
   /// pullback(w) of predictWithPullback(m, s, pullback).
   [[nodiscard]] Vec parameterGradient(const Vec& m, const Mat& s, const Vec& w) const;
-  /// Whether predictWithPullback contracts the parameter derivatives in its pullback rather
-  /// than keeping the forward Jacobian (the default's way, bit for bit what the forward
-  /// Jacobian gives).
+  /// Whether predictWithPullback contracts the parameter derivatives in its pullback (the
+  /// policy's doPredictWithPullback) rather than keeping the forward Jacobian (the default's
+  /// way, bit for bit what the forward Jacobian gives).
   [[nodiscard]] virtual bool contractsInPullback() const { return false; }
 
   /// The control at a known state: the mean of predict(x, 0), as the original package applies
@@ -63,7 +63,8 @@ class Policy {
  protected:
   [[nodiscard]] virtual GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const = 0;
   [[nodiscard]] virtual PointControl doPointControl(const Vec& x) const = 0;
-  /// m and s as predict() admits them.
+  /// m and s as predict() admits them; called when contractsInPullback(). The default keeps
+  /// the stacked forward Jacobian.
   [[nodiscard]] virtual GaussianMap doPredictWithPullback(const Vec& m, const Mat& s,
                                                           ParameterPullback& pullback) const;
 };
@@ -116,6 +117,11 @@ class RbfPolicy final : public Policy {
   [[nodiscard]] const Mat& hyp() const { return hyp_; }
   /// The GP model the policy evaluates (hyp with the fixed rows overwritten).
   [[nodiscard]] GpModel model() const;
+  /// From this many centres on, the parameter derivatives are contracted in the pullback; below
+  /// it the contraction saves little (3% of J with dJ/dp at 10 centres against 21% at 100, at
+  /// cart-pole sizes) and the forward Jacobian keeps the results of earlier releases bit for bit.
+  static constexpr Index kPullbackCentres = 50;
+  [[nodiscard]] bool contractsInPullback() const override { return centres_.rows() >= kPullbackCentres; }
 
  protected:
   [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
@@ -123,13 +129,6 @@ class RbfPolicy final : public Policy {
   [[nodiscard]] PointControl doPointControl(const Vec& x) const override;
   [[nodiscard]] GaussianMap doPredictWithPullback(const Vec& m, const Mat& s,
                                                   ParameterPullback& pullback) const override;
-
- public:
-  /// From this many centres on, the parameter derivatives are contracted in the pullback; below
-  /// it the contraction saves little (3% of J with dJ/dp at 10 centres against 21% at 100, at
-  /// cart-pole sizes) and the forward Jacobian keeps the results of earlier releases bit for bit.
-  static constexpr Index kPullbackCentres = 50;
-  [[nodiscard]] bool contractsInPullback() const override { return centres_.rows() >= kPullbackCentres; }
 
  private:
   Mat centres_, targets_, hyp_;
@@ -156,6 +155,7 @@ class SquashedPolicy final : public Policy {
   [[nodiscard]] std::unique_ptr<Policy> clone() const override { return std::make_unique<SquashedPolicy>(*this); }
   [[nodiscard]] const Policy& inner() const { return *inner_; }
   [[nodiscard]] const Vec& maxU() const { return maxU_; }
+  [[nodiscard]] bool contractsInPullback() const override { return inner_->contractsInPullback(); }
 
  protected:
   [[nodiscard]] GaussianMap doPredict(const Vec& m, const Mat& s, Derivatives derivs) const override;
@@ -166,9 +166,6 @@ class SquashedPolicy final : public Policy {
   /// policy's moments, then the inner policy's own contraction.
   [[nodiscard]] GaussianMap doPredictWithPullback(const Vec& m, const Mat& s,
                                                   ParameterPullback& pullback) const override;
-
- public:
-  [[nodiscard]] bool contractsInPullback() const override { return inner_->contractsInPullback(); }
 
  private:
   std::unique_ptr<Policy> inner_;

@@ -110,7 +110,6 @@ GaussianMap RbfPolicy::doPredict(const Vec& m, const Mat& s, Derivatives derivs)
 }
 
 GaussianMap RbfPolicy::doPredictWithPullback(const Vec& m, const Mat& s, ParameterPullback& pullback) const {
-  if (!contractsInPullback()) return Policy::doPredictWithPullback(m, s, pullback);
   pullback = [this, m, s](const Vec& w) {
     const Index D = centres_.cols(), E = targets_.cols();
     const Vec wM = w.head(E);

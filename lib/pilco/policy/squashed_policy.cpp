@@ -183,7 +183,6 @@ GaussianMap SquashedPolicy::doPredict(const Vec& m, const Mat& s, Derivatives de
 }
 
 GaussianMap SquashedPolicy::doPredictWithPullback(const Vec& m, const Mat& s, ParameterPullback& pullback) const {
-  if (!contractsInPullback()) return Policy::doPredictWithPullback(m, s, pullback);
   ParameterPullback inner;
   const GaussianMap v = inner_->predictWithPullback(m, s, inner);
   Mat z;
