@@ -69,10 +69,13 @@ void OptimisationProgressLog::failure(const std::string& message) {
 }
 
 void logLearningResult(spdlog::logger& log, const PolicyLearningResult& r) {
-  log.info("J {:.8g} -> {:.8g} in {}, {} ({} with dJ/dp){}{} ({}), {:.2f} s", r.initialValue, r.value,
+  log.info("J {:.8g} -> {:.8g} in {}, {} ({} with dJ/dp){}{}{} ({}), {:.2f} s", r.initialValue, r.value,
            counted(r.iterations, "iteration"), counted(r.evaluations, "evaluation"), r.gradientEvaluations,
            r.failedEvaluations > 0 ? " of which " + std::to_string(r.failedEvaluations) + " failed" : std::string(),
            r.limitedSteps > 0 ? ", " + counted(r.limitedSteps, "step") + " cut back to max_step" : std::string(),
+           r.predictedRejections > 0
+               ? ", " + counted(r.predictedRejections, "trial point") + " predicted to raise J, not evaluated"
+               : std::string(),
            statusName(r.status), r.seconds);
   if (r.status == OptimiserStatus::StartPointFailed)
     log.error("the start policy cannot be evaluated on this model; it is kept unchanged");

@@ -151,6 +151,7 @@ struct LearningFigures {
   Index iterations = 0, evaluations = 0, failedEvaluations = 0;
   Index gradientEvaluations = 0;  ///< of the evaluations, those with dJ/dp
   Index limitedSteps = 0;  ///< trial points refused for lying beyond max_step
+  Index predictedRejections = 0;  ///< trial points refused as predicted to raise J
   std::string status;
   double seconds = 0;
 };
@@ -163,6 +164,7 @@ std::string formatFigures(const LearningFigures& f) {
   w.integer("iterations", f.iterations).integer("evaluations", f.evaluations);
   w.integer("gradient_evaluations", f.gradientEvaluations);
   w.integer("failed_evaluations", f.failedEvaluations).integer("limited_steps", f.limitedSteps);
+  w.integer("predicted_rejections", f.predictedRejections);
   w.text("status", f.status).number("seconds", f.seconds).text("start", f.start);
   if (!f.otherStarts.empty()) {
     w.key("other_starts").beginSeq();
@@ -188,6 +190,7 @@ LearningFigures readFigures(const fs::path& path) {
     f.failedEvaluations = n["failed_evaluations"].as<Index>();
     if (n["gradient_evaluations"]) f.gradientEvaluations = n["gradient_evaluations"].as<Index>();  // older run folders
     if (n["limited_steps"]) f.limitedSteps = n["limited_steps"].as<Index>();  // older run folders
+    if (n["predicted_rejections"]) f.predictedRejections = n["predicted_rejections"].as<Index>();  // likewise
     f.status = n["status"].as<std::string>();
     f.seconds = n["seconds"].as<double>();
     return f;
@@ -541,6 +544,7 @@ class Run {
     f.failedEvaluations = r.failedEvaluations;
     f.gradientEvaluations = r.gradientEvaluations;
     f.limitedSteps = r.limitedSteps;
+    f.predictedRejections = r.predictedRejections;
     f.status = statusText(r.status);
     f.seconds = r.seconds;
     writeFileAtomically(file(stageFileName("learning", i, "yaml")), formatFigures(f));

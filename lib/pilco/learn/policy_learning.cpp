@@ -27,6 +27,7 @@ PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
   s.stallTolerance = o.stallTolerance;
   s.maxSeconds = o.maxSeconds;
   s.maxStep = o.maxStep;
+  s.skipPredictedRejections = o.skipPredictedRejections;
   s.parameterMin = o.parameterMin;
   s.parameterMax = o.parameterMax;
   return s;
@@ -71,6 +72,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   ms.memory = settings.memory;
   ms.initialScaling = settings.initialScaling;
   ms.maxStep = settings.maxStep;
+  ms.skipPredictedRejections = settings.skipPredictedRejections;
   // J alone costs about 0.4 of J with dJ/dp, and Ipopt's line searches try 2-4 points per
   // iteration: the gradient is computed only at the points Ipopt accepts.
   ms.lazyGradient = settings.lazyGradient;
@@ -111,6 +113,7 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
     result.gradientEvaluations = r.gradientEvaluations;
     result.failedEvaluations = r.failedEvaluations;
     result.limitedSteps = r.limitedSteps;
+    result.predictedRejections = r.predictedRejections;
     result.status = r.status == OptimiserStatus::StoppedByCaller && ownStop ? *ownStop : r.status;
     result.interrupted = result.status == OptimiserStatus::StoppedByCaller;
   } catch (const NumericalError&) {

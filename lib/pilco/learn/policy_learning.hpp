@@ -52,6 +52,9 @@ struct PolicyLearningSettings {
   /// Largest change of any parameter in one iteration (0: none); longer quasi-Newton steps
   /// are cut back (MinimiseSettings::maxStep).
   double maxStep = 0;
+  /// Line-search trial points that the quadratic through J, its slope and the last rejected
+  /// point predicts to raise J are refused unevaluated (MinimiseSettings::skipPredictedRejections).
+  bool skipPredictedRejections = false;
   /// Trial points of the line search get J alone, dJ/dp only the points Ipopt accepts
   /// (MinimiseSettings::lazyGradient). The same J either way, so the same search; false
   /// computes dJ/dp at every point (for comparison).
@@ -81,6 +84,7 @@ struct PolicyLearningResult {
   Index iterations = 0, evaluations = 0, failedEvaluations = 0;
   Index gradientEvaluations = 0;   ///< of the evaluations, those with dJ/dp (minimise's)
   Index limitedSteps = 0;          ///< trial points refused for lying beyond maxStep
+  Index predictedRejections = 0;   ///< trial points refused as predicted to raise J
   OptimiserStatus status = OptimiserStatus::UnknownStatus;  ///< minimise's, or Stalled, TimeLimit, StartPointFailed
   bool interrupted = false;        ///< stopped through settings.stop
   double seconds = 0;

@@ -193,6 +193,8 @@ class ObjectiveNlp final : public Ipopt::TNLP {
     iterating_ = true;
     // The accepted trial point is the last one evaluated (the start at iteration 0).
     if (last_.ok) iterate_ = last_.x;
+    anchored_ = false;
+    probed_ = false;
     if (error_ || exhausted_ || lineSearchStalled_) return false;  // false stops Ipopt (User_Requested_Stop)
     // A later run's iteration 0 is the earlier run's last iterate, already reported.
     if (settings_.progress && (iteration > 0 || iterationOffset_ == 0)) {
@@ -232,6 +234,7 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   Index gradientEvaluations() const { return gradientEvaluations_; }
   Index failedEvaluations() const { return failed_; }
   Index limitedSteps() const { return limitedSteps_; }
+  Index predictedRejections() const { return predictedRejections_; }
   Index iterations() const { return iterations_; }
   bool exhausted() const { return exhausted_; }
   bool lineSearchStalled() const { return lineSearchStalled_; }
@@ -262,6 +265,15 @@ class ObjectiveNlp final : public Ipopt::TNLP {
       ++limitedSteps_;
       return false;  // not evaluated: Ipopt cuts the step back, as after a failed evaluation
     }
+    if (iterating_ && !anchored_ && last_.ok && last_.x == iterate_ &&
+        last_.gradient.size() == last_.x.size()) {
+      anchor_ = last_;  // Ipopt took the iterate's gradient for its direction: the first trial
+      anchored_ = true;
+    }
+    if (predictedRejection(point)) {
+      ++predictedRejections_;
+      return false;  // not evaluated, as beyond maxStep
+    }
     try {
       last_ = evaluate(f_, point, &lock_, withGradient);
     } catch (...) {
@@ -275,9 +287,36 @@ class ObjectiveNlp final : public Ipopt::TNLP {
       ++failed_;
       return false;
     }
+    if (iterating_ && anchored_) {
+      probe_ = last_.x;
+      probeValue_ = last_.value;
+      probed_ = true;
+    }
     if (last_.value < best_.value) best_ = last_;
     if (withGradient && last_.value < bestWithGradient_.value) bestWithGradient_ = last_;
     return true;
+  }
+
+  /// Whether `point`, a trial point of the current line search, lies beyond the second root of
+  /// the quadratic q(t) = f0 + g t + c t^2 along the step to the last rejected trial point
+  /// (t = 1 there, t = 0 at the iterate): f0 and g from the iterate's value and gradient, c
+  /// from the rejected point's value. Ipopt's backtracking only shortens the step along the
+  /// same direction, so the point is t times that step with 0 < t < 1.
+  bool predictedRejection(const Eigen::Map<const Vec>& point) const {
+    if (!settings_.skipPredictedRejections || !anchored_ || !probed_ || lower_.size() > 0 ||
+        upper_.size() > 0)
+      return false;
+    const Vec rejected = probe_ - iterate_;
+    const Vec trial = point - iterate_;
+    const double rr = rejected.squaredNorm();
+    if (!(rr > 0.0)) return false;
+    const double t = trial.dot(rejected) / rr;
+    if (!(t > 0.0 && t < 1.0)) return false;
+    if ((trial - t * rejected).norm() > 1e-8 * trial.norm()) return false;  // another direction
+    const double slope = anchor_.gradient.dot(rejected);
+    const double curvature = probeValue_ - anchor_.value - slope;
+    if (!(slope < 0.0) || !(curvature > 0.0)) return false;
+    return t >= -slope / curvature;
   }
 
   /// The gradient at last_ (evaluated without it), by a second call of f. Its value is not
@@ -317,6 +356,14 @@ class ObjectiveNlp final : public Ipopt::TNLP {
   bool gradientFailed_ = false;
   Vec iterate_;      // Ipopt's current iterate, from which maxStep is measured
   Index limitedSteps_ = 0;
+  // The line search's quadratic (skipPredictedRejections): the iterate's value and gradient,
+  // and the last trial point evaluated in this iteration.
+  Evaluation anchor_;
+  bool anchored_ = false;
+  Vec probe_;
+  double probeValue_ = 0;
+  bool probed_ = false;
+  Index predictedRejections_ = 0;
   Index evaluations_ = 1;  // the start point, evaluated before Ipopt runs
   Index gradientEvaluations_ = 1;
   Index failed_ = 0;
@@ -508,6 +555,7 @@ MinimiseResult minimise(const ObjectiveFunction& f, const Vec& x0,
     result.gradientEvaluations += nlp.gradientEvaluations() - reusedStart;
     result.failedEvaluations += nlp.failedEvaluations();
     result.limitedSteps += nlp.limitedSteps();
+    result.predictedRejections += nlp.predictedRejections();
     result.iterations += r.iterations;
   };
   add(run, 0);

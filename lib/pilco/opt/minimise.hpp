@@ -147,6 +147,15 @@ struct MinimiseSettings {
   /// was finite, the search goes on from the lowest point with a gradient, computing the
   /// gradient at every point from there, for the iterations and evaluations left.
   bool lazyGradient = false;
+  /// Trial points of a backtracking line search that are predicted to raise f are refused
+  /// without being evaluated, as beyond maxStep: Ipopt halves the step and asks again. The
+  /// prediction is the quadratic along the search direction through f and its slope at the
+  /// iterate and f at the last trial point rejected in this line search; a point beyond the
+  /// quadratic's second root (where it climbs back to f at the iterate) is refused. Ipopt
+  /// would reject such a point anyway unless f there is lower than the quadratic says, so an
+  /// overshooting quasi-Newton step costs one evaluation of f instead of one per halving.
+  /// Applies only without bounds (with bounds Ipopt's line search tests a barrier function).
+  bool skipPredictedRejections = false;
 };
 
 struct MinimiseResult {
@@ -165,6 +174,7 @@ struct MinimiseResult {
                                   ///< included; with lazyGradient, a point's second call)
   Index failedEvaluations = 0;  ///< of which failed (NumericalError or non-finite result)
   Index limitedSteps = 0;  ///< trial points refused unevaluated for lying beyond maxStep
+  Index predictedRejections = 0;  ///< trial points refused unevaluated by skipPredictedRejections
   /// Ipopt's return status (SolveSucceeded, MaximumIterationsExceeded, RestorationFailed, ...)
   /// or the optimiser's own MaximumEvaluationsExceeded, LineSearchStalled and StoppedByCaller.
   OptimiserStatus status = OptimiserStatus::UnknownStatus;

@@ -172,6 +172,15 @@ spec::NodePtr buildScenarioSpec() {
                                                    "RBF policy's length-scales) cannot carry "
                                                    "the policy off in one step",
                                                    Range{0.0, std::nullopt}, 10.0)),
+                             optional("skip_predicted_rejections",
+                                      spec::boolean("refuse, without computing J, the line "
+                                                    "search's trial points that the quadratic "
+                                                    "through J and its slope at the iterate and "
+                                                    "J at the last rejected trial point predicts "
+                                                    "to raise J; the optimiser then halves its "
+                                                    "step as for a point beyond max_step (none "
+                                                    "with parameter_bounds)",
+                                                    true)),
                              optional("restart_when_stuck",
                                       spec::boolean("when the search from the previous policy "
                                                     "ends where it began (J changed by less "
@@ -632,6 +641,8 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
   sc.learning.optimiser.maxSeconds = learning["optimiser"]["max_seconds"].as<double>();
   sc.learning.optimiser.freshStarts = learning["optimiser"]["fresh_starts"].as<Index>();
   sc.learning.optimiser.maxStep = learning["optimiser"]["max_step"].as<double>();
+  sc.learning.optimiser.skipPredictedRejections =
+      learning["optimiser"]["skip_predicted_rejections"].as<bool>();
   sc.learning.optimiser.restartWhenStuck = learning["optimiser"]["restart_when_stuck"].as<bool>();
   if (learning["parameter_bounds"]) {
     sc.learning.optimiser.parameterMin = learning["parameter_bounds"]["min"].as<double>();

@@ -49,6 +49,7 @@ struct OptimiserSettings {
   Index freshStarts = 0;               ///< extra searches per iteration from random policies
   double maxStep = 10.0;               ///< largest parameter change per iteration (0: none)
   bool restartWhenStuck = true;        ///< a search that made no progress is tried again fresh
+  bool skipPredictedRejections = true;  ///< line-search points predicted to raise J not evaluated
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();
 };

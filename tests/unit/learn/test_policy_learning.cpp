@@ -261,6 +261,9 @@ TEST_CASE("policy optimisation settings come from the scenario's learning block"
   CHECK(s.parameterMax == 20);
   CHECK(s.maxEvaluations == 600);
   CHECK(s.maxStep == 10.0);
+  CHECK(s.skipPredictedRejections);
+  sc.learning.optimiser.skipPredictedRejections = false;
+  CHECK_FALSE(policyLearningSettings(sc).skipPredictedRejections);
   CHECK(policyLearningSettings(loadScenario(kRoot + "/configs/double_pendulum.yaml")).maxStep == 1.0);
   sc.learning.optimiser.maxEvaluations = 150;  // the unicycle's: evaluations, not iterations
   CHECK(policyLearningSettings(sc).maxEvaluations == 150);

@@ -270,6 +270,61 @@ TEST_CASE("maxStep keeps every evaluated point within the limit of an earlier on
   CHECK_THROWS_AS(minimise(rosenbrock, rosenbrockStart(2), bad), InvalidArgument);
 }
 
+TEST_CASE("skipPredictedRejections refuses only trial points that would be rejected", "[opt]") {
+  // On a quadratic the line search's quadratic model is exact, so a refused point is one whose
+  // value is not below the iterate's: Ipopt would have rejected it. The search must then accept
+  // the same points as without the rule, and evaluate a subset of its points.
+  const Vec w = (Vec(4) << 1.0, 30.0, 400.0, 5000.0).finished();
+  const Vec c = (Vec(4) << 1.0, -2.0, 0.5, 0.1).finished();
+  Recorder plain(separable(w, c)), skipping(separable(w, c));
+  MinimiseSettings settings;
+  settings.maxIterations = 200;
+  const MinimiseResult p = minimise(plain.objective(), Vec::Zero(4), settings);
+  settings.skipPredictedRejections = true;
+  const MinimiseResult s = minimise(skipping.objective(), Vec::Zero(4), settings);
+  CHECK(p.converged);
+  CHECK(s.converged);
+  CHECK((s.x - c).norm() < 1e-6);
+  CHECK(s.iterations == p.iterations);
+  CHECK(s.x == p.x);
+  CHECK(p.predictedRejections == 0);
+  CHECK(s.predictedRejections > 0);
+  CHECK(s.evaluations == skipping.calls);  // refused points are not evaluated
+  CHECK(s.evaluations + s.predictedRejections == p.evaluations);
+  for (const Vec& x : skipping.points)
+    CHECK(std::find(plain.points.begin(), plain.points.end(), x) != plain.points.end());
+}
+
+TEST_CASE("skipPredictedRejections saves evaluations on Rosenbrock and still converges", "[opt]") {
+  // Not a quadratic: the model may refuse a point Ipopt would have accepted, so the path can
+  // differ; the minimum must not.
+  Recorder plain{rosenbrock}, skipping{rosenbrock};
+  MinimiseSettings settings;
+  settings.maxIterations = 500;
+  const MinimiseResult p = minimise(plain.objective(), rosenbrockStart(10), settings);
+  settings.skipPredictedRejections = true;
+  const MinimiseResult s = minimise(skipping.objective(), rosenbrockStart(10), settings);
+  CHECK(p.converged);
+  CHECK(s.converged);
+  CHECK((s.x - Vec::Ones(10)).norm() < 1e-4);
+  CHECK(s.predictedRejections > 0);
+  CHECK(s.evaluations == skipping.calls);
+  CHECK(s.evaluations < p.evaluations);
+}
+
+TEST_CASE("skipPredictedRejections does nothing with bounds", "[opt]") {
+  // With bounds Ipopt's line search tests its barrier function, not f.
+  const Vec w = (Vec(2) << 1.0, 4000.0).finished();
+  const Vec c = (Vec(2) << 1.0, 0.5).finished();
+  MinimiseSettings settings;
+  settings.lower = Vec::Constant(2, -10.0);
+  settings.upper = Vec::Constant(2, 10.0);
+  settings.skipPredictedRejections = true;
+  const MinimiseResult r = minimise(separable(w, c), Vec::Zero(2), settings);
+  CHECK(r.converged);
+  CHECK(r.predictedRejections == 0);
+}
+
 TEST_CASE("the progress callback sees every iteration and can stop the optimisation", "[opt]") {
   std::vector<MinimiseProgress> seen;
   MinimiseSettings settings;
