@@ -116,7 +116,9 @@ Command setupLearn(CLI::App& parent) {
       "quasi_newton_scaling: step (s'y/s's) or gradient (y'y/s'y, fewer evaluations per step);\n"
       "stall_iterations and stall_tolerance: stop once the best J improves by less than that\n"
       "fraction over that many iterations; max_step: the largest change of any parameter\n"
-      "in one iteration, longer steps are cut back; max_seconds: a wall-time cap) and\n"
+      "in one iteration, longer steps are cut back; skip_predicted_rejections: trial points\n"
+      "that a quadratic through J, its slope and the last rejected point predicts to raise J\n"
+      "are cut back unevaluated; max_seconds: a wall-time cap) and\n"
       "learning.parameter_bounds. Progress is logged; the best parameters evaluated are written,\n"
       "whatever the optimiser's status. Ctrl-C stops the optimisation and writes the best so far.\n"
       "Exit code 4 when not even the start policy can be evaluated on the model.");

@@ -31,6 +31,9 @@ struct GpTrainingOptions {
   /// original's").
   Index sparseMemory = 10;
   bool sparseStepScaling = false;
+  /// Line-search trial points predicted to raise the FITC objective are refused unevaluated
+  /// (MinimiseSettings::skipPredictedRejections).
+  bool sparseSkipPredictedRejections = false;
   double signalToNoise = 1000;    ///< hypCurb's snr
   double lengthScaleRatio = 100;  ///< hypCurb's ls
 };

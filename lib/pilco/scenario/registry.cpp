@@ -590,6 +590,14 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
                              spec::string("the inducing inputs' quasi-Newton scaling: gradient "
                                           "(y'y/s'y) or step (s'y/s's, Ipopt's scalar1)",
                                           {"gradient", "step"}, "gradient")),
+              spec::optional("sparse_skip_predicted_rejections",
+                             spec::boolean("refuse, without evaluating the FITC objective, the "
+                                           "inducing inputs' line-search trial points that the "
+                                           "quadratic through the objective and its slope at the "
+                                           "iterate and its value at the last rejected trial "
+                                           "point predicts to rise (as the policy search's "
+                                           "skip_predicted_rejections)",
+                                           false)),
               spec::optional("signal_to_noise",
                              spec::number("signal-to-noise ratio above which the hyper-parameter "
                                           "penalty sets in (hypCurb's snr)",
@@ -611,6 +619,7 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
            s.sparseStallTolerance = b["sparse_stall_tolerance"].as<double>();
            s.sparseMemory = b["sparse_memory"].as<Index>();
            s.sparseStepScaling = b["sparse_scaling"].Scalar() == "step";
+           s.sparseSkipPredictedRejections = b["sparse_skip_predicted_rejections"].as<bool>();
            s.signalToNoise = b["signal_to_noise"].as<double>();
            s.lengthScaleRatio = b["length_scale_ratio"].as<double>();
            return s;

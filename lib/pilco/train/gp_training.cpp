@@ -249,6 +249,7 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     ms.initialScaling = settings.sparseStepScaling ? QuasiNewtonScaling::StepCurvature
                                                    : QuasiNewtonScaling::GradientCurvature;
     ms.memory = settings.sparseMemory;
+    ms.skipPredictedRejections = settings.sparseSkipPredictedRejections;
     ms.tolerance = settings.tolerance;
     // Hundreds of inducing inputs improve the evidence by ever smaller steps: stop once five
     // iterations in a row change it by less than 1e-8 of its size.

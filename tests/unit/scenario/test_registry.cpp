@@ -384,7 +384,8 @@ TEST_CASE("the cost's common keys and the dynamics model's settings are typed on
   REQUIRE(text.find(dynmodel) != std::string::npos);
   text.replace(text.find(dynmodel), dynmodel.size(),
                "  inducing_points: 120\n  sparse_iterations: 77\n  signal_to_noise: 250\n"
-               "  sparse_memory: 50\n  sparse_scaling: step\n  sparse_stall_iterations: 0");
+               "  sparse_memory: 50\n  sparse_scaling: step\n  sparse_stall_iterations: 0\n"
+               "  sparse_skip_predicted_rejections: true");
   const std::string costType = "  type: pendulum_distance";
   REQUIRE(text.find(costType) != std::string::npos);
   text.replace(text.find(costType), costType.size(), costType + "\n  discount: 0.9\n  exploration: -0.2");
@@ -397,6 +398,7 @@ TEST_CASE("the cost's common keys and the dynamics model's settings are typed on
   CHECK(sc.dynamicsModel.sparseMemory == 50);
   CHECK(sc.dynamicsModel.sparseStepScaling);
   CHECK(sc.dynamicsModel.sparseStallIterations == 0);
+  CHECK(sc.dynamicsModel.sparseSkipPredictedRejections);
   // Defaults are filled in from the one declaration.
   CHECK(sc.dynamicsModel.fullIterations == 300);
   CHECK(sc.dynamicsModel.sparseStallTolerance == 1e-4);
