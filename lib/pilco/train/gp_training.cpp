@@ -243,9 +243,9 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     };
     MinimiseSettings ms;
     ms.maxIterations = iterations;
-    // Hundreds of inducing inputs have curvatures far apart; with the other scaling Ipopt
+    // Hundreds of inducing inputs have curvatures far apart; with the step scaling Ipopt
     // backtracked 3-4 times per iteration (cart-pole sizes: 4.5 evaluations per iteration,
-    // against 1.05 this way, and to a better evidence).
+    // against 1.05 with the gradient scaling, the default).
     ms.initialScaling = settings.sparseStepScaling ? QuasiNewtonScaling::StepCurvature
                                                    : QuasiNewtonScaling::GradientCurvature;
     ms.memory = settings.sparseMemory;
