@@ -210,6 +210,14 @@ spec::NodePtr buildScenarioSpec() {
                                       spec::number("cost threshold (1 for a saturating cost: any "
                                                    "state passes)",
                                                    kPositive, 0.2)),
+                             optional("at_width",
+                                      spec::number("width of the saturating cost at which "
+                                                   "cost_below is meant (0: cost.width itself): "
+                                                   "the threshold is converted to cost.width, so "
+                                                   "a wider cost for the policy search keeps the "
+                                                   "task's test, e.g. the original's 0.2 at its "
+                                                   "width",
+                                                   kNonNegative, 0.0)),
                              optional("over_last", spec::number("seconds at the end of the "
                                                                 "horizon", kPositive, 1.0)),
                              optional("states",
@@ -655,6 +663,18 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
   sc.learning.success.states = readBounds(check, success["states"], {"learning", "success", "states"},
                                           "learning.success.states", sc.fullStates, "variable");
   sc.learning.success.costBelow = success["cost_below"].as<double>();
+  if (success["at_width"].as<double>() > 0) {
+    // A saturating cost 1 - exp(-d^2 / (2 w^2)) is below c at width w' exactly where it is below
+    // 1 - (1 - c)^((w' / w)^2) at width w: the same set of states passes.
+    const YAML::Node width = sc.costBlock["width"];
+    if (!width || !width.IsScalar())
+      check.fail({"learning", "success", "at_width"}, "learning.success.at_width",
+                 "needs a cost with one saturating width (cost.width); cost type '" + sc.costType +
+                     "' has none");
+    const double ratio = success["at_width"].as<double>() / width.as<double>();
+    const double below = sc.learning.success.costBelow;
+    if (below < 1.0) sc.learning.success.costBelow = 1.0 - std::pow(1.0 - below, ratio * ratio);
+  }
   sc.learning.success.overLast = success["over_last"].as<double>();
   sc.effective = eff;
 

@@ -171,3 +171,51 @@ TEST_CASE("success bounds name variables of the plant", "[learn][scenario]") {
   REQUIRE(reversed != text);
   CHECK_THROWS_WITH(parseScenario(reversed, "uni.yaml"), Catch::Contains("min must be below max"));
 }
+
+TEST_CASE("success at_width: the task's test kept under a wider cost", "[learn][scenario]") {
+  const Scenario narrow = loadScenario(kRoot + "/configs/cartpole.yaml");
+  const Scenario wide = loadScenario(kRoot + "/configs/cartpole.yaml",
+                                     {"cost.width=0.5", "learning.success.at_width=0.25"});
+  REQUIRE(narrow.learning.success.costBelow == 0.2);
+  const double converted = wide.learning.success.costBelow;
+  CHECK(converted == Approx(1.0 - std::pow(0.8, 0.25)).epsilon(1e-14));
+  // The same states pass at either width: the pole around the threshold of the tip's distance
+  // to upright (about 0.167 m), the cart at several places.
+  const auto costNarrow = buildCost(narrow);
+  const auto costWide = buildCost(wide);
+  const Index D = static_cast<Index>(narrow.predicted.size());
+  REQUIRE(narrow.predicted == std::vector<std::string>{"x", "v", "dtheta", "theta"});
+  int passed = 0, failed = 0;
+  for (double x : {-0.1, 0.0, 0.05, 0.12}) {
+    for (int k = 0; k <= 400; ++k) {
+      Vec m = Vec::Zero(D);
+      m(0) = x;
+      m(3) = M_PI - 0.6 * k / 400.0;
+      const double cNarrow = costNarrow->evaluate(m, Mat::Zero(D, D)).L;
+      const double cWide = costWide->evaluate(m, Mat::Zero(D, D)).L;
+      if (std::abs(cNarrow - 0.2) < 1e-9) continue;  // on the threshold itself rounding decides
+      const bool pass = cNarrow < 0.2;
+      CHECK(pass == (cWide < converted));
+      (pass ? passed : failed) += 1;
+    }
+  }
+  CHECK(passed > 100);
+  CHECK(failed > 100);
+  // Without a width there is nothing to convert.
+  const std::string text = test::readText(kRoot + "/configs/cartpole.yaml");
+  std::string quadratic = std::regex_replace(
+      text, std::regex("  type: cart_pole_distance[^\\n]*\\n  pole_length: 0.5\\n  width: 0.25\\n"),
+      "  type: quadratic\n  target: [0, 0, 0, 3.14]\n  weights: [[1, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 1]]\n");
+  REQUIRE(quadratic != text);
+  quadratic = std::regex_replace(quadratic, std::regex("    cost_below: 0.2 "), "    at_width: 0.25\n    cost_below: 0.2 ");
+  REQUIRE_NOTHROW(parseScenario(std::regex_replace(quadratic, std::regex("    at_width: 0.25\\n"), ""), "q.yaml"));
+  try {
+    (void)parseScenario(quadratic, "q.yaml");
+    FAIL("learning.success.at_width was accepted with a quadratic cost");
+  } catch (const InvalidArgument& e) {
+    const std::string message = e.what();
+    CHECK_THAT(message, Catch::Contains("q.yaml:"));
+    CHECK_THAT(message, Catch::Contains("learning.success.at_width"));
+    CHECK_THAT(message, Catch::Contains("'quadratic' has none"));
+  }
+}
