@@ -367,6 +367,15 @@ Json jsonValue(const YAML::Node& value, const Node& spec) {
       for (const auto& item : value) arr.push_back(jsonValue(item, *spec.items));
       return {arr};
     }
+    case Kind::OneOf:
+      // The option of the value's shape, as validation chooses it.
+      for (const auto& o : spec.options) {
+        const bool list = o->kind == Kind::Array;
+        const bool scalar = o->kind == Kind::Number || o->kind == Kind::Integer ||
+                            o->kind == Kind::Boolean || o->kind == Kind::String;
+        if ((list && value.IsSequence()) || (scalar && value.IsScalar())) return jsonValue(value, *o);
+      }
+      return {std::string(toYaml(value))};
     default: return {std::string(toYaml(value))};
   }
 }
@@ -459,6 +468,7 @@ Json schemaOf(const Node& spec) {
       return {out};
     case Kind::OneOf: {
       describe();
+      withDefault();
       JsonArray forms;
       for (const auto& o : spec.options) forms.push_back(schemaOf(*o));
       out.emplace_back("anyOf", Json{forms});

@@ -77,39 +77,40 @@ std::unique_ptr<Cost> placeDistanceCost(const CostContext& context, const std::s
                                         std::move(widths), exploration);
 }
 
-std::unique_ptr<Cost> pendulumDistanceCost(const CostContext& c, double length, double width,
+std::unique_ptr<Cost> pendulumDistanceCost(const CostContext& c, double length, std::vector<double> widths,
                                            double exploration) {
   Vec target(2);
   target << 0.0, std::numbers::pi;
   return placeDistanceCost(c, "pendulum_distance", {"dtheta", "theta"}, {"theta"},
-                           DistanceCost::pendulumQ(length), target, {width}, exploration);
+                           DistanceCost::pendulumQ(length), target, std::move(widths), exploration);
 }
 
-std::unique_ptr<Cost> cartPoleDistanceCost(const CostContext& c, double poleLength, double width,
+std::unique_ptr<Cost> cartPoleDistanceCost(const CostContext& c, double poleLength, std::vector<double> widths,
                                            double exploration) {
   Vec target(4);
   target << 0.0, 0.0, 0.0, std::numbers::pi;
   return placeDistanceCost(c, "cart_pole_distance", {"x", "v", "dtheta", "theta"}, {"theta"},
-                           DistanceCost::cartPoleQ(poleLength), target, {width}, exploration);
+                           DistanceCost::cartPoleQ(poleLength), target, std::move(widths), exploration);
 }
 
 std::unique_ptr<Cost> doublePendulumDistanceCost(const CostContext& c, double l1, double l2,
-                                                 double width, double exploration) {
+                                                 std::vector<double> widths, double exploration) {
   return placeDistanceCost(c, "double_pendulum_distance", {"dtheta1", "dtheta2", "theta1", "theta2"},
                            {"theta1", "theta2"}, DistanceCost::doublePendulumQ(l1, l2),
-                           Vec::Zero(4), {width}, exploration);
+                           Vec::Zero(4), std::move(widths), exploration);
 }
 
 std::unique_ptr<Cost> cartDoublePendulumDistanceCost(const CostContext& c, double l1, double l2,
-                                                     double width, double exploration) {
+                                                     std::vector<double> widths, double exploration) {
   return placeDistanceCost(c, "cart_double_pendulum_distance",
                            {"x", "v", "dtheta1", "dtheta2", "theta1", "theta2"},
                            {"theta1", "theta2"}, DistanceCost::cartDoublePendulumQ(l1, l2),
-                           Vec::Zero(6), {width}, exploration);
+                           Vec::Zero(6), std::move(widths), exploration);
 }
 
 std::unique_ptr<Cost> unicycleDistanceCost(const CostContext& c, double wheelRadius,
-                                           double rodLength, double width, double exploration) {
+                                           double rodLength, std::vector<double> widths,
+                                           double exploration) {
   // The original's cost is defined on a fixed 10-D state; select it from the scenario's.
   const std::vector<std::string> canonical{"dtheta", "dphi", "dpsiw", "dpsif", "dpsit",
                                            "xc",     "yc",   "theta", "phi",   "psif"};
@@ -129,11 +130,11 @@ std::unique_ptr<Cost> unicycleDistanceCost(const CostContext& c, double wheelRad
   const std::vector<Index> angles = DistanceCost::unicycleAngles();
   return std::make_unique<DistanceCost>(DistanceCost::onLinearMap(
       map * select, Vec::Zero(map.rows()), angles, DistanceCost::unicycleQ(wheelRadius, rodLength),
-      {width}, exploration));
+      std::move(widths), exploration));
 }
 
 std::unique_ptr<Cost> saturatingStateCost(const CostContext& c, const Vec& target, const Mat& Q,
-                                          double width, double exploration) {
+                                          std::vector<double> widths, double exploration) {
   const Index d = static_cast<Index>(c.stateNames.size());
   const Index j = d + 2 * static_cast<Index>(c.angleNames.size());
   if (target.size() != d) {
@@ -145,7 +146,7 @@ std::unique_ptr<Cost> saturatingStateCost(const CostContext& c, const Vec& targe
                           std::to_string(Q.cols()) + ", expected " + std::to_string(j) + " x " +
                           std::to_string(j) + " (the state and sin, cos of each angle)");
   }
-  return std::make_unique<DistanceCost>(target, angleIndices(c), Q, std::vector<double>{width},
+  return std::make_unique<DistanceCost>(target, angleIndices(c), Q, std::move(widths),
                                         exploration);
 }
 

@@ -23,18 +23,21 @@ std::unique_ptr<Cost> placeDistanceCost(const CostContext& context, const std::s
                                         const Vec& target, std::vector<double> widths,
                                         double exploration);
 
-std::unique_ptr<Cost> pendulumDistanceCost(const CostContext& c, double length, double width,
-                                           double exploration);
-std::unique_ptr<Cost> cartPoleDistanceCost(const CostContext& c, double poleLength, double width,
-                                           double exploration);
+// `widths`: one or more widths of the saturating cost, whose costs are averaged (the original's
+// cost.width vector).
+std::unique_ptr<Cost> pendulumDistanceCost(const CostContext& c, double length,
+                                           std::vector<double> widths, double exploration);
+std::unique_ptr<Cost> cartPoleDistanceCost(const CostContext& c, double poleLength,
+                                           std::vector<double> widths, double exploration);
 std::unique_ptr<Cost> doublePendulumDistanceCost(const CostContext& c, double l1, double l2,
-                                                 double width, double exploration);
+                                                 std::vector<double> widths, double exploration);
 std::unique_ptr<Cost> cartDoublePendulumDistanceCost(const CostContext& c, double l1, double l2,
-                                                     double width, double exploration);
+                                                     std::vector<double> widths, double exploration);
 std::unique_ptr<Cost> unicycleDistanceCost(const CostContext& c, double wheelRadius,
-                                           double rodLength, double width, double exploration);
+                                           double rodLength, std::vector<double> widths,
+                                           double exploration);
 /// The generic saturating cost: Q and target are given over the scenario's own state.
 std::unique_ptr<Cost> saturatingStateCost(const CostContext& c, const Vec& target, const Mat& Q,
-                                          double width, double exploration);
+                                          std::vector<double> widths, double exploration);
 
 }  // namespace pilco

@@ -366,10 +366,24 @@ void registerPolicies(PolicyRegistry& r) {
 
 
 spec::NodePtr distanceBlock(std::vector<spec::Property> keys, double defaultWidth) {
-  keys.push_back(spec::optional(
-      "width", spec::number("width sigma_c of the saturating cost 1 - exp(-d^2 / (2 sigma_c^2)) [m]",
-                            kPositive, defaultWidth)));
+  auto width = std::make_shared<spec::Node>(*spec::oneOf(
+      "width sigma_c of the saturating cost 1 - exp(-d^2 / (2 sigma_c^2)) [m], or several, whose "
+      "costs are averaged (the original's cost.width vector)",
+      {spec::number("one width", kPositive), spec::numbers("widths, averaged", kPositive, 1)}));
+  width->defaultValue = YAML::Node(formatShortest(defaultWidth));
+  keys.push_back(spec::optional("width", width));
   return spec::object("", std::move(keys));
+}
+
+/// The widths of a validated distance block: one number or a list.
+std::vector<double> widthsOf(const YAML::Node& width) {
+  std::vector<double> out;
+  if (width.IsSequence()) {
+    for (const auto& w : width) out.push_back(spec::numberOf(w));
+  } else {
+    out.push_back(spec::numberOf(width));
+  }
+  return out;
 }
 
 void registerCosts(CostRegistry& r) {
@@ -378,7 +392,7 @@ void registerCosts(CostRegistry& r) {
          "original's loss_pendulum); needs dtheta, theta (an angle)",
          distanceBlock({spec::optional("length", spec::number("pendulum length [m]", kPositive, 1.0))}, 0.5),
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
-           return pendulumDistanceCost(c, b["length"].as<double>(), b["width"].as<double>(),
+           return pendulumDistanceCost(c, b["length"].as<double>(), widthsOf(b["width"]),
                                        b["exploration"].as<double>());
          }});
   r.add({"cart_pole_distance",
@@ -386,7 +400,7 @@ void registerCosts(CostRegistry& r) {
          "track's centre (the original's loss_cp); needs x, theta (an angle)",
          distanceBlock({spec::optional("pole_length", spec::number("pole length [m]", kPositive, 0.5))}, 0.25),
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
-           return cartPoleDistanceCost(c, b["pole_length"].as<double>(), b["width"].as<double>(),
+           return cartPoleDistanceCost(c, b["pole_length"].as<double>(), widthsOf(b["width"]),
                                        b["exploration"].as<double>());
          }});
   const auto links = [](double l1, double l2) {
@@ -402,7 +416,7 @@ void registerCosts(CostRegistry& r) {
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            return doublePendulumDistanceCost(c, b["link_lengths"][0].as<double>(),
                                              b["link_lengths"][1].as<double>(),
-                                             b["width"].as<double>(), b["exploration"].as<double>());
+                                             widthsOf(b["width"]), b["exploration"].as<double>());
          }});
   r.add({"cart_double_pendulum_distance",
          "saturating cost of the distance of the outer tip of the cart's double pendulum to its "
@@ -412,7 +426,7 @@ void registerCosts(CostRegistry& r) {
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            return cartDoublePendulumDistanceCost(c, b["link_lengths"][0].as<double>(),
                                                  b["link_lengths"][1].as<double>(),
-                                                 b["width"].as<double>(),
+                                                 widthsOf(b["width"]),
                                                  b["exploration"].as<double>());
          }});
   r.add({"unicycle_distance",
@@ -423,7 +437,7 @@ void registerCosts(CostRegistry& r) {
                        1.0),
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            return unicycleDistanceCost(c, b["wheel_radius"].as<double>(), b["rod_length"].as<double>(),
-                                       b["width"].as<double>(), b["exploration"].as<double>());
+                                       widthsOf(b["width"]), b["exploration"].as<double>());
          }});
   r.add({"saturating",
          "saturating cost 1 - exp(-(j - t)' Q (j - t) / (2 sigma_c^2)) of the state j augmented "
@@ -438,7 +452,7 @@ void registerCosts(CostRegistry& r) {
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            const Vec target = spec::vectorOf(b["target"]);
            const Mat q = readMatrix(b["weights"], "cost.weights");
-           return saturatingStateCost(c, target, q, b["width"].as<double>(),
+           return saturatingStateCost(c, target, q, widthsOf(b["width"]),
                                       b["exploration"].as<double>());
          }});
 }

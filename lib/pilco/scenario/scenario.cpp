@@ -664,16 +664,27 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
                                           "learning.success.states", sc.fullStates, "variable");
   sc.learning.success.costBelow = success["cost_below"].as<double>();
   if (success["at_width"].as<double>() > 0) {
-    // A saturating cost 1 - exp(-d^2 / (2 w^2)) is below c at width w' exactly where it is below
-    // 1 - (1 - c)^((w' / w)^2) at width w: the same set of states passes.
+    // The saturating cost 1 - exp(-d^2 / (2 w'^2)) is below c exactly where d^2 is below
+    // -2 w'^2 log(1 - c); there the cost at width w is 1 - (1 - c)^((w' / w)^2), and the average
+    // over several widths is as monotone in d: the same set of states passes.
     const YAML::Node width = sc.costBlock["width"];
-    if (!width || !width.IsScalar())
+    if (!width)
       check.fail({"learning", "success", "at_width"}, "learning.success.at_width",
-                 "needs a cost with one saturating width (cost.width); cost type '" + sc.costType +
+                 "needs a saturating cost with a width (cost.width); cost type '" + sc.costType +
                      "' has none");
-    const double ratio = success["at_width"].as<double>() / width.as<double>();
+    std::vector<double> widths;
+    if (width.IsSequence()) {
+      for (const auto& w : width) widths.push_back(spec::numberOf(w));
+    } else {
+      widths.push_back(spec::numberOf(width));
+    }
+    const double atWidth = success["at_width"].as<double>();
     const double below = sc.learning.success.costBelow;
-    if (below < 1.0) sc.learning.success.costBelow = 1.0 - std::pow(1.0 - below, ratio * ratio);
+    if (below < 1.0) {
+      double converted = 0.0;
+      for (const double w : widths) converted += 1.0 - std::pow(1.0 - below, (atWidth / w) * (atWidth / w));
+      sc.learning.success.costBelow = converted / static_cast<double>(widths.size());
+    }
   }
   sc.learning.success.overLast = success["over_last"].as<double>();
   sc.effective = eff;

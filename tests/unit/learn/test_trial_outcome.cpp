@@ -219,3 +219,29 @@ TEST_CASE("success at_width: the task's test kept under a wider cost", "[learn][
     CHECK_THAT(message, Catch::Contains("'quadratic' has none"));
   }
 }
+
+TEST_CASE("success at_width with several cost widths: the same states pass", "[learn][scenario]") {
+  const Scenario narrow = loadScenario(kRoot + "/configs/cartpole.yaml");
+  const Scenario mixed = loadScenario(kRoot + "/configs/cartpole.yaml",
+                                      {"cost.width=[0.25, 1]", "learning.success.at_width=0.25"});
+  const double converted = mixed.learning.success.costBelow;
+  CHECK(converted == Approx(0.5 * (0.2 + 1.0 - std::pow(0.8, 0.0625))).epsilon(1e-14));
+  const auto costNarrow = buildCost(narrow);
+  const auto costMixed = buildCost(mixed);
+  const Index D = static_cast<Index>(narrow.predicted.size());
+  int passed = 0, failed = 0;
+  for (double x : {-0.1, 0.0, 0.07}) {
+    for (int k = 0; k <= 300; ++k) {
+      Vec m = Vec::Zero(D);
+      m(0) = x;
+      m(3) = M_PI - 0.6 * k / 300.0;
+      const double cNarrow = costNarrow->evaluate(m, Mat::Zero(D, D)).L;
+      if (std::abs(cNarrow - 0.2) < 1e-9) continue;
+      const bool pass = cNarrow < 0.2;
+      CHECK(pass == (costMixed->evaluate(m, Mat::Zero(D, D)).L < converted));
+      (pass ? passed : failed) += 1;
+    }
+  }
+  CHECK(passed > 50);
+  CHECK(failed > 50);
+}

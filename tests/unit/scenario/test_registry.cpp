@@ -473,3 +473,29 @@ TEST_CASE("the quadratic, linear and hinge costs are built from a scenario's cos
   CHECK_THROWS_WITH(pendulumWithCost("  type: hinge\n  state: theta\n  lower: 2\n  upper: 1\n"),
                     Catch::Matchers::Contains("above cost.upper"));
 }
+
+TEST_CASE("a list of cost widths averages the saturating costs of each width", "[scenario][registry][cost]") {
+  const Scenario one = loadScenario(configPath("pendubot.yaml"), {"cost.width=0.25"});
+  const Scenario other = loadScenario(configPath("pendubot.yaml"), {"cost.width=1"});
+  const Scenario both = loadScenario(configPath("pendubot.yaml"), {"cost.width=[0.25, 1]"});
+  REQUIRE(both.costBlock["width"].IsSequence());
+  const auto c1 = buildCost(one), c2 = buildCost(other), c12 = buildCost(both);
+  Rng rng(7);
+  const Index D = c12->dim();
+  for (int k = 0; k < 5; ++k) {
+    const Vec m = 1.5 * rng.normalVector(D);
+    const Mat s = rng.spdMatrix(D, 0.3);
+    const CostMoments r1 = c1->evaluate(m, s, Derivatives::Input);
+    const CostMoments r2 = c2->evaluate(m, s, Derivatives::Input);
+    const CostMoments r = c12->evaluate(m, s, Derivatives::Input);
+    CHECK(r.L == Approx(0.5 * (r1.L + r2.L)).epsilon(1e-13));
+    CHECK(r.dLdm.isApprox(0.5 * (r1.dLdm + r2.dLdm), 1e-12));
+    CHECK(r.dLds.isApprox(0.5 * (r1.dLds + r2.dLds), 1e-12));
+    CHECK(std::abs(r1.L - r2.L) > 1e-3);  // the widths differ where these states are
+  }
+  // A width must be positive, in a list as alone.
+  CHECK_THROWS_WITH(loadScenario(configPath("pendubot.yaml"), {"cost.width=[0.25, -1]"}),
+                    Catch::Contains("cost.width"));
+  CHECK_THROWS_WITH(loadScenario(configPath("pendubot.yaml"), {"cost.width=[]"}),
+                    Catch::Contains("cost.width"));
+}
