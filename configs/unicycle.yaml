@@ -67,3 +67,7 @@ learning:
     max_iterations: 150
     max_evaluations: 150              # the original's opt.length = -150: 150 evaluations
     evaluations_per_iteration: 20     # the original's MFEPLS for this scenario
+    # Off: with a budget of evaluations, refusing trial points unevaluated saves no time (each
+    # search still spends its 150) but lets it go further on a model of a few dozen transitions.
+    # Measured on seed 1: not solved in 40 iterations with it on, solved at trial 18 with it off.
+    skip_predicted_rejections: false
