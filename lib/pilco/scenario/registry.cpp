@@ -375,24 +375,13 @@ spec::NodePtr distanceBlock(std::vector<spec::Property> keys, double defaultWidt
   return spec::object("", std::move(keys));
 }
 
-/// The widths of a validated distance block: one number or a list.
-std::vector<double> widthsOf(const YAML::Node& width) {
-  std::vector<double> out;
-  if (width.IsSequence()) {
-    for (const auto& w : width) out.push_back(spec::numberOf(w));
-  } else {
-    out.push_back(spec::numberOf(width));
-  }
-  return out;
-}
-
 void registerCosts(CostRegistry& r) {
   r.add({"pendulum_distance",
          "saturating cost of the distance of the pendulum tip to its upright position (the "
          "original's loss_pendulum); needs dtheta, theta (an angle)",
          distanceBlock({spec::optional("length", spec::number("pendulum length [m]", kPositive, 1.0))}, 0.5),
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
-           return pendulumDistanceCost(c, b["length"].as<double>(), widthsOf(b["width"]),
+           return pendulumDistanceCost(c, b["length"].as<double>(), costWidths(b["width"]),
                                        b["exploration"].as<double>());
          }});
   r.add({"cart_pole_distance",
@@ -400,7 +389,7 @@ void registerCosts(CostRegistry& r) {
          "track's centre (the original's loss_cp); needs x, theta (an angle)",
          distanceBlock({spec::optional("pole_length", spec::number("pole length [m]", kPositive, 0.5))}, 0.25),
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
-           return cartPoleDistanceCost(c, b["pole_length"].as<double>(), widthsOf(b["width"]),
+           return cartPoleDistanceCost(c, b["pole_length"].as<double>(), costWidths(b["width"]),
                                        b["exploration"].as<double>());
          }});
   const auto links = [](double l1, double l2) {
@@ -416,7 +405,7 @@ void registerCosts(CostRegistry& r) {
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            return doublePendulumDistanceCost(c, b["link_lengths"][0].as<double>(),
                                              b["link_lengths"][1].as<double>(),
-                                             widthsOf(b["width"]), b["exploration"].as<double>());
+                                             costWidths(b["width"]), b["exploration"].as<double>());
          }});
   r.add({"cart_double_pendulum_distance",
          "saturating cost of the distance of the outer tip of the cart's double pendulum to its "
@@ -426,7 +415,7 @@ void registerCosts(CostRegistry& r) {
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            return cartDoublePendulumDistanceCost(c, b["link_lengths"][0].as<double>(),
                                                  b["link_lengths"][1].as<double>(),
-                                                 widthsOf(b["width"]),
+                                                 costWidths(b["width"]),
                                                  b["exploration"].as<double>());
          }});
   r.add({"unicycle_distance",
@@ -437,7 +426,7 @@ void registerCosts(CostRegistry& r) {
                        1.0),
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            return unicycleDistanceCost(c, b["wheel_radius"].as<double>(), b["rod_length"].as<double>(),
-                                       widthsOf(b["width"]), b["exploration"].as<double>());
+                                       costWidths(b["width"]), b["exploration"].as<double>());
          }});
   r.add({"saturating",
          "saturating cost 1 - exp(-(j - t)' Q (j - t) / (2 sigma_c^2)) of the state j augmented "
@@ -452,7 +441,7 @@ void registerCosts(CostRegistry& r) {
          [](const YAML::Node& b, const CostContext& c) -> std::unique_ptr<Cost> {
            const Vec target = spec::vectorOf(b["target"]);
            const Mat q = readMatrix(b["weights"], "cost.weights");
-           return saturatingStateCost(c, target, q, widthsOf(b["width"]),
+           return saturatingStateCost(c, target, q, costWidths(b["width"]),
                                       b["exploration"].as<double>());
          }});
 }
@@ -699,6 +688,16 @@ const DynamicsModelRegistry& dynamicsModels() {
     return r;
   }();
   return registry;
+}
+
+std::vector<double> costWidths(const YAML::Node& width) {
+  std::vector<double> out;
+  if (width.IsSequence()) {
+    for (const auto& w : width) out.push_back(spec::numberOf(w));
+  } else {
+    out.push_back(spec::numberOf(width));
+  }
+  return out;
 }
 
 }  // namespace pilco

@@ -122,6 +122,8 @@ using DynamicsModelRegistry = Registry<DynamicsModelSettings, NoContext>;
 /// The keys every cost block has besides its type's own (UCB exploration, discount),
 /// declared once for all cost types.
 std::vector<spec::Property> commonCostKeys();
+/// The widths of a validated saturating cost's `width`: one number or a list (averaged).
+std::vector<double> costWidths(const YAML::Node& width);
 
 /// The registries with every built-in component.
 const PlantRegistry& plants();

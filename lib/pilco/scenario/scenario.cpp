@@ -672,12 +672,7 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
       check.fail({"learning", "success", "at_width"}, "learning.success.at_width",
                  "needs a saturating cost with a width (cost.width); cost type '" + sc.costType +
                      "' has none");
-    std::vector<double> widths;
-    if (width.IsSequence()) {
-      for (const auto& w : width) widths.push_back(spec::numberOf(w));
-    } else {
-      widths.push_back(spec::numberOf(width));
-    }
+    const std::vector<double> widths = costWidths(width);
     const double atWidth = success["at_width"].as<double>();
     const double below = sc.learning.success.costBelow;
     if (below < 1.0) {
