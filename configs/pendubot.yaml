@@ -3,7 +3,7 @@
 # Pendubot swing-up: a double pendulum with a torque at the shoulder only (the elbow swings
 # freely) must swing both links up from hanging down and balance them upright. Angles are
 # measured from upright, so the start is (pi, pi). Settings of the original package's
-# settings_pendubot.m.
+# settings_pendubot.m, but for the cost's widths (below).
 name: pendubot
 seed: 1
 
@@ -34,7 +34,11 @@ policy:
 cost:
   type: double_pendulum_distance      # loss_pendubot: outer tip to upright
   link_lengths: [0.5, 0.5]
-  width: 0.25
+  # The original's width 0.25 averaged with a wide one. At 0.25 alone the hanging tip (2 m from
+  # upright) costs 1 - e^-32, the cost is flat where the search starts and it stalls; width 1
+  # gives a gradient from the start, width 0.25 the precision to balance. The task's test stays
+  # at 0.25 (learning.success.at_width).
+  width: [0.25, 1]
 
 dynmodel:
   type: gp
@@ -46,6 +50,7 @@ learning:
   iterations: 40
   success:                            # solved: both links stay near upright
     cost_below: 0.2
+    at_width: 0.25                    # the test of the original's width
     over_last: 1.0                    # the last second of the 3 s horizon
   optimiser:
     max_iterations: 150

@@ -12,6 +12,7 @@
 #include "pilco/core/error.hpp"
 #include "pilco/core/random.hpp"
 #include "pilco/cost/distance_cost.hpp"
+#include "pilco/io/number_text.hpp"
 #include "pilco/plant/cart_double_pendulum.hpp"
 #include "pilco/plant/cart_pole.hpp"
 #include "pilco/plant/double_pendulum.hpp"
@@ -207,11 +208,20 @@ TEST_CASE("the physical unicycle differs from the original equations", "[scenari
 TEST_CASE("the costs of the scenario files match the original losses", "[scenario][registry][reference]") {
   for (const auto& c : configCases()) {
     INFO(c.file);
-    const Scenario sc = loadScenario(configPath(c.file));
     const YAML::Node root = loadReference("scenario_" + c.tag + "_loss.json");
     const YAML::Node refCost = root["cost"];
+    const double refWidth = number(refCost["width"]);
+    Scenario sc = loadScenario(configPath(c.file));
+    if (sc.costBlock["width"].IsSequence()) {
+      // A file that searches on the original's width averaged with others keeps the original's
+      // among them and states its success test at it; its loss is then the original's at it.
+      const std::vector<double> widths = costWidths(sc.costBlock["width"]);
+      CHECK(std::find(widths.begin(), widths.end(), refWidth) != widths.end());
+      CHECK(sc.effective["learning"]["success"]["at_width"].as<double>() == refWidth);
+      sc = loadScenario(configPath(c.file), {"cost.width=" + formatShortest(refWidth)});
+    }
     // The file's cost settings are those of the settings file.
-    CHECK(sc.costBlock["width"].as<double>() == number(refCost["width"]));
+    CHECK(sc.costBlock["width"].as<double>() == refWidth);
     CHECK(sc.costBlock["exploration"].as<double>() == number(refCost["expl"]));
     CHECK(sc.costBlock["discount"].as<double>() == number(refCost["gamma"]));
     const Vec p = vector(refCost["p"]);
