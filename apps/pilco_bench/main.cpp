@@ -253,7 +253,7 @@ void benchOptimiser() {
               "objective of negligible cost: the optimiser's own time per iteration\n\n");
   std::printf("%10s %7s %11s %12s %10s %14s\n", "parameters", "memory", "iterations", "evaluations", "time [s]",
               "ms/iteration");
-  for (const Index P : {Index{67}, Index{1408}, Index{1810}}) {
+  for (const Index P : {Index{67}, Index{125}, Index{250}, Index{500}, Index{816}, Index{1408}, Index{1810}}) {
     for (const Index memory : {Index{10}, Index{100}}) {
       // sum_i a_i (1 - cos x_i) + x_i^4 / 100: smooth, non-quadratic, its curvature spread over
       // two orders of magnitude, so the quasi-Newton pairs keep changing.

@@ -22,6 +22,9 @@ namespace {
 // Ipopt treats bounds at or beyond +-1e19 (nlp_lower/upper_bound_inf) as absent.
 constexpr double kNoBound = 2e19;
 
+// From this many parameters the step's linear system is ordered by SCOTCH (see runIpopt).
+constexpr Index kNestedDissectionParameters = 1000;
+
 // See the header: MUMPS (and Ipopt 3.11) cannot run two solves at once. Held whenever Ipopt code
 // runs, released while the objective runs.
 std::mutex& ipoptMutex() {
@@ -497,6 +500,12 @@ IpoptRun runIpopt(const ObjectiveFunction& f, Evaluation start, const MinimiseSe
   // memory) half of Ipopt's time per iteration with 1408 parameters and 100 pairs; the factors
   // are the same, and Ipopt enlarges the workspace and refactorises if MUMPS runs short.
   setOption(options, "mumps_mem_percent", Index{20});
+  // With many parameters MUMPS's automatic fill-reducing ordering turns the quasi-Newton
+  // matrix's dense rows into one dense front of all parameters (a factorisation of cubic cost,
+  // 40 ms per iteration with 1408 parameters and 100 pairs). SCOTCH's nested dissection keeps
+  // the fronts small: 2.3 times faster there, 3.3 times with 1810, about even near 800 and slower
+  // below (pilco_bench --call optimiser), so it is used from kNestedDissectionParameters on.
+  if (start.x.size() >= kNestedDissectionParameters) setOption(options, "mumps_pivot_order", Index{3});
   setOption(options, "limited_memory_initialization",
             std::string(settings.initialScaling == QuasiNewtonScaling::GradientCurvature ? "scalar2" : "scalar1"));
   setOption(options, "max_iter", settings.maxIterations);

@@ -118,6 +118,36 @@ TEST_CASE("a convex quadratic reaches its known minimiser", "[opt]") {
   CHECK(r.initialValue == 0.0);
 }
 
+TEST_CASE("with over a thousand parameters (SCOTCH-ordered steps) a coupled quadratic reaches its minimiser, "
+          "by the same path every time",
+          "[opt]") {
+  // 0.5 x'(D + U U')x - b'x: the low-rank coupling makes every step depend on all parameters.
+  Rng rng(5);
+  const Index n = 1200;
+  const Vec d = (rng.normalVector(n).array().abs() + 0.5).matrix();
+  const Mat u = rng.normalMatrix(n, 3) / std::sqrt(static_cast<double>(n));
+  const Vec b = rng.normalVector(n);
+  const Mat a = Mat(d.asDiagonal()) + u * u.transpose();
+  const Vec xStar = a.ldlt().solve(b);
+  const auto f = [&](const Vec& x, Vec* g) {
+    const Vec ax = d.cwiseProduct(x) + u * (u.transpose() * x);
+    if (g) *g = ax - b;
+    return 0.5 * x.dot(ax) - b.dot(x);
+  };
+  MinimiseSettings settings;
+  settings.memory = 20;
+  settings.maxIterations = 400;
+  settings.tolerance = 1e-9;
+  const MinimiseResult first = minimise(f, Vec::Zero(n), settings);
+  const MinimiseResult second = minimise(f, Vec::Zero(n), settings);
+  CHECK(first.converged);
+  CHECK((first.x - xStar).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(first.iterations > 5);
+  CHECK(second.x == first.x);
+  CHECK(second.evaluations == first.evaluations);
+  CHECK(second.iterations == first.iterations);
+}
+
 TEST_CASE("bounds are respected by every evaluation and active bounds are found", "[opt]") {
   // Unconstrained minimum c; the box cuts it off in components 0 (above), 1 (below) and 3
   // (a one-sided bound); component 2 is free inside, component 4 is fixed.
