@@ -1,8 +1,11 @@
 // The pilco program: parses the command line, sets up logging, runs the one subcommand given
 // and maps failures to exit codes (see ExitCode in command.hpp). The library never prints;
 // every message the user sees is written here or by a subcommand.
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -68,9 +71,26 @@ int finishStandardOutput(const std::string& command, int code) {
   return code == kSuccess ? kFailure : code;
 }
 
+/// OpenBLAS (the BLAS under Ipopt's MUMPS) picks its kernels by CPU model when it is loaded,
+/// and its kernels round differently: on one pendulum seed, the Haswell, SkylakeX and
+/// Sandybridge kernels gave three different runs. So that a run's bytes do not depend on the
+/// CPU, pilco starts itself again with the Haswell kernels wherever the CPU has AVX2 and FMA
+/// (OPENBLAS_CORETYPE is read only at load time). If the restart fails, the run goes on with
+/// the kernels OpenBLAS chose.
+void restartWithFixedBlasKernels(char** argv) {
+  constexpr const char* kCoreType = "Haswell";
+  const char* current = std::getenv("OPENBLAS_CORETYPE");
+  if (current != nullptr && std::strcmp(current, kCoreType) == 0) return;
+  __builtin_cpu_init();
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) return;
+  if (::setenv("OPENBLAS_CORETYPE", kCoreType, 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  restartWithFixedBlasKernels(argv);
   pilco::keepFreedMemoryForReuse();
   CLI::App app{"pilco: model-based policy search with Gaussian-process dynamics models (PILCO)",
                "pilco"};

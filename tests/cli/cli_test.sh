@@ -449,9 +449,14 @@ YAML
     # variables and PILCO_THREADS say: one cart-pole iteration (random trial, training, a full policy
     # optimisation, trial) under each setting. Under a threaded BLAS (OpenBLAS) Ipopt's linear
     # algebra would otherwise round differently with 1 and 2 threads, and the optimisation
-    # take another path.
+    # take another path. Likewise OpenBLAS's kernels, which it picks by CPU model: on a CPU with
+    # AVX2 and FMA pilco runs with the Haswell kernels whatever OPENBLAS_CORETYPE says (the
+    # Sandybridge kernels, which any such CPU can run, give another policy here otherwise).
     settings=("" "OPENBLAS_NUM_THREADS=1" "OPENBLAS_NUM_THREADS=2 OMP_NUM_THREADS=2 GOTO_NUM_THREADS=2"
       "OMP_NUM_THREADS=1 GOTO_NUM_THREADS=1" "PILCO_THREADS=1 OPENBLAS_NUM_THREADS=2")
+    if grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo; then
+      settings+=("OPENBLAS_CORETYPE=Sandybridge")
+    fi
     for k in "${!settings[@]}"; do
       # shellcheck disable=SC2086
       env PILCO_THREADS=2 ${settings[$k]} "$pilco" run configs/cartpole.yaml --iterations 1 --seed 2 \
@@ -459,7 +464,7 @@ YAML
       code=$?
       expect_code 0
     done
-    for k in 1 2 3 4; do
+    for ((k = 1; k < ${#settings[@]}; ++k)); do
       for f in "$work/run0"/trial_*.csv "$work/run0"/policy_*.yaml "$work/run0"/model_*.yaml \
         "$work/run0"/prediction_*.csv; do
         name=$(basename "$f")
