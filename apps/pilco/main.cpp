@@ -75,8 +75,8 @@ int finishStandardOutput(const std::string& command, int code) {
 /// and its kernels round differently: on one pendulum seed, the Haswell, SkylakeX and
 /// Sandybridge kernels gave three different runs. So that a run's bytes do not depend on the
 /// CPU, pilco starts itself again with the Haswell kernels wherever the CPU has AVX2 and FMA
-/// (OPENBLAS_CORETYPE is read only at load time). If the restart fails, the run goes on with
-/// the kernels OpenBLAS chose.
+/// (OPENBLAS_CORETYPE is read only at load time); with it set to Haswell already, there is no
+/// restart. If the restart fails, the run goes on with the kernels OpenBLAS chose.
 void restartWithFixedBlasKernels(char** argv) {
   constexpr const char* kCoreType = "Haswell";
   const char* current = std::getenv("OPENBLAS_CORETYPE");
