@@ -369,9 +369,9 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
     g.dSds.setZero(E * E, D * D);
   }
 
-  // 1) Means and s^{-1} cov(x, f).
+  // 1) Means and s^{-1} cov(x, f), output by output (each writes only its own rows).
   std::vector<OutputTerms> terms(static_cast<std::size_t>(E));
-  for (Index a = 0; a < E; ++a) {
+  const auto outputTask = [&](Index a) {
     const Output& o = out_[static_cast<std::size_t>(a)];
     OutputTerms& tt = terms[static_cast<std::size_t>(a)];
     const Eigen::ArrayXd invEll = (-o.logEll.array()).exp();
@@ -418,6 +418,14 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
         g.dCds.row(i + a * D) = vec(dVi).transpose();
       }
     }
+  };
+  // Threads pay off only once the pairs' n x n terms outweigh handing out the tasks (the same
+  // rule as for the pairs below); with derivatives each output's D x D x D sums are worth it.
+  const Index pairWork = out_.front().centres.rows() * out_.back().centres.rows();
+  if (d && pairWork >= 64 * 64) {
+    parallelFor(E, outputTask);
+  } else {
+    for (Index a = 0; a < E; ++a) outputTask(a);
   }
 
   // 2) Non-central second moments, pair by pair; the pairs are independent.
@@ -438,8 +446,6 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
         pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)], oa.beta,
                    ob.beta, weights, s, d, block);
   };
-  // Threads pay off only once the pairs' n x n terms outweigh handing out the tasks.
-  const Index pairWork = out_.front().centres.rows() * out_.back().centres.rows();
   if (pairWork >= 64 * 64) {
     parallelFor(numPairs, pairTask);
   } else {
