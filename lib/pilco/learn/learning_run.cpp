@@ -510,6 +510,9 @@ class Run {
         obs_.warning(iterationText(i) + ": evaluation failed, step cut back: " + message);
     };
     PolicySearchRequest request = policySearchRequest(sc_);
+    // Fresh starts look for a better basin while the task is unsolved; once a learned policy
+    // has solved it, the previous policy is the start worth refining.
+    if (sc_.learning.optimiser.freshStartsUntilSolved && firstSolvedByPolicy()) request.freshStarts = 0;
     request.previous = &start;
     request.seed = opt_.seed;
     request.firstFreshStream = freshStartStream(i);

@@ -194,7 +194,14 @@ spec::NodePtr buildScenarioSpec() {
                                                     "policy is, from the run's seed), beside the "
                                                     "one from the previous policy; they run in "
                                                     "parallel and the lowest J on the model wins",
-                                                    Range{0.0, limits::kMaxFreshStarts}, 0))})),
+                                                    Range{0.0, limits::kMaxFreshStarts}, 0)),
+                             optional("fresh_starts_until_solved",
+                                      spec::boolean("pilco run: search from fresh random "
+                                                    "policies (fresh_starts) only until a trial "
+                                                    "of a learned policy has solved the task; "
+                                                    "from then on, from the previous policy "
+                                                    "alone",
+                                                    false))})),
                optional("parameter_bounds",
                         spec::object("box bounds on every policy parameter during policy "
                                      "optimisation (default: none)",
@@ -648,6 +655,7 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
   sc.learning.optimiser.stallTolerance = learning["optimiser"]["stall_tolerance"].as<double>();
   sc.learning.optimiser.maxSeconds = learning["optimiser"]["max_seconds"].as<double>();
   sc.learning.optimiser.freshStarts = learning["optimiser"]["fresh_starts"].as<Index>();
+  sc.learning.optimiser.freshStartsUntilSolved = learning["optimiser"]["fresh_starts_until_solved"].as<bool>();
   sc.learning.optimiser.maxStep = learning["optimiser"]["max_step"].as<double>();
   sc.learning.optimiser.skipPredictedRejections =
       learning["optimiser"]["skip_predicted_rejections"].as<bool>();

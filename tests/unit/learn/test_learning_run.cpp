@@ -152,6 +152,47 @@ TEST_CASE("run: fresh starts search beside the previous policy; the lowest J is 
   fs::remove_all(again);
 }
 
+TEST_CASE("run: with fresh_starts_until_solved, fresh starts stop once a learned policy has solved the task",
+          "[learn][run][multistart]") {
+  // A success test every state passes (cost_below 1 for a saturating cost): trial 1 solves
+  // the task, so iteration 1 searches from fresh starts too and iteration 2 from the previous
+  // policy alone; without the setting, both iterations have their fresh starts.
+  for (const bool untilSolved : {true, false}) {
+    CAPTURE(untilSolved);
+    YAML::Node n = YAML::Load(readFile(kRoot + "/configs/pendulum.yaml"));
+    n["learning"]["horizon"] = 15;
+    n["learning"]["optimiser"]["max_iterations"] = 10;
+    n["learning"]["optimiser"]["fresh_starts"] = 2;
+    n["learning"]["optimiser"]["fresh_starts_until_solved"] = untilSolved;
+    n["learning"]["success"]["cost_below"] = 1.0;
+    n["policy"]["basis_functions"] = 8;
+    YAML::Emitter e;
+    e << n;
+    const Scenario sc = parseScenario(e.c_str(), "small_pendulum.yaml");
+    REQUIRE(sc.learning.optimiser.freshStartsUntilSolved == untilSolved);
+    RunOptions options;
+    options.seed = 3;
+    options.iterations = 3;
+    const fs::path dir = freshDir(untilSolved ? "until_solved" : "until_solved_off");
+    options.directory = dir;
+    const RunSummary s = startRun(sc, "small_pendulum.yaml", options);
+    REQUIRE(s.status == RunStatus::Completed);
+    REQUIRE(s.firstSolved == std::optional<Index>(1));
+    CHECK(YAML::LoadFile((dir / "learning_001.yaml").string())["other_starts"].size() == 2);
+    for (const char* name : {"learning_002.yaml", "learning_003.yaml"}) {
+      CAPTURE(name);
+      const YAML::Node f = YAML::LoadFile((dir / name).string());
+      if (untilSolved) {
+        CHECK(f["start"].as<std::string>() == "previous");
+        CHECK(!f["other_starts"]);
+      } else {
+        CHECK(f["other_starts"].size() == 2);
+      }
+    }
+    fs::remove_all(dir);
+  }
+}
+
 TEST_CASE("run: a policy search that makes no progress is tried again from a fresh policy",
           "[learn][run][multistart]") {
   // With a tolerance the start meets, every search ends where it began: stuck.

@@ -115,7 +115,8 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
         std::vector<std::string>{"max_iterations", "max_evaluations", "tolerance", "memory", "quasi_newton_scaling",
                                  "evaluations_per_iteration",
                                  "stall_iterations", "stall_tolerance", "max_seconds", "max_step",
-                                 "skip_predicted_rejections", "restart_when_stuck", "fresh_starts"});
+                                 "skip_predicted_rejections", "restart_when_stuck", "fresh_starts",
+                                 "fresh_starts_until_solved"});
   CHECK(scalarAt(optimiser["max_iterations"]) == "150");
   CHECK(scalarAt(optimiser["max_evaluations"]) == "0");
   CHECK(optimiser["tolerance"].as<double>() == 1e-6);
@@ -126,6 +127,7 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
   CHECK(optimiser["stall_tolerance"].as<double>() == 1e-4);
   CHECK(optimiser["max_seconds"].as<double>() == 0.0);
   CHECK(scalarAt(optimiser["fresh_starts"]) == "0");
+  CHECK(!optimiser["fresh_starts_until_solved"].as<bool>());
   CHECK(scalarAt(optimiser["max_step"]) == "10");
   CHECK(optimiser["skip_predicted_rejections"].as<bool>());
   CHECK(optimiser["restart_when_stuck"].as<bool>());
