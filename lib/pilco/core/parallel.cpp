@@ -47,28 +47,31 @@ class Pool {
       ++generation_;
     }
     wake_.notify_all();
-    work();
+    work(task, count);
     std::unique_lock<std::mutex> lock(mutex_);
-    finished_.wait(lock, [&] { return done_.load() == count_; });
+    // Every worker that joined this loop must have left it before its counters are reset for
+    // the next one: a worker that read next_ before the reset would otherwise take an index of
+    // the next loop, with this loop's task or none.
+    finished_.wait(lock, [&] { return done_.load() == count && busy_ == 0; });
     task_ = nullptr;
     if (error_) std::rethrow_exception(error_);
   }
 
  private:
-  void work() {
+  void work(const std::function<void(Index)>& task, Index count) {
     for (;;) {
       const Index k = next_.fetch_add(1);
-      if (k >= count_) return;
+      if (k >= count) return;
       try {
         insideTask = true;
-        (*task_)(k);
+        task(k);
         insideTask = false;
       } catch (...) {
         insideTask = false;
         std::lock_guard<std::mutex> lock(mutex_);
         if (!error_) error_ = std::current_exception();
       }
-      if (done_.fetch_add(1) + 1 == count_) {
+      if (done_.fetch_add(1) + 1 == count) {
         std::lock_guard<std::mutex> lock(mutex_);
         finished_.notify_all();
       }
@@ -78,13 +81,23 @@ class Pool {
   void workerLoop() {
     std::uint64_t seen = 0;
     for (;;) {
+      const std::function<void(Index)>* task = nullptr;
+      Index count = 0;
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [&] { return stop_ || (generation_ != seen && task_ != nullptr); });
         if (stop_) return;
         seen = generation_;
+        task = task_;
+        count = count_;
+        ++busy_;
       }
-      work();
+      work(*task, count);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        --busy_;
+      }
+      finished_.notify_all();
     }
   }
 
@@ -97,6 +110,7 @@ class Pool {
   std::atomic<Index> next_{0}, done_{0};
   std::exception_ptr error_;
   std::uint64_t generation_ = 0;
+  int busy_ = 0;  // workers inside the current loop
   bool stop_ = false;
 };
 

@@ -1,7 +1,9 @@
-// The task pool: every task runs once, exceptions reach the caller, nested loops work.
+// The task pool: every task runs once, also in loops started back to back, exceptions reach
+// the caller, nested loops work.
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -13,6 +15,23 @@ TEST_CASE("parallelFor runs every task exactly once", "[core]") {
   std::vector<std::atomic<int>> hits(1000);
   parallelFor(1000, [&](Index k) { hits[static_cast<std::size_t>(k)]++; });
   for (const auto& h : hits) CHECK(h.load() == 1);
+}
+
+TEST_CASE("back-to-back parallel loops of growing size run each task of each loop exactly once",
+          "[core][threads]") {
+  // A worker still leaving one loop must not take an index of the next (a GP prediction runs
+  // a loop over its outputs and then one over their pairs, 2 then 3 tasks for two outputs).
+  std::atomic<int> wrong{0};
+  for (int round = 0; round < 20000; ++round) {
+    std::atomic<int> first[2] = {0, 0}, second[3] = {0, 0, 0};
+    const std::function<void(Index)> a = [&](Index k) { first[k]++; };
+    parallelFor(2, a);
+    const std::function<void(Index)> b = [&](Index k) { second[k]++; };
+    parallelFor(3, b);
+    for (const auto& h : first) wrong += h.load() != 1;
+    for (const auto& h : second) wrong += h.load() != 1;
+  }
+  CHECK(wrong.load() == 0);
 }
 
 TEST_CASE("parallelFor rethrows a task's exception in the caller", "[core]") {
