@@ -49,5 +49,3 @@ learning:
     over_last: 1.0                    #   over the last second of the 4 s horizon
   optimiser:
     max_iterations: 75
-    fresh_starts: 2                   # two more searches from random policies per iteration,
-    fresh_starts_until_solved: true   #   until a trial has solved the task
