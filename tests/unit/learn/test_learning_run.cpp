@@ -27,17 +27,27 @@ namespace {
 
 const std::string kRoot = std::string(PILCO_REFERENCE_DIR) + "/../../..";
 
-/// The pendulum scenario, made small: 15 steps, 8 basis functions, 10 optimiser iterations.
-Scenario smallPendulum(Index freshStarts = 0) {
+/// The pendulum config as a document, made small: 15 steps, 8 basis functions.
+YAML::Node smallPendulumDocument() {
   YAML::Node n = YAML::Load(readFile(kRoot + "/configs/pendulum.yaml"));
   n["learning"]["horizon"] = 15;
+  n["policy"]["basis_functions"] = 8;
+  return n;
+}
+
+Scenario scenarioOf(const YAML::Node& n, const std::string& name) {
+  YAML::Emitter e;
+  e << n;
+  return parseScenario(e.c_str(), name);
+}
+
+/// The small pendulum with 2 iterations of 10 optimiser iterations each.
+Scenario smallPendulum(Index freshStarts = 0) {
+  YAML::Node n = smallPendulumDocument();
   n["learning"]["iterations"] = 2;
   n["learning"]["optimiser"]["max_iterations"] = 10;
   if (freshStarts > 0) n["learning"]["optimiser"]["fresh_starts"] = freshStarts;
-  n["policy"]["basis_functions"] = 8;
-  YAML::Emitter e;
-  e << n;
-  return parseScenario(e.c_str(), "small_pendulum.yaml");
+  return scenarioOf(n, "small_pendulum.yaml");
 }
 
 fs::path freshDir(const std::string& name) {
@@ -159,16 +169,12 @@ TEST_CASE("run: with fresh_starts_until_solved, fresh starts stop once a learned
   // policy alone; without the setting, both iterations have their fresh starts.
   for (const bool untilSolved : {true, false}) {
     CAPTURE(untilSolved);
-    YAML::Node n = YAML::Load(readFile(kRoot + "/configs/pendulum.yaml"));
-    n["learning"]["horizon"] = 15;
+    YAML::Node n = smallPendulumDocument();
     n["learning"]["optimiser"]["max_iterations"] = 10;
     n["learning"]["optimiser"]["fresh_starts"] = 2;
     n["learning"]["optimiser"]["fresh_starts_until_solved"] = untilSolved;
     n["learning"]["success"]["cost_below"] = 1.0;
-    n["policy"]["basis_functions"] = 8;
-    YAML::Emitter e;
-    e << n;
-    const Scenario sc = parseScenario(e.c_str(), "small_pendulum.yaml");
+    const Scenario sc = scenarioOf(n, "small_pendulum.yaml");
     REQUIRE(sc.learning.optimiser.freshStartsUntilSolved == untilSolved);
     RunOptions options;
     options.seed = 3;
@@ -198,14 +204,10 @@ TEST_CASE("run: a policy search that makes no progress is tried again from a fre
   // With a tolerance the start meets, every search ends where it began: stuck.
   for (const bool restart : {true, false}) {
     CAPTURE(restart);
-    YAML::Node n = YAML::Load(readFile(kRoot + "/configs/pendulum.yaml"));
-    n["learning"]["horizon"] = 15;
+    YAML::Node n = smallPendulumDocument();
     n["learning"]["optimiser"]["tolerance"] = 1e9;  // the start already meets it
     n["learning"]["optimiser"]["restart_when_stuck"] = restart;
-    n["policy"]["basis_functions"] = 8;
-    YAML::Emitter e;
-    e << n;
-    const Scenario sc = parseScenario(e.c_str(), "stuck_pendulum.yaml");
+    const Scenario sc = scenarioOf(n, "stuck_pendulum.yaml");
     struct Infos final : RunObserver {
       std::vector<std::string> messages;
       void info(const std::string& m) override { messages.push_back(m); }
