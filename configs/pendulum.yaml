@@ -49,3 +49,5 @@ learning:
     over_last: 1.0                    #   over the last second of the 4 s horizon
   optimiser:
     max_iterations: 75
+    fresh_starts: 2                   # two searches from random policies beside the previous one,
+    fresh_starts_until_solved: true   #   until a trial has solved the task (seeds 1-20 by trial 3)

@@ -20,6 +20,7 @@
 #include "pilco/learn/stages.hpp"
 #include "pilco/scenario/limits.hpp"
 #include "pilco/scenario/policy_io.hpp"
+#include "pilco/scenario/registry.hpp"
 #include "pilco/scenario/scenario.hpp"
 #include "pilco/train/model_io.hpp"
 #include "progress.hpp"
@@ -50,11 +51,14 @@ int runLearn(const LearnOptions& options) {
   if (options.seed) scenario.seed = *options.seed;
   const GpModel model = gpModelFromFile(scenario, readModelFile(options.model), options.model);
   std::unique_ptr<Policy> start;
+  std::string startType = scenario.policyType;
   if (options.policy.empty()) {
     start = initialPolicy(scenario, scenario.seed);  // as `pilco run` with this seed starts
     log->info("starting from the scenario's initial {} policy (seed {})", scenario.policyType, scenario.seed);
   } else {
-    start = readPolicy(scenario, options.policy);
+    const PolicyFileData file = readPolicyFile(options.policy, policyFileLayouts());
+    start = policyFromFile(scenario, file, options.policy);
+    startType = file.type;
     log->info("starting from {}", options.policy);
   }
   const GpPredictor dynamics(model, GpKind::Sparse);
@@ -84,6 +88,14 @@ int runLearn(const LearnOptions& options) {
   request.previous = start.get();
   request.seed = scenario.seed;
   request.firstFreshStream = freshStartStream(options.iteration);
+  // Fresh starts are drawn as the scenario's policy type; the policy written keeps the type the
+  // user started from.
+  if (startType != scenario.policyType && (request.freshStarts > 0 || request.restartWhenStuck)) {
+    log->info("no fresh starts: the scenario draws {} policies, and {} holds a {} policy", scenario.policyType,
+              options.policy, startType);
+    request.freshStarts = 0;
+    request.restartWhenStuck = false;
+  }
   std::unique_ptr<Policy> initial;
   if (!options.policy.empty() && options.iteration > 1) {
     initial = initialPolicy(scenario, scenario.seed);

@@ -340,6 +340,8 @@ YAML
     grep -Eq "J [0-9.e+-]+ -> [0-9.e+-]+ in [0-9]+ iterations, [0-9]+ evaluations" "$err" \
       || fail "learn does not report the objective, iterations and evaluations"
     grep -q "^type: linear" "$work/learned.yaml" || fail "the learned policy is not a linear policy file"
+    # The config's fresh starts are RBF policies: a linear start is searched from alone.
+    grep -q "no fresh starts: the scenario draws rbf policies" "$err" || fail "learn does not say why it skips fresh starts"
     run evaluate configs/pendulum.yaml --model "$work/model.yaml" --policy "$work/learned.yaml" --gradient \
       --rollouts 2 --out "$work/eval"
     expect_code 0
@@ -378,7 +380,7 @@ YAML
   run-resume)
     # A small pendulum run: 15 steps, 2 iterations, 10 optimiser iterations.
     sed -e 's/^  horizon: 40 .*/  horizon: 15/' -e 's/^  iterations: 20/  iterations: 2/' \
-      -e 's/^    max_iterations: 75/    max_iterations: 10/' configs/pendulum.yaml >"$work/small.yaml"
+      -e 's/^    max_iterations: 75/    max_iterations: 10/' -e '/^    fresh_starts/d' configs/pendulum.yaml >"$work/small.yaml"
     run run "$work/small.yaml" --seed 3 --out "$work/run"
     expect_code 0
     grep -Eq "^ *trial +iter +points +predicted +real +solved" "$out" || fail "no per-trial table header"
@@ -418,7 +420,7 @@ YAML
     # policy, they write the run's next model and policy, byte for byte (timings and comments
     # aside), including the fresh random starts of the policy search of that iteration.
     sed -e 's/^  horizon: 40 .*/  horizon: 15/' -e 's/^  iterations: 20/  iterations: 2/' \
-      -e 's/^    max_iterations: 75/    max_iterations: 10\n    fresh_starts: 1/' configs/pendulum.yaml >"$work/small.yaml"
+      -e 's/^    max_iterations: 75/    max_iterations: 10\n    fresh_starts: 1/' -e '/^    fresh_starts/d' configs/pendulum.yaml >"$work/small.yaml"
     grep -q "fresh_starts: 1" "$work/small.yaml" || fail "the test scenario has no fresh start"
     export PILCO_THREADS=2
     run run "$work/small.yaml" --seed 3 --out "$work/run"
@@ -479,7 +481,7 @@ YAML
     # writes anything; a --resume of the running one is refused too. The lock dies with its
     # holder, so the folder resumes after a kill.
     sed -e 's/^  horizon: 40 .*/  horizon: 15/' -e 's/^  iterations: 20/  iterations: 3/' \
-      -e 's/^    max_iterations: 75/    max_iterations: 10/' configs/pendulum.yaml >"$work/small.yaml"
+      -e 's/^    max_iterations: 75/    max_iterations: 10/' -e '/^    fresh_starts/d' configs/pendulum.yaml >"$work/small.yaml"
     "$pilco" run "$work/small.yaml" --seed 1 --out "$work/run" >"$work/a.out" 2>"$work/a.err" &
     a=$!
     "$pilco" run "$work/small.yaml" --seed 2 --out "$work/run" >"$work/b.out" 2>"$work/b.err" &
@@ -657,7 +659,7 @@ YAML
       || fail "a policy beyond the control limit is applied"
     # A trial file cut short is not resumed from.
     sed -e 's/^  horizon: 40 .*/  horizon: 10/' -e 's/^  iterations: 20/  iterations: 1/' \
-      -e 's/^    max_iterations: 75/    max_iterations: 5/' configs/pendulum.yaml >"$work/small.yaml"
+      -e 's/^    max_iterations: 75/    max_iterations: 5/' -e '/^    fresh_starts/d' configs/pendulum.yaml >"$work/small.yaml"
     run run "$work/small.yaml" --out "$work/run"
     expect_code 0
     head -n -2 "$work/run/trial_000.csv" >"$work/cut.csv"
@@ -681,7 +683,7 @@ m = re.search(r"<script type=\"application/json\" id=\"pilco-data\">(.*?)</scrip
 print(json.dumps(json.loads(m.group(1))))' "$1"
     }
     sed -e 's/^  horizon: 40 .*/  horizon: 10/' -e 's/^  iterations: 20/  iterations: 2/' \
-      -e 's/^    max_iterations: 75/    max_iterations: 5/' configs/pendulum.yaml >"$work/small.yaml"
+      -e 's/^    max_iterations: 75/    max_iterations: 5/' -e '/^    fresh_starts/d' configs/pendulum.yaml >"$work/small.yaml"
     run run "$work/small.yaml" --seed 2 --out "$work/run"
     expect_code 0
     run report "$work/run"
@@ -885,7 +887,7 @@ PY
     # pilco act reproduces the controls a run applied; the exported C99 header gives the same
     # numbers; linear policies and squashed RBF policies; bad state input is refused.
     sed -e 's/^  horizon: 40 .*/  horizon: 15/' -e 's/^  iterations: 20/  iterations: 2/' \
-      -e 's/^    max_iterations: 75/    max_iterations: 10/' configs/pendulum.yaml >"$work/small.yaml"
+      -e 's/^    max_iterations: 75/    max_iterations: 10/' -e '/^    fresh_starts/d' configs/pendulum.yaml >"$work/small.yaml"
     run run "$work/small.yaml" --seed 3 --out "$work/run"
     expect_code 0
     # The trial of policy 2 was driven by u = policy(measured state) at every step.

@@ -27,11 +27,14 @@ namespace {
 
 const std::string kRoot = std::string(PILCO_REFERENCE_DIR) + "/../../..";
 
-/// The pendulum config as a document, made small: 15 steps, 8 basis functions.
+/// The pendulum config as a document, made small: 15 steps, 8 basis functions, and one policy
+/// search per iteration (the config's fresh starts removed; tests that want them add their own).
 YAML::Node smallPendulumDocument() {
   YAML::Node n = YAML::Load(readFile(kRoot + "/configs/pendulum.yaml"));
   n["learning"]["horizon"] = 15;
   n["policy"]["basis_functions"] = 8;
+  n["learning"]["optimiser"].remove("fresh_starts");
+  n["learning"]["optimiser"].remove("fresh_starts_until_solved");
   return n;
 }
 
