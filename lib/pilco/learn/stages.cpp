@@ -60,6 +60,7 @@ GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSetti
 PolicySearchRequest policySearchRequest(const Scenario& scenario) {
   PolicySearchRequest request;
   request.freshStarts = scenario.learning.optimiser.freshStarts;
+  request.freshStartMargin = scenario.learning.optimiser.freshStartMargin;
   request.restartWhenStuck = scenario.learning.optimiser.restartWhenStuck;
   request.drawPolicy = [&scenario](Rng& rng) { return buildInitialPolicy(scenario, rng); };
   return request;
@@ -93,15 +94,28 @@ PolicySearchOutcome policySearchStage(const PolicyEvaluationProblem& problem,
     starts.push_back(freshPolicies.back().get());
   }
   MultiStartResult searches = learnPolicyFromStarts(problem, starts, settings);
+  const auto lowest = static_cast<std::size_t>(searches.best);
+  // Small differences of J between the starts are the model's noise more than better policies;
+  // with a margin, the previous policy's line, which the trials so far have shaped, is left
+  // only for a clearly better one.
+  std::size_t best = lowest;
+  if (lowest != 0 && request.freshStartMargin > 0) {
+    const PolicyLearningResult& fromPrevious = searches.searches[0];
+    if (!startFailed(fromPrevious) && std::isfinite(fromPrevious.value) &&
+        searches.searches[lowest].value >
+            fromPrevious.value - request.freshStartMargin * std::abs(fromPrevious.value))
+      best = 0;
+  }
   if (fresh > 0) {
     for (std::size_t k = 0; k < searches.searches.size(); ++k) {
       const PolicyLearningResult& s = searches.searches[k];
+      std::string verdict;
+      if (k == best) verdict = ", the best";
+      else if (k == lowest) verdict = ", the lowest, but not by the margin " + shortNumber(request.freshStartMargin);
       report.say(label + "search from the " + startName(k) + " policy: J " + shortNumber(s.initialValue) +
-                 " -> " + shortNumber(s.value) + " (" + statusText(s.status) + ")" +
-                 (static_cast<Index>(k) == searches.best ? ", the best" : ""));
+                 " -> " + shortNumber(s.value) + " (" + statusText(s.status) + ")" + verdict);
     }
   }
-  const auto best = static_cast<std::size_t>(searches.best);
   for (std::size_t k = 0; k < searches.searches.size(); ++k)
     out.traces.push_back({startName(k), searches.searches[k].trace});
   for (std::size_t k = 0; k < searches.searches.size(); ++k)

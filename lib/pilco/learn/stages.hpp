@@ -71,6 +71,9 @@ struct PolicySearchRequest {
   std::uint64_t seed = 1;
   std::uint64_t firstFreshStream = 0;
   Index freshStarts = 0;         ///< fresh random starts searched beside `previous`
+  /// A fresh start is kept only when its J is below (1 - freshStartMargin) times the J of the
+  /// search from `previous` (0: the lowest J is kept).
+  double freshStartMargin = 0;
   bool restartWhenStuck = true;  ///< one more search from a fresh policy when there was no progress
   /// Draws a fresh random policy from `rng`; required when freshStarts > 0 or restartWhenStuck.
   std::function<std::unique_ptr<Policy>(Rng&)> drawPolicy;

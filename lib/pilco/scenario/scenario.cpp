@@ -201,7 +201,14 @@ spec::NodePtr buildScenarioSpec() {
                                                     "of a learned policy has solved the task; "
                                                     "from then on, from the previous policy "
                                                     "alone",
-                                                    false))})),
+                                                    false)),
+                             optional("fresh_start_margin",
+                                      spec::number("a fresh start's policy replaces the "
+                                                   "previous policy's search result only when "
+                                                   "its J is lower by more than this fraction "
+                                                   "of the previous one's (0: the lowest J "
+                                                   "wins)",
+                                                   Range{0.0, 1.0, false, true}, 0.0))})),
                optional("parameter_bounds",
                         spec::object("box bounds on every policy parameter during policy "
                                      "optimisation (default: none)",
@@ -656,6 +663,7 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
   sc.learning.optimiser.maxSeconds = learning["optimiser"]["max_seconds"].as<double>();
   sc.learning.optimiser.freshStarts = learning["optimiser"]["fresh_starts"].as<Index>();
   sc.learning.optimiser.freshStartsUntilSolved = learning["optimiser"]["fresh_starts_until_solved"].as<bool>();
+  sc.learning.optimiser.freshStartMargin = learning["optimiser"]["fresh_start_margin"].as<double>();
   sc.learning.optimiser.maxStep = learning["optimiser"]["max_step"].as<double>();
   sc.learning.optimiser.skipPredictedRejections =
       learning["optimiser"]["skip_predicted_rejections"].as<bool>();

@@ -48,6 +48,7 @@ struct OptimiserSettings {
   double maxSeconds = 0;               ///< wall-time cap per optimisation (0: none)
   Index freshStarts = 0;               ///< extra searches per iteration from random policies
   bool freshStartsUntilSolved = false;  ///< pilco run: no fresh starts once a trial has solved the task
+  double freshStartMargin = 0;         ///< relative J advantage a fresh start needs over the previous policy
   double maxStep = 10.0;               ///< largest parameter change per iteration (0: none)
   bool restartWhenStuck = true;        ///< a search that made no progress is tried again fresh
   bool skipPredictedRejections = true;  ///< line-search points predicted to raise J not evaluated

@@ -410,6 +410,51 @@ TEST_CASE("policy optimisation from several starts keeps the lowest J, whatever 
   CHECK_THROWS_AS(learnPolicyFromStarts(p.problem, {}, settings), InvalidArgument);
 }
 
+TEST_CASE("policy search stage: a fresh start replaces the previous policy only by more than the margin",
+          "[learn][multistart]") {
+  const Pipeline p = pipeline();
+  const auto initial = referencePolicy(p, "initial_policy");
+  const auto optimised = referencePolicy(p, "optimised_policy");
+  PolicyLearningSettings settings;
+  settings.maxIterations = 4;
+  // The previous policy is the initial one, the fresh start the original's optimised policy:
+  // its search ends lower.
+  const auto search = [&](double margin) {
+    PolicySearchRequest request;
+    request.previous = initial.get();
+    request.freshStarts = 1;
+    request.freshStartMargin = margin;
+    request.restartWhenStuck = false;
+    request.drawPolicy = [&](Rng&) { return optimised->clone(); };
+    std::vector<std::string> said;
+    const StageReport report{[&](const std::string& m) { said.push_back(m); }, [](const std::string&) {}, {}};
+    PolicySearchOutcome out = policySearchStage(p.problem, request, settings, report, "");
+    return std::pair{std::move(out), said};
+  };
+  const auto [lowest, saidLowest] = search(0.0);
+  REQUIRE(lowest.start == "fresh 1");
+  REQUIRE(lowest.otherStarts.size() == 1);
+  const double fromPrevious = lowest.otherStarts[0].predictedCost;
+  const double fromFresh = lowest.result.value;
+  REQUIRE(fromFresh < fromPrevious);
+  const double gain = (fromPrevious - fromFresh) / fromPrevious;
+  CAPTURE(fromPrevious, fromFresh, gain);
+
+  const auto [within, saidWithin] = search(0.999 * gain);
+  CHECK(within.start == "fresh 1");
+  CHECK(within.result.value == fromFresh);
+
+  const auto [kept, saidKept] = search(std::min(1.001 * gain, 0.999));
+  CHECK(kept.start == "previous");
+  CHECK(kept.result.value == fromPrevious);
+  REQUIRE(kept.otherStarts.size() == 1);
+  CHECK(kept.otherStarts[0].start == "fresh 1");
+  CHECK(kept.otherStarts[0].predictedCost == fromFresh);
+  CHECK(std::any_of(saidKept.begin(), saidKept.end(), [](const std::string& m) {
+    return m.find("fresh 1 policy") != std::string::npos && m.find("the lowest, but not by the margin") != std::string::npos;
+  }));
+}
+
 namespace {
 
 /// A back end that counts its evaluations and delegates to the CPU evaluator.

@@ -116,7 +116,7 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
                                  "evaluations_per_iteration",
                                  "stall_iterations", "stall_tolerance", "max_seconds", "max_step",
                                  "skip_predicted_rejections", "restart_when_stuck", "fresh_starts",
-                                 "fresh_starts_until_solved"});
+                                 "fresh_starts_until_solved", "fresh_start_margin"});
   CHECK(scalarAt(optimiser["max_iterations"]) == "150");
   CHECK(scalarAt(optimiser["max_evaluations"]) == "0");
   CHECK(optimiser["tolerance"].as<double>() == 1e-6);
@@ -128,6 +128,7 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
   CHECK(optimiser["max_seconds"].as<double>() == 0.0);
   CHECK(scalarAt(optimiser["fresh_starts"]) == "0");
   CHECK(!optimiser["fresh_starts_until_solved"].as<bool>());
+  CHECK(optimiser["fresh_start_margin"].as<double>() == 0.0);
   CHECK(scalarAt(optimiser["max_step"]) == "10");
   CHECK(optimiser["skip_predicted_rejections"].as<bool>());
   CHECK(optimiser["restart_when_stuck"].as<bool>());
