@@ -52,3 +52,7 @@ learning:
     over_last: 1.0                    #   over the last second of the 4 s horizon
   optimiser:
     max_iterations: 150               # opt.length
+    fresh_starts: 2                   # two searches from random policies beside the previous one,
+    fresh_starts_until_solved: true   #   until a trial has solved the task,
+    fresh_start_margin: 0.1           #   kept only when 10% below the previous policy's J (seeds
+                                      #   1-20 solved in 15 iterations, against 17 without them)

@@ -50,4 +50,4 @@ learning:
   optimiser:
     max_iterations: 75
     fresh_starts: 2                   # two searches from random policies beside the previous one,
-    fresh_starts_until_solved: true   #   until a trial has solved the task (seeds 1-20 by trial 3)
+    fresh_starts_until_solved: true   #   until a trial has solved the task (seeds 1-30 by trial 3)
