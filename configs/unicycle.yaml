@@ -71,3 +71,7 @@ learning:
     # search still spends its 150) but lets it go further on a model of a few dozen transitions.
     # Measured on seed 1: not solved in 40 iterations with it on, solved at trial 18 with it off.
     skip_predicted_rejections: false
+    fresh_starts: 2                   # two searches from random policies beside the previous one,
+    fresh_starts_until_solved: true   #   until a trial has solved the task, kept only when 10%
+    fresh_start_margin: 0.1           #   below the previous policy's J (as the cart-pole's; seed 2
+                                      #   solved at trial 16, not in 40 iterations without them)
