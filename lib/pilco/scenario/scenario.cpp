@@ -193,7 +193,8 @@ spec::NodePtr buildScenarioSpec() {
                                                     "random policies (drawn as the initial "
                                                     "policy is, from the run's seed), beside the "
                                                     "one from the previous policy; they run in "
-                                                    "parallel and the lowest J on the model wins",
+                                                    "parallel and the lowest J on the model wins "
+                                                    "(but see fresh_start_margin)",
                                                     Range{0.0, limits::kMaxFreshStarts}, 0)),
                              optional("fresh_starts_until_solved",
                                       spec::boolean("pilco run: search from fresh random "
