@@ -37,6 +37,7 @@
 #include "pilco/plant/cart_pole.hpp"
 #include "pilco/plant/rollout.hpp"
 #include "pilco/train/gp_training.hpp"
+#include "pilco/gp/internal/pair_sums.hpp"
 #include "pilco/gp/moment_matching.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/policy/policy.hpp"
@@ -356,7 +357,7 @@ void benchScenarios(const std::string& configDir, const std::vector<std::string>
 
 int main(int argc, char** argv) {
   pilco::keepFreedMemoryForReuse();
-  bool quick = false;
+  bool quick = false, noAvx512 = false;
   int threads = 0;
   long onlyN = 0, onlyBasis = 0;
   std::string onlyCall;  // gp, step, value or plain (value without gradient)
@@ -366,6 +367,9 @@ int main(int argc, char** argv) {
                "(median wall-clock time per call; see README, \"Performance\")",
                "pilco_bench"};
   app.add_flag("--quick", quick, "Fewer repetitions and sizes (a smoke run)");
+  app.add_flag("--no-avx512", noAvx512,
+               "Four-wide (AVX2) GP pair kernels even where the CPU has AVX-512 (the same results, for "
+               "comparing their times)");
   app.add_option("--threads", threads, "Size of pilco's thread pool (default: PILCO_THREADS, else the cores)")
       ->check(CLI::Range(1, 256));
   app.add_option("--n", onlyN, "Only this number of GP training points")->check(CLI::Range(1L, 100000L));
@@ -385,6 +389,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  if (noAvx512) pilco::internal::setWidePairKernels(false);
+  std::printf("GP pair kernels: %s\n", pilco::internal::widePairKernels() ? "AVX-512, eight rows at a time"
+                                                                           : "AVX2, four rows at a time");
   // The thread pool reads PILCO_THREADS when it starts, on first use.
   if (threads > 0) setenv("PILCO_THREADS", std::to_string(threads).c_str(), 1);
   if (onlyCall == "train") {

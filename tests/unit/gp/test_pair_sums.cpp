@@ -3,6 +3,7 @@
 // without the derivative sums, and the cases it must hand back to the blocked path.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "pilco/core/random.hpp"
@@ -208,4 +209,69 @@ TEST_CASE("fused sums of a diagonal pair equal the term-by-term sums over the wh
   CHECK((OmegaB - wantOB).cwiseAbs().maxCoeff() <= tol);
   // The value alone is the same sum in the same order.
   CHECK(valueAlone == value);
+}
+
+namespace {
+
+// Runs f with the pair kernels of the given width, then restores the process's choice.
+template <class F>
+void withWidth(bool wide, F&& f) {
+  const bool before = internal::widePairKernels();
+  internal::setWidePairKernels(wide);
+  f();
+  internal::setWidePairKernels(before);
+}
+
+bool sameBits(const Vec& a, const Vec& b) {
+  return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());
+}
+bool sameBits(const Mat& a, const Mat& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && std::equal(a.data(), a.data() + a.size(), b.data());
+}
+
+}  // namespace
+
+TEST_CASE("the eight-row (AVX-512) pair kernels give the four-row kernels' results bit for bit",
+          "[gp][pair_sums]") {
+  if (!internal::widePairKernelsAvailable()) {
+    // Without AVX-512 the choice cannot be switched on.
+    withWidth(true, [] { CHECK_FALSE(internal::widePairKernels()); });
+    return;
+  }
+  // Sizes around the blocks of four and eight, rows and columns.
+  const auto [na, nb, D] = GENERATE(table<Index, Index, Index>(
+      {{1, 1, 1}, {3, 5, 2}, {4, 4, 6}, {5, 8, 3}, {8, 9, 9}, {12, 13, 6}, {17, 3, 9}, {40, 37, 9}, {63, 64, 16}}));
+  CAPTURE(na, nb, D);
+  for (const bool derivs : {true, false}) {
+    const Operands o = draw(na, nb, D, 71 + static_cast<std::uint64_t>(na * 100 + nb));
+    Sums narrow, wide;
+    withWidth(false, [&] {
+      REQUIRE(internal::fusedSeparableSums(o.A, o.u, o.B, o.w, o.betaA, o.betaB, derivs, narrow.value, narrow.r,
+                                           narrow.c, narrow.OmegaB));
+    });
+    withWidth(true, [&] {
+      REQUIRE(internal::widePairKernels());
+      REQUIRE(internal::fusedSeparableSums(o.A, o.u, o.B, o.w, o.betaA, o.betaB, derivs, wide.value, wide.r, wide.c,
+                                           wide.OmegaB));
+    });
+    CHECK(wide.value == narrow.value);
+    if (derivs) {
+      CHECK(sameBits(wide.r, narrow.r));
+      CHECK(sameBits(wide.c, narrow.c));
+      CHECK(sameBits(wide.OmegaB, narrow.OmegaB));
+    }
+
+    const SymmetricOperands so = drawSymmetric(na, D, 91 + static_cast<std::uint64_t>(na));
+    Sums narrowS, wideS;
+    withWidth(false, [&] {
+      REQUIRE(internal::fusedSymmetricSums(so.A, so.u, so.B, so.u, so.W, derivs, narrowS.value, narrowS.r,
+                                           narrowS.OmegaB));
+    });
+    withWidth(true, [&] {
+      REQUIRE(internal::fusedSymmetricSums(so.A, so.u, so.B, so.u, so.W, derivs, wideS.value, wideS.r, wideS.OmegaB));
+    });
+    CHECK(wideS.value == narrowS.value);
+    CHECK(sameBits(wideS.r, narrowS.r));
+    if (derivs) CHECK(sameBits(wideS.OmegaB, narrowS.OmegaB));
+  }
 }
