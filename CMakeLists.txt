@@ -36,7 +36,9 @@ target_compile_options(pilco_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 # (pilco_core links this publicly, and the installed package carries it).
 add_library(pilco_arch INTERFACE)
 if(PILCO_NATIVE)
-  # AVX2/FMA; AVX-512 stays off: it gains little here and GCC 12 warns inside its intrinsics.
+  # AVX2/FMA for the whole build (Eigen's vectorisation included; GCC 12 warns inside the
+  # unmasked AVX-512 intrinsics). The GP pair kernels, where the work is, take AVX-512 at run
+  # time where the CPU has it (lib/pilco/gp/internal/pair_sums.cpp).
   target_compile_options(pilco_arch INTERFACE -march=native -mno-avx512f)
 endif()
 if(PILCO_SANITIZE)
