@@ -1,6 +1,7 @@
 #pragma once
-// The four-wide AVX2 exponential behind fast_exp.hpp, inline so that fused kernels (GP moment
-// matching's pair sums) can apply it to values still in registers.
+// The four-wide AVX2 exponential behind fast_exp.hpp, and its eight-wide AVX-512 twin, inline
+// so that fused kernels (GP moment matching's pair sums) can apply them to values still in
+// registers.
 #if defined(__AVX2__) && defined(__FMA__)
 #include <cmath>
 
