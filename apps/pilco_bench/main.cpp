@@ -390,8 +390,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (noAvx512) pilco::internal::setWidePairKernels(false);
-  std::printf("GP pair kernels: %s\n", pilco::internal::widePairKernels() ? "AVX-512, eight rows at a time"
-                                                                           : "AVX2, four rows at a time");
+  std::printf("GP pair kernels: %s\n", pilco::internal::pairKernelsName());
   // The thread pool reads PILCO_THREADS when it starts, on first use.
   if (threads > 0) setenv("PILCO_THREADS", std::to_string(threads).c_str(), 1);
   if (onlyCall == "train") {

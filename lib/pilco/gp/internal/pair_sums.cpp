@@ -33,6 +33,14 @@ bool widePairKernelsAvailable() { return cpuHasAvx512(); }
 
 bool widePairKernels() { return wideKernels(); }
 
+const char* pairKernelsName() {
+#if defined(__AVX2__) && defined(__FMA__)
+  return wideKernels() ? "AVX-512, eight rows at a time" : "AVX2, four rows at a time";
+#else
+  return "blocked";
+#endif
+}
+
 void setWidePairKernels(bool wide) { wideChoice().store(wide && cpuHasAvx512(), std::memory_order_relaxed); }
 
 #if defined(__AVX2__) && defined(__FMA__)

@@ -29,6 +29,9 @@ bool fusedSymmetricSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, 
 /// for bit; the wide ones are about twice as fast on CPUs with full-width AVX-512 units.
 bool widePairKernelsAvailable();
 bool widePairKernels();
+/// The kernels in use, for logs and benchmarks: "AVX-512, eight rows at a time", "AVX2, four rows
+/// at a time", or "blocked" where this build has no fused kernels.
+const char* pairKernelsName();
 /// Chooses the width for the whole process (benchmarks, tests); true has no effect where the
 /// CPU lacks AVX-512.
 void setWidePairKernels(bool wide);
