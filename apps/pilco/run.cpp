@@ -16,7 +16,7 @@
 #include "pilco/core/counted.hpp"
 #include "pilco/core/error.hpp"
 #include "pilco/core/parallel.hpp"
-#include "pilco/gp/internal/pair_sums.hpp"
+#include "pilco/gp/moment_matching.hpp"
 #include "pilco/learn/learning_run.hpp"
 #include "pilco/report/html_report.hpp"
 #include "pilco/scenario/limits.hpp"
@@ -66,7 +66,7 @@ class ConsoleObserver final : public RunObserver {
     addLogFile(folder / "run.log");
     // The kernels' width changes the speed only, never the results; it helps to compare times.
     log_->info("pilco {} in {}, {}, GP pair kernels {}", PILCO_VERSION, folder.string(),
-               counted(parallelThreads(), "thread"), internal::pairKernelsName());
+               counted(parallelThreads(), "thread"), pairKernelsName());
     if (report_) log_->info("the report is rewritten after every trial: {}", (folder / "report.html").string());
   }
   void info(const std::string& message) override { log_->info("{}", message); }

@@ -37,7 +37,6 @@
 #include "pilco/plant/cart_pole.hpp"
 #include "pilco/plant/rollout.hpp"
 #include "pilco/train/gp_training.hpp"
-#include "pilco/gp/internal/pair_sums.hpp"
 #include "pilco/gp/moment_matching.hpp"
 #include "pilco/learn/policy_learning.hpp"
 #include "pilco/policy/policy.hpp"
@@ -389,8 +388,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (noAvx512) pilco::internal::setWidePairKernels(false);
-  std::printf("GP pair kernels: %s\n", pilco::internal::pairKernelsName());
+  if (noAvx512) pilco::setWidePairKernels(false);
+  std::printf("GP pair kernels: %s\n", pilco::pairKernelsName());
   // The thread pool reads PILCO_THREADS when it starts, on first use.
   if (threads > 0) setenv("PILCO_THREADS", std::to_string(threads).c_str(), 1);
   if (onlyCall == "train") {

@@ -29,6 +29,20 @@ namespace pilco {
 
 enum class GpKind { Full, Sparse, MeanOnly };
 
+/// GP prediction's output-pair kernels (the bulk of the work from about 100 centres on) take
+/// eight rows at a time with AVX-512 where the CPU has it (chosen at run time: the build
+/// itself leaves AVX-512 off), else four with AVX2. Both give the same results bit
+/// for bit; on CPUs with full-width AVX-512 units the wide ones make J about 1.6 times as fast
+/// at the cart-double-pendulum's sizes (README, "Performance").
+bool widePairKernelsAvailable();
+bool widePairKernels();
+/// The kernels in use, for logs and benchmarks: "AVX-512, eight rows at a time", "AVX2, four rows
+/// at a time", or "blocked" where this build has no fused kernels.
+const char* pairKernelsName();
+/// Chooses the width for the whole process (benchmarks, tests); true has no effect where the
+/// CPU lacks AVX-512.
+void setWidePairKernels(bool wide);
+
 /// The variance the mean-only GP adds to every output (the original's 1e-6 in gp2).
 inline constexpr double kMeanOnlyVariance = 1e-6;
 

@@ -8,6 +8,7 @@
 
 #include "pilco/core/random.hpp"
 #include "pilco/gp/internal/pair_sums.hpp"
+#include "pilco/gp/moment_matching.hpp"
 
 using namespace pilco;
 
@@ -216,10 +217,10 @@ namespace {
 // Runs f with the pair kernels of the given width, then restores the process's choice.
 template <class F>
 void withWidth(bool wide, F&& f) {
-  const bool before = internal::widePairKernels();
-  internal::setWidePairKernels(wide);
+  const bool before = widePairKernels();
+  setWidePairKernels(wide);
   f();
-  internal::setWidePairKernels(before);
+  setWidePairKernels(before);
 }
 
 bool sameBits(const Vec& a, const Vec& b) {
@@ -233,9 +234,9 @@ bool sameBits(const Mat& a, const Mat& b) {
 
 TEST_CASE("the eight-row (AVX-512) pair kernels give the four-row kernels' results bit for bit",
           "[gp][pair_sums]") {
-  if (!internal::widePairKernelsAvailable()) {
+  if (!widePairKernelsAvailable()) {
     // Without AVX-512 the choice cannot be switched on.
-    withWidth(true, [] { CHECK_FALSE(internal::widePairKernels()); });
+    withWidth(true, [] { CHECK_FALSE(widePairKernels()); });
     return;
   }
   // Sizes around the blocks of four and eight, rows and columns.
@@ -250,7 +251,7 @@ TEST_CASE("the eight-row (AVX-512) pair kernels give the four-row kernels' resul
                                            narrow.c, narrow.OmegaB));
     });
     withWidth(true, [&] {
-      REQUIRE(internal::widePairKernels());
+      REQUIRE(widePairKernels());
       REQUIRE(internal::fusedSeparableSums(o.A, o.u, o.B, o.w, o.betaA, o.betaB, derivs, wide.value, wide.r, wide.c,
                                            wide.OmegaB));
     });

@@ -50,8 +50,8 @@ __attribute__((target("avx512f"), always_inline)) inline __m512d exp8Bounded(__m
   r = _mm512_fnmadd_pd(k, _mm512_set1_pd(1.90821492927058770002e-10), r);
   __m512d p = _mm512_set1_pd(kExpTaylor[0]);
   for (int i = 1; i < 13; ++i) p = _mm512_fmadd_pd(p, r, _mm512_set1_pd(kExpTaylor[i]));
-  const __m512i bits = _mm512_maskz_slli_epi64(0xFF, 
-      _mm512_add_epi64(_mm512_castpd_si512(shifted), _mm512_set1_epi64(1023)), 52);
+  const __m512i bits = _mm512_maskz_slli_epi64(
+      0xFF, _mm512_add_epi64(_mm512_castpd_si512(shifted), _mm512_set1_epi64(1023)), 52);
   return _mm512_mul_pd(p, _mm512_castsi512_pd(bits));
 }
 

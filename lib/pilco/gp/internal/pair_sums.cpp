@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "pilco/core/internal/exp4.hpp"
+#include "pilco/gp/moment_matching.hpp"  // the kernels' width, chosen for the process
 
-namespace pilco::internal {
+namespace pilco {
 
 namespace {
 
@@ -25,23 +26,25 @@ std::atomic<bool>& wideChoice() {
   return wide;
 }
 
-bool wideKernels() { return wideChoice().load(std::memory_order_relaxed); }
-
 }  // namespace
 
 bool widePairKernelsAvailable() { return cpuHasAvx512(); }
 
-bool widePairKernels() { return wideKernels(); }
+bool widePairKernels() { return wideChoice().load(std::memory_order_relaxed); }
 
 const char* pairKernelsName() {
 #if defined(__AVX2__) && defined(__FMA__)
-  return wideKernels() ? "AVX-512, eight rows at a time" : "AVX2, four rows at a time";
+  return widePairKernels() ? "AVX-512, eight rows at a time" : "AVX2, four rows at a time";
 #else
   return "blocked";
 #endif
 }
 
 void setWidePairKernels(bool wide) { wideChoice().store(wide && cpuHasAvx512(), std::memory_order_relaxed); }
+
+}  // namespace pilco
+
+namespace pilco::internal {
 
 #if defined(__AVX2__) && defined(__FMA__)
 namespace {
@@ -99,8 +102,9 @@ __attribute__((target("avx512f"), always_inline)) inline __m256d highHalf(__m512
   return _mm512_maskz_extractf64x4_pd(0xF, v, 1);  // GCC 12's unmasked form warns (as in exp8Bounded)
 }
 
+// Whether every lane's largest exponent is within the bounded exponential's range (a NaN is not).
 inline bool withinExpRange(const double* lanes, int count) {
-  return *std::max_element(lanes, lanes + count) <= 709.0;
+  return std::all_of(lanes, lanes + count, [](double e) { return e <= 709.0; });
 }
 
 // Four rows i at a time; for each, every column j: the exponent from D products, its
@@ -150,7 +154,7 @@ bool kernel(Index na4, Index nb4, Workspace& ws, bool derivs, double& value) {
   value = horizontalSum(total);
   alignas(32) double m[4];
   _mm256_store_pd(m, emax);
-  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3])) <= 709.0;
+  return withinExpRange(m, 4);
 }
 
 // kernel for eight rows at a time (AVX-512), na8 a multiple of 8. Each row's sums take the same
@@ -209,16 +213,16 @@ template <int D>
 bool run(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Vec& betaA, const Vec& betaB,
          bool derivs, double& value, Vec& r, Vec& c, Mat& OmegaB) {
   thread_local Workspace ws;
-  const bool wide = wideKernels();
+  const bool wide = widePairKernels();
   const Index rowBlock = wide ? 8 : 4;
   const Index na = A.rows(), nb = B.rows();
-  // na4: the rows padded to the kernel's block (4 or 8); the columns go four at a time.
-  const Index na4 = (na + rowBlock - 1) / rowBlock * rowBlock, nb4 = (nb + 3) / 4 * 4;
-  ws.a.assign(static_cast<std::size_t>(na4 * D), 0.0);
-  ws.u.assign(static_cast<std::size_t>(na4), -1e300);
-  ws.ba.assign(static_cast<std::size_t>(na4), 0.0);
+  // The rows padded to the kernel's block (4 or 8); the columns go four at a time.
+  const Index nar = (na + rowBlock - 1) / rowBlock * rowBlock, nb4 = (nb + 3) / 4 * 4;
+  ws.a.assign(static_cast<std::size_t>(nar * D), 0.0);
+  ws.u.assign(static_cast<std::size_t>(nar), -1e300);
+  ws.ba.assign(static_cast<std::size_t>(nar), 0.0);
   for (int k = 0; k < D; ++k)
-    for (Index i = 0; i < na; ++i) ws.a[static_cast<std::size_t>(k * na4 + i)] = A(i, k);
+    for (Index i = 0; i < na; ++i) ws.a[static_cast<std::size_t>(k * nar + i)] = A(i, k);
   for (Index i = 0; i < na; ++i) {
     ws.u[static_cast<std::size_t>(i)] = u(i);
     ws.ba[static_cast<std::size_t>(i)] = betaA(i);
@@ -241,15 +245,15 @@ bool run(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Vec& beta
   }
   if (derivs) {
     ws.cacc.assign(static_cast<std::size_t>(4 * nb4), 0.0);
-    ws.prod.resize(static_cast<std::size_t>(na4 * (D + 1)));
+    ws.prod.resize(static_cast<std::size_t>(nar * (D + 1)));
   }
-  if (!(wide ? kernelWide<D>(na4, nb4, ws, derivs, value) : kernel<D>(na4, nb4, ws, derivs, value))) return false;
+  if (!(wide ? kernelWide<D>(nar, nb4, ws, derivs, value) : kernel<D>(nar, nb4, ws, derivs, value))) return false;
   if (!derivs) return true;
   r.resize(na);
   OmegaB.resize(na, D);
   for (Index i = 0; i < na; ++i) {
     r(i) = betaA(i) * ws.prod[static_cast<std::size_t>(i)];
-    for (int k = 0; k < D; ++k) OmegaB(i, k) = betaA(i) * ws.prod[static_cast<std::size_t>((k + 1) * na4 + i)];
+    for (int k = 0; k < D; ++k) OmegaB(i, k) = betaA(i) * ws.prod[static_cast<std::size_t>((k + 1) * nar + i)];
   }
   c.resize(nb);
   for (Index j = 0; j < nb; ++j) {
@@ -324,7 +328,7 @@ bool symmetricKernel(Index n, Index n4, const double* W, Workspace& ws, bool der
   }
   alignas(32) double m[4];
   _mm256_store_pd(m, emax);
-  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3])) <= 709.0;
+  return withinExpRange(m, 4);
 }
 
 // symmetricKernel for eight rows at a time (AVX-512), n8 rows: the two blocks of four that
@@ -378,7 +382,7 @@ template <int D>
 bool runSymmetric(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Mat& W, bool derivs,
                   double& value, Vec& r, Mat& OmegaB) {
   thread_local Workspace ws;
-  const bool wide = wideKernels();
+  const bool wide = widePairKernels();
   const Index n = A.rows();
   const Index n4 = (n + 3) / 4 * 4;                // the columns go four at a time
   const Index nr = wide ? (n + 7) / 8 * 8 : n4;    // the rows in the kernel's blocks

@@ -24,16 +24,4 @@ bool fusedSeparableSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, 
 bool fusedSymmetricSums(const Mat& A, const Vec& u, const Mat& B, const Vec& w, const Mat& W,
                         bool derivs, double& value, Vec& r, Mat& OmegaB);
 
-/// The kernels take eight rows at a time with AVX-512 where the CPU has it (chosen at run time:
-/// the build itself leaves AVX-512 off), else four with AVX2. Both give the same results bit
-/// for bit; the wide ones are about twice as fast on CPUs with full-width AVX-512 units.
-bool widePairKernelsAvailable();
-bool widePairKernels();
-/// The kernels in use, for logs and benchmarks: "AVX-512, eight rows at a time", "AVX2, four rows
-/// at a time", or "blocked" where this build has no fused kernels.
-const char* pairKernelsName();
-/// Chooses the width for the whole process (benchmarks, tests); true has no effect where the
-/// CPU lacks AVX-512.
-void setWidePairKernels(bool wide);
-
 }  // namespace pilco::internal
