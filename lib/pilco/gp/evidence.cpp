@@ -188,8 +188,13 @@ Mat seArdKernelDerivative(const Mat& inputs, const Vec& logHyp, Index index) {
   return k.cwiseProduct(sq);
 }
 
-Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inputs,
-                               const Mat& targets, const Mat& hyp) {
+namespace {
+
+/// FITC's evidence (variational == false) or the VFE bound (true), item 3 or 4 of the header:
+/// one code path, since the bound is FITC's formula with Gamma = 1, a trace term, and
+/// W - I / sn^2 in the gradient where FITC has W - diag(W).
+Objective sparseNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inputs,
+                                 const Mat& targets, const Mat& hyp, bool variational) {
   const Index n = inputs.rows();
   const Index D = inputs.cols();
   const Index E = targets.cols();
@@ -231,8 +236,9 @@ Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inpu
     const Eigen::LLT<Mat> lk = factorise(kmm, "FITC evidence: inducing kernel matrix Kmm");
     const Mat kmn = seArdKernel(u, x, h);
     const Mat v0 = lk.matrixL().solve(kmn);  // L^{-1} Kmn
+    const Eigen::ArrayXd gap = (sf2 - v0.colwise().squaredNorm().array()).transpose();  // diag(K - Q)
     const Eigen::ArrayXd gamma =
-        1.0 + (sf2 - v0.colwise().squaredNorm().array()).transpose() / sig;
+        variational ? Eigen::ArrayXd::Ones(n).eval() : (1.0 + gap / sig).eval();
     if (!(gamma > 0.0).all()) {
       throw NumericalError("FITC evidence: non-positive diagonal correction");
     }
@@ -252,14 +258,16 @@ Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inpu
     values[static_cast<std::size_t>(a)] = la.matrixLLT().diagonal().array().log().sum() +
                  0.5 * static_cast<double>(n - m) * std::log(sig) + 0.5 * gamma.log().sum() +
                  0.5 * (yt.squaredNorm() - beta.squaredNorm()) / sig +
-                 0.5 * static_cast<double>(n) * kLog2Pi;
+                 0.5 * static_cast<double>(n) * kLog2Pi +
+                 (variational ? 0.5 * gap.sum() / sig : 0.0);
 
     // alpha = C^{-1} y and diag(C^{-1}) by Woodbury; gam = Kmm^{-1} Kmn alpha.
     const Eigen::ArrayXd lambda = sig * gamma;
     const Vec gam = lk.matrixU().solve(la.matrixU().solve(beta));
     const Eigen::ArrayXd alpha = (y - kmn.transpose() * gam).array() / lambda;
     const Eigen::ArrayXd diagInvC = (1.0 - hm.colwise().squaredNorm().array()).transpose() / lambda;
-    const Vec wDiag = diagInvC - alpha.square();
+    // The diagonal taken off W: its own for FITC (Lambda absorbs it), 1 / sn^2 for the bound.
+    const Vec wDiag = variational ? Vec::Constant(n, 1.0 / sig) : Vec(diagInvC - alpha.square());
     // P = Kmm^{-1} Kmn (W - diag(W)) = L^{-T} [A^{-T} (A^{-1} V Gamma^{-1/2} - beta alpha')
     //     - L^{-1} Kmn diag(W)].
     Mat inner = hm * rootGamma.inverse().matrix().asDiagonal();
@@ -287,8 +295,20 @@ Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inpu
     grads[sets == 1 ? 0 : static_cast<std::size_t>(a)] += outputGrads[static_cast<std::size_t>(a)];
   }
   out.gradient = packInducing(grads);
-  requireFiniteResult(out, "FITC evidence");
+  requireFiniteResult(out, variational ? "VFE bound" : "FITC evidence");
   return out;
+}
+
+}  // namespace
+
+Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inputs,
+                               const Mat& targets, const Mat& hyp) {
+  return sparseNegLogLikelihood(inducing, inputs, targets, hyp, false);
+}
+
+Objective vfeNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inputs,
+                              const Mat& targets, const Mat& hyp) {
+  return sparseNegLogLikelihood(inducing, inputs, targets, hyp, true);
 }
 
 Vec packInducing(const std::vector<Mat>& inducing) {

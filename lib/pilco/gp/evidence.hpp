@@ -41,6 +41,14 @@
 //    The total is the sum over the E outputs. With one set of inducing inputs shared by all
 //    outputs the gradient is the sum of the outputs' gradients (m x D); with one set per output
 //    each set gets its own output's gradient (m x D each).
+//
+// 4. Variational bound (VFE, Titsias 2009), an alternative objective for the inducing inputs:
+//      F_a = -log N(y_a | 0, Q + sn^2 I) + tr(K_se - Q) / (2 sn^2)  >=  nlml_a,
+//    FITC's formula with Lambda = sn^2 I (Gamma = 1) plus the Nystrom gap. FITC's evidence can
+//    grow by explaining data as input-dependent noise, diag(K_se - Q), which widens the
+//    predictions where the inducing inputs are few; the bound's trace term instead pays for
+//    every point the inducing inputs do not cover. With dF = tr((W - I / sn^2) dQ) / 2 the
+//    gradient is FITC's with G = W - I / sn^2 in place of W - diag(W).
 #include <vector>
 
 #include "pilco/core/types.hpp"
@@ -98,6 +106,13 @@ Mat seArdKernelDerivative(const Mat& inputs, const Vec& logHyp, Index index);
 /// when Kmm is not numerically positive definite or the result is not finite.
 Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inputs,
                                const Mat& targets, const Mat& hyp);
+
+/// The variational bound (VFE, item 4 above) on the negative log marginal likelihood, summed
+/// over the outputs, and its gradient with respect to the inducing inputs: the same arguments,
+/// layout and errors as fitcNegLogLikelihood. It is never below the full GP's
+/// gpNegLogLikelihood summed over the outputs (up to Kmm's ridge).
+Objective vfeNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inputs,
+                              const Mat& targets, const Mat& hyp);
 
 /// The inducing sets as one vector (vec of each set in turn), as the FITC gradient is laid out.
 Vec packInducing(const std::vector<Mat>& inducing);

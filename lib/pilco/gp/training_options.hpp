@@ -5,6 +5,12 @@
 
 namespace pilco {
 
+/// What the inducing inputs are trained to: FITC's evidence (the original's fitc.m) or the
+/// variational bound (VFE), whose inducing inputs cover the data instead of explaining the
+/// uncovered points as noise (gp/evidence.hpp, items 3 and 4). Either way the model predicts
+/// with FITC's equations.
+enum class InducingObjective { Fitc, Variational };
+
 struct GpTrainingOptions {
   Index inducingPoints = 300;  ///< FITC when there are more training points than this
   bool sharedInducing = true;  ///< one set of inducing inputs for all outputs
@@ -34,6 +40,7 @@ struct GpTrainingOptions {
   /// Line-search trial points predicted to raise the FITC objective are refused unevaluated
   /// (MinimiseSettings::skipPredictedRejections).
   bool sparseSkipPredictedRejections = false;
+  InducingObjective sparseObjective = InducingObjective::Fitc;
   double signalToNoise = 1000;    ///< hypCurb's snr
   double lengthScaleRatio = 100;  ///< hypCurb's ls
 };

@@ -187,6 +187,8 @@ void checkInducingTraining(const ModelFileData& d, const Where& at) {
   if (t.iterations < 0) throw InvalidArgument(where("iterations") + std::to_string(t.iterations) + " is negative");
   if (t.evaluations < 0) throw InvalidArgument(where("evaluations") + std::to_string(t.evaluations) + " is negative");
   checkStatus(t.status, where("status"));
+  if (t.objective != "fitc" && t.objective != "vfe")
+    throw InvalidArgument(where("objective") + inQuotes(t.objective) + " is neither fitc nor vfe");
 }
 
 void checkData(const ModelFileData& d, const Where& at) {
@@ -330,6 +332,10 @@ std::string format(const ModelFileData& d, std::string_view what) {
     out += ", evaluations: " + std::to_string(t.evaluations);
     out += ", status: ";
     appendStatus(out, t.status);
+    if (t.objective != "fitc") {
+      out += ", objective: ";
+      out += t.objective;
+    }
     out += "}\n";
   }
   if (d.diagnostics.empty()) {
@@ -394,6 +400,7 @@ ModelFileData dataOf(const std::string& source, const YAML::Node& root) {
                                            static_cast<long>(spec::wholeNumberOf(t["iterations"])),
                                            static_cast<long>(spec::wholeNumberOf(t["evaluations"])),
                                            t["status"].Scalar()};
+    if (const YAML::Node o = t["objective"]) d.inducing_training->objective = o.Scalar();
   }
   if (const YAML::Node list = root["diagnostics"]) {
     for (const YAML::Node& entry : list) {
@@ -444,9 +451,9 @@ spec::NodePtr modelFileSpec() {
     // Messages about an entry that is no mapping list what it should hold.
     const auto record = [](std::string description, std::vector<Property> keys) {
       const NodePtr fields = object(std::move(description), std::move(keys));
-      std::vector<std::string> names;
-      for (const Property& p : fields->properties) names.push_back(p.name);
-      return expecting("a mapping with the keys " + joinNames(names), fields);
+      std::vector<std::string> keyNames;
+      for (const Property& p : fields->properties) keyNames.push_back(p.name);
+      return expecting("a mapping with the keys " + joinNames(keyNames), fields);
     };
     const NodePtr diagnosticsEntry = record(
         "how the training of one output's GP went",
@@ -482,7 +489,10 @@ spec::NodePtr modelFileSpec() {
                           required("objective_after", number("the objective after the optimisation")),
                           required("iterations", wholeNumber("the optimiser's iterations")),
                           required("evaluations", wholeNumber("the objective's evaluations")),
-                          required("status", status())})),
+                          required("status", status()),
+                          optional("objective", string("what the inducing inputs were trained to: fitc "
+                                                       "(FITC's evidence) or vfe (the variational bound)",
+                                                       {"fitc", "vfe"}, "fitc"))})),
          optional("diagnostics",
                   labelled("entry", expecting("a list of entries, one per output",
                                               array("[] or one entry per output, in the order of 'outputs'",

@@ -30,6 +30,8 @@
 //   training_seconds: 1.25   # optional (0 when absent)
 //   inducing_training:       # optional, FITC only: the optimisation of the inducing inputs
 //     {objective_before: -3180.3, objective_after: -3239.8, iterations: 307, evaluations: 325, status: Stalled}
+//     # and `objective: vfe` when the inducing inputs were trained to the variational bound
+//     # (dynmodel.sparse_objective); absent: FITC's evidence
 //   diagnostics:             # optional: [] or one entry (one line) per output, in the order of 'outputs'
 //     - {output: x, noise_std: 0.01, signal_std: 1.5, signal_to_noise: 150, objective_before: 12.5,
 //        objective_after: -310.25, iterations: 42, status: Solve_Succeeded, seconds: 0.3}
@@ -89,13 +91,15 @@ struct ModelOutputDiagnostics {
   double seconds = 0.0;           // wall-clock time of this output's optimisation
 };
 
-/// How the optimisation of the FITC inducing inputs went (the FITC negative log evidence).
+/// How the optimisation of the FITC inducing inputs went (the FITC negative log evidence, or
+/// the VFE bound).
 struct InducingTraining {
   double objective_before = 0.0;
   double objective_after = 0.0;
   long iterations = 0;
   long evaluations = 0;
   std::string status;  // e.g. "Stalled", "Maximum_Iterations_Exceeded"
+  std::string objective = "fitc";  // "fitc" or "vfe"; written only when "vfe"
 };
 
 struct ModelFileData {

@@ -46,7 +46,9 @@ GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSetti
   const GpTrainingResult result = trainDynamicsModel(data, settings, previous);
   if (result.interrupted) return result;
   if (result.sparse)
-    report.say(label + "inducing inputs: FITC objective " + formatShortest(result.sparseObjectiveBefore) +
+    report.say(label + "inducing inputs: " +
+               (settings.sparseObjective == InducingObjective::Variational ? "VFE bound " : "FITC objective ") +
+               formatShortest(result.sparseObjectiveBefore) +
                " -> " + formatShortest(result.sparseObjectiveAfter) + ", " +
                counted(result.sparseIterations, "iteration") + " (" + statusText(result.sparseStatus) + ")");
   report.say(label + "model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");

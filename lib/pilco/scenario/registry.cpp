@@ -601,6 +601,13 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
                                            "point predicts to rise (as the policy search's "
                                            "skip_predicted_rejections)",
                                            false)),
+              spec::optional("sparse_objective",
+                             spec::string("what the inducing inputs are trained to: fitc, the "
+                                          "FITC evidence (the original's), or vfe, the variational "
+                                          "bound, whose inducing inputs cover the data rather than "
+                                          "explain what they miss as noise; the model predicts "
+                                          "with FITC's equations either way",
+                                          {"fitc", "vfe"}, "fitc")),
               spec::optional("signal_to_noise",
                              spec::number("signal-to-noise ratio above which the hyper-parameter "
                                           "penalty sets in (hypCurb's snr)",
@@ -623,6 +630,8 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
            s.sparseMemory = b["sparse_memory"].as<Index>();
            s.sparseStepScaling = b["sparse_scaling"].Scalar() == "step";
            s.sparseSkipPredictedRejections = b["sparse_skip_predicted_rejections"].as<bool>();
+           s.sparseObjective = b["sparse_objective"].Scalar() == "vfe" ? InducingObjective::Variational
+                                                                      : InducingObjective::Fitc;
            s.signalToNoise = b["signal_to_noise"].as<double>();
            s.lengthScaleRatio = b["length_scale_ratio"].as<double>();
            return s;

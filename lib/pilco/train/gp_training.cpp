@@ -236,8 +236,10 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
       inducing.assign(static_cast<std::size_t>(sets), centres);
       iterations *= 3;  // a new set is trained longer, as the original does
     }
+    const bool variational = settings.sparseObjective == InducingObjective::Variational;
     const auto objective = [&](const Vec& packed, Vec* gradient) {
-      const Objective o = fitcNegLogLikelihood(unpackInducing(packed, m, d, sets), x, y, hyp);
+      const std::vector<Mat> u = unpackInducing(packed, m, d, sets);
+      const Objective o = variational ? vfeNegLogLikelihood(u, x, y, hyp) : fitcNegLogLikelihood(u, x, y, hyp);
       if (gradient) *gradient = o.gradient;
       return o.value;
     };
@@ -283,6 +285,7 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
     }
     result.model.induce = std::move(inducing);
     result.sparse = true;
+    result.sparseObjective = settings.sparseObjective;
   }
   result.interrupted = result.sparseStatus == OptimiserStatus::StoppedByCaller;
   for (const auto& o : result.outputs)

@@ -65,7 +65,10 @@ struct GpTrainingResult {
   GpModel model;
   std::vector<OutputTraining> outputs;
   bool sparse = false;
-  double sparseObjectiveBefore = 0, sparseObjectiveAfter = 0;  ///< FITC, summed over outputs
+  /// The inducing inputs' objective (FITC's or the VFE bound, GpTrainingOptions::sparseObjective),
+  /// summed over outputs.
+  double sparseObjectiveBefore = 0, sparseObjectiveAfter = 0;
+  InducingObjective sparseObjective = InducingObjective::Fitc;
   Index sparseIterations = 0;
   Index sparseEvaluations = 0;  ///< FITC evidence evaluations, the start point included
   OptimiserStatus sparseStatus = OptimiserStatus::UnknownStatus;

@@ -30,7 +30,8 @@ ModelFileData modelFileData(const Scenario& sc, const GpTrainingResult& r) {
   if (r.sparse && r.sparseStatus != OptimiserStatus::StartPointNotFactorisable) {
     f.inducing_training = InducingTraining{r.sparseObjectiveBefore, r.sparseObjectiveAfter,
                                            static_cast<long>(r.sparseIterations),
-                                           static_cast<long>(r.sparseEvaluations), statusText(r.sparseStatus)};
+                                           static_cast<long>(r.sparseEvaluations), statusText(r.sparseStatus),
+                                           r.sparseObjective == InducingObjective::Variational ? "vfe" : "fitc"};
   }
   for (std::size_t a = 0; a < r.outputs.size(); ++a) {
     const OutputTraining& o = r.outputs[a];

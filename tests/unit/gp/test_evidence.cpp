@@ -227,6 +227,67 @@ TEST_CASE("FITC inducing-input gradient agrees with finite differences", "[evide
   }
 }
 
+TEST_CASE("VFE bound's inducing-input gradient agrees with finite differences", "[evidence][fd]") {
+  Rng rng(313);
+  for (const bool perOutput : {false, true}) {
+    const GpModel model = randomGpModel(rng, 30, 3, 2, 7, perOutput);
+    const Index m = 7, D = 3;
+    const auto sets = static_cast<Index>(model.induce.size());
+    const auto f = [&](const Vec& p) {
+      return vfeNegLogLikelihood(unpackInducing(p, m, D, sets), model.inputs, model.targets, model.hyp);
+    };
+    checkGradient(f, packInducing(model.induce), perOutput ? "VFE per output" : "VFE shared");
+  }
+}
+
+namespace {
+
+/// The VFE bound of one output by dense n x n algebra, as its definition reads.
+double denseVfe(const Mat& u, const Mat& x, const Vec& y, const Vec& h) {
+  const Index n = x.rows(), D = x.cols();
+  const double sig = std::exp(2.0 * h(D + 1));
+  Mat kmm = seArdKernel(u, u, h);
+  kmm.diagonal().array() += 1e-6;  // fitc.m's ridge
+  const Mat kmn = seArdKernel(u, x, h);
+  const Mat q = kmn.transpose() * kmm.llt().solve(kmn);
+  Mat c = q;
+  c.diagonal().array() += sig;
+  const Eigen::LLT<Mat> lc(c);
+  const Mat kff = seArdKernel(x, x, h);
+  return 0.5 * y.dot(lc.solve(y)) + Mat(lc.matrixL()).diagonal().array().log().sum() +
+         0.5 * static_cast<double>(n) * std::log(2.0 * M_PI) + 0.5 * (kff - q).trace() / sig;
+}
+
+}  // namespace
+
+TEST_CASE("the VFE bound is its definition, and lies above the full GP's evidence", "[evidence]") {
+  // F = nlml(Q + sn^2 I) + tr(K - Q) / (2 sn^2) >= nlml(K + sn^2 I) for any inducing inputs
+  // (Titsias 2009); with U = X it comes down to the full GP's, up to Kmm's ridge.
+  Rng rng(515);
+  const GpModel model = randomGpModel(rng, 12, 2, 2, 4);
+  double full = 0;
+  for (Index a = 0; a < 2; ++a) {
+    full += gpNegLogLikelihood(model.inputs, model.targets.col(a), model.hyp.col(a)).value;
+  }
+  const auto dense = [&](const Mat& u) {
+    return denseVfe(u, model.inputs, model.targets.col(0), model.hyp.col(0)) +
+           denseVfe(u, model.inputs, model.targets.col(1), model.hyp.col(1));
+  };
+  const Objective atInputs = vfeNegLogLikelihood({model.inputs}, model.inputs, model.targets, model.hyp);
+  CHECK(atInputs.value == Approx(dense(model.inputs)).epsilon(1e-9));
+  CHECK(atInputs.value >= full);
+  CHECK(atInputs.value == Approx(full).epsilon(1e-3));
+  for (int trial = 0; trial < 5; ++trial) {
+    const Mat u = model.inputs.topRows(3 + trial) + 0.3 * rng.normalMatrix(3 + trial, 2);
+    const Objective bound = vfeNegLogLikelihood({u}, model.inputs, model.targets, model.hyp);
+    INFO("trial " << trial << ": bound " << bound.value << ", full " << full);
+    CHECK(bound.value == Approx(dense(u)).epsilon(1e-9));
+    CHECK(bound.value > atInputs.value);
+    // FITC's objective on the same inducing inputs is another number, and no bound.
+    CHECK(std::abs(fitcNegLogLikelihood({u}, model.inputs, model.targets, model.hyp).value - bound.value) > 1e-6);
+  }
+}
+
 TEST_CASE("FITC: shared inducing inputs are the per-output case with equal sets",
           "[evidence]") {
   Rng rng(404);

@@ -130,6 +130,7 @@ void requireSameModel(const ModelFileData& actual, const ModelFileData& expected
     CHECK(a.iterations == e.iterations);
     CHECK(a.evaluations == e.evaluations);
     CHECK(a.status == e.status);
+    CHECK(a.objective == e.objective);
   }
   REQUIRE(actual.diagnostics.size() == expected.diagnostics.size());
   for (std::size_t i = 0; i < expected.diagnostics.size(); ++i) {
@@ -176,7 +177,8 @@ ModelFileData randomModel(Rng& rng, Index D, Index E, Index n, std::size_t sets,
   if (sets > 0) {
     d.inducing_training = InducingTraining{randomDouble(rng), randomDouble(rng),
                                            static_cast<long>(rng.engine()() >> 1),
-                                           static_cast<long>(rng.engine()() >> 1), randomStatus(rng)};
+                                           static_cast<long>(rng.engine()() >> 1), randomStatus(rng),
+                                           (rng.engine()() & 1) != 0 ? "vfe" : "fitc"};
   }
   for (Index i = 0; i < E; ++i) {
     ModelOutputDiagnostics g;
@@ -352,8 +354,20 @@ TEST_CASE("the inducing inputs' training record is read and checked", "[io][mode
   CHECK(d.inducing_training->iterations == 307);
   CHECK(d.inducing_training->evaluations == 325);
   CHECK(d.inducing_training->status == "Stalled");
+  CHECK(d.inducing_training->objective == "fitc");  // absent: FITC's evidence
   CHECK_FALSE(parse(sharedLines()).inducing_training);  // optional
   requireSameModel(parse(formatModelYaml(d)), d);
+  // The variational bound is named, and a FITC record is written without the key, as before.
+  std::string vfe = record;
+  vfe.insert(vfe.size() - 1, ", objective: vfe");
+  const ModelFileData dv = parse(withExtra(sharedLines(), vfe));
+  CHECK(dv.inducing_training->objective == "vfe");
+  CHECK(formatModelYaml(dv).find("status: Stalled, objective: vfe}") != std::string::npos);
+  CHECK(formatModelYaml(d).find("objective:") == std::string::npos);
+  requireSameModel(parse(formatModelYaml(dv)), dv);
+  std::string badObjective = record;
+  badObjective.insert(badObjective.size() - 1, ", objective: sgpr");
+  CHECK_THROWS_WITH(parse(withExtra(sharedLines(), badObjective)), Catch::Contains("inducing_training.objective"));
 
   CHECK_THROWS_WITH(parse(withExtra(fullLines(), record)),
                     Catch::Contains("field 'inducing_training': given for a full GP"));

@@ -395,7 +395,7 @@ TEST_CASE("the cost's common keys and the dynamics model's settings are typed on
   text.replace(text.find(dynmodel), dynmodel.size(),
                "  inducing_points: 120\n  sparse_iterations: 77\n  signal_to_noise: 250\n"
                "  sparse_memory: 50\n  sparse_scaling: step\n  sparse_stall_iterations: 0\n"
-               "  sparse_skip_predicted_rejections: true");
+               "  sparse_skip_predicted_rejections: true\n  sparse_objective: vfe");
   const std::string costType = "  type: pendulum_distance";
   REQUIRE(text.find(costType) != std::string::npos);
   text.replace(text.find(costType), costType.size(), costType + "\n  discount: 0.9\n  exploration: -0.2");
@@ -409,6 +409,7 @@ TEST_CASE("the cost's common keys and the dynamics model's settings are typed on
   CHECK(sc.dynamicsModel.sparseStepScaling);
   CHECK(sc.dynamicsModel.sparseStallIterations == 0);
   CHECK(sc.dynamicsModel.sparseSkipPredictedRejections);
+  CHECK(sc.dynamicsModel.sparseObjective == InducingObjective::Variational);
   // Defaults are filled in from the one declaration.
   CHECK(sc.dynamicsModel.fullIterations == 300);
   CHECK(sc.dynamicsModel.sparseStallTolerance == 1e-4);
@@ -417,6 +418,7 @@ TEST_CASE("the cost's common keys and the dynamics model's settings are typed on
   const Scenario plain = loadScenario(configPath("pendulum.yaml"));
   CHECK(plain.cost.discount == 1.0);
   CHECK(plain.cost.exploration == 0.0);
+  CHECK(plain.dynamicsModel.sparseObjective == InducingObjective::Fitc);
   // Every cost type takes the common keys, declared once for all of them.
   for (const auto& entry : costs().entries()) {
     INFO(entry.type);
