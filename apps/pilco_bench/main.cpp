@@ -175,7 +175,7 @@ void benchTraining() {
   std::printf("GP training (penalised evidence, Ipopt L-BFGS; one run each), cart-pole data, 300 inducing\n"
               "inputs; held-out: one-step RMSE / target spread on 400 other transitions, mean over outputs\n\n");
   std::printf("%-38s %5s %9s %6s %6s %12s %12s %9s  %s\n", "model", "n", "time [s]", "its", "evals",
-              "FITC before", "FITC after", "held-out", "FITC status");
+              "obj. before", "obj. after", "held-out", "status");
   Rng rng(2026);
   const TrainingData all = cartPoleTrainingData(1440, rng);
   TrainingData test = all;
@@ -202,6 +202,12 @@ void benchTraining() {
   const GpModel first = run("FITC, first fit (k-means start)", 400, nullptr);
   run("FITC, warm refit after 40 new points", 440, &first);
   run("FITC, first fit (k-means start)", 1000, nullptr);
+  // The same with the inducing inputs trained to the variational bound (its value in the
+  // objective columns); the model predicts with FITC's equations all the same.
+  settings.sparseObjective = InducingObjective::Variational;
+  const GpModel firstBound = run("VFE, first fit (k-means start)", 400, nullptr);
+  run("VFE, warm refit after 40 new points", 440, &firstBound);
+  run("VFE, first fit (k-means start)", 1000, nullptr);
 }
 
 /// One policy optimisation per training-set size and quasi-Newton memory, on a GP trained on
