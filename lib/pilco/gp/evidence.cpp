@@ -195,25 +195,26 @@ namespace {
 /// W - I / sn^2 in the gradient where FITC has W - diag(W).
 Objective sparseNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inputs,
                                  const Mat& targets, const Mat& hyp, bool variational) {
+  const std::string name = variational ? "VFE bound" : "FITC evidence";
   const Index n = inputs.rows();
   const Index D = inputs.cols();
   const Index E = targets.cols();
-  if (n == 0 || D == 0 || E == 0) throw InvalidArgument("FITC evidence: no training data");
-  requireSize(targets, n, E, "FITC evidence training targets (n x E)");
-  requireSize(hyp, D + 2, E, "FITC evidence hyp ((D+2) x E)");
-  requireFinite(inputs, "FITC evidence training inputs");
-  requireFinite(targets, "FITC evidence training targets");
-  requireFinite(hyp, "FITC evidence hyp");
+  if (n == 0 || D == 0 || E == 0) throw InvalidArgument(name + ": no training data");
+  requireSize(targets, n, E, name + " training targets (n x E)");
+  requireSize(hyp, D + 2, E, name + " hyp ((D+2) x E)");
+  requireFinite(inputs, name + " training inputs");
+  requireFinite(targets, name + " training targets");
+  requireFinite(hyp, name + " hyp");
   const auto sets = static_cast<Index>(inducing.size());
   if (sets != 1 && sets != E) {
     throw InvalidArgument(
-        "FITC evidence: inducing inputs must be one shared set or one set per output");
+        name + ": inducing inputs must be one shared set or one set per output");
   }
   const Index m = inducing.front().rows();
-  if (m == 0) throw InvalidArgument("FITC evidence: no inducing inputs");
+  if (m == 0) throw InvalidArgument(name + ": no inducing inputs");
   for (const Mat& u : inducing) {
-    requireSize(u, m, D, "FITC evidence inducing inputs (m x D, the same m for every set)");
-    requireFinite(u, "FITC evidence inducing inputs");
+    requireSize(u, m, D, name + " inducing inputs (m x D, the same m for every set)");
+    requireFinite(u, name + " inducing inputs");
   }
 
   const RowVec c = centreOf(inputs);
@@ -233,14 +234,14 @@ Objective sparseNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& in
     const Mat kmm0 = seArdKernel(u, u, h);
     Mat kmm = kmm0;
     kmm.diagonal().array() += kInducingRidge;
-    const Eigen::LLT<Mat> lk = factorise(kmm, "FITC evidence: inducing kernel matrix Kmm");
+    const Eigen::LLT<Mat> lk = factorise(kmm, name + ": inducing kernel matrix Kmm");
     const Mat kmn = seArdKernel(u, x, h);
     const Mat v0 = lk.matrixL().solve(kmn);  // L^{-1} Kmn
     const Eigen::ArrayXd gap = (sf2 - v0.colwise().squaredNorm().array()).transpose();  // diag(K - Q)
     const Eigen::ArrayXd gamma =
         variational ? Eigen::ArrayXd::Ones(n).eval() : (1.0 + gap / sig).eval();
     if (!(gamma > 0.0).all()) {
-      throw NumericalError("FITC evidence: non-positive diagonal correction");
+      throw NumericalError(name + ": non-positive diagonal correction");
     }
     const Eigen::ArrayXd rootGamma = gamma.sqrt();
     const Mat v = v0 * rootGamma.inverse().matrix().asDiagonal();
@@ -251,7 +252,7 @@ Objective sparseNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& in
     b.diagonal().array() += sig;
     const Eigen::LLT<Mat> la(b);
     if (la.info() != Eigen::Success) {
-      throw NumericalError("FITC evidence: sn^2 I + V V' is not positive definite");
+      throw NumericalError(name + ": sn^2 I + V V' is not positive definite");
     }
     const Mat hm = la.matrixL().solve(v);  // A^{-1} V
     const Vec beta = hm * yt;
@@ -295,7 +296,7 @@ Objective sparseNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& in
     grads[sets == 1 ? 0 : static_cast<std::size_t>(a)] += outputGrads[static_cast<std::size_t>(a)];
   }
   out.gradient = packInducing(grads);
-  requireFiniteResult(out, variational ? "VFE bound" : "FITC evidence");
+  requireFiniteResult(out, variational ? "VFE bound" : name + "");
   return out;
 }
 

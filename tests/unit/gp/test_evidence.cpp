@@ -412,6 +412,11 @@ TEST_CASE("the evidence functions reject invalid arguments", "[evidence][invalid
   const auto fitc = [&](const std::vector<Mat>& u, const Mat& inputs, const Mat& targets,
                         const Mat& hyp) { return fitcNegLogLikelihood(u, inputs, targets, hyp); };
   CHECK_NOTHROW(fitc(model.induce, model.inputs, model.targets, model.hyp));
+  // The bound checks its arguments the same way, and says which objective it is.
+  CHECK_THROWS_WITH(vfeNegLogLikelihood({model.induce[0], model.induce[1]}, model.inputs, model.targets, model.hyp),
+                    Catch::Contains("VFE bound: inducing inputs must be one shared set or one set per output"));
+  CHECK_THROWS_WITH(vfeNegLogLikelihood(model.induce, model.inputs, model.targets.leftCols(2), model.hyp),
+                    Catch::Contains("VFE bound hyp"));
   CHECK_THROWS_WITH(fitc({model.induce[0], model.induce[1]}, model.inputs, model.targets,
                          model.hyp),
                     Catch::Contains("one set per output"));
