@@ -13,6 +13,7 @@
 #include "options.hpp"
 #include "output_paths.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/gp/evidence.hpp"
 #include "pilco/io/model_file.hpp"
 #include "pilco/io/trajectory_file.hpp"
 #include "pilco/scenario/scenario.hpp"
@@ -124,15 +125,24 @@ int runPredict(const PredictOptions& options) {
 
   std::printf("one-step prediction error on %ld held-out transitions (model %s)\n",
               static_cast<long>(data.inputs.rows()), options.model.c_str());
-  std::printf("%-14s %12s %12s %14s %12s\n", "variable", "rmse", "target std", "mean |z|", "nlpd");
+  // A sparse model's predictions widen where its inducing inputs do not reach: how much, here.
+  const bool sparse = !model.induce.empty();
+  const Vec uncovered = sparse ? inducingCoverageGap(model.induce, data.inputs, model.hyp) : Vec();
+  std::printf("%-14s %12s %12s %14s %12s%s\n", "variable", "rmse", "target std", "mean |z|", "nlpd",
+              sparse ? "    uncovered" : "");
   for (std::size_t a = 0; a < errors.size(); ++a) {
     const auto& e = errors[a];
-    std::printf("%-14s %12.4g %12.4g %14.3f %12.4f\n", sc.predicted[a].c_str(), e.rmse, e.targetStd,
+    std::printf("%-14s %12.4g %12.4g %14.3f %12.4f", sc.predicted[a].c_str(), e.rmse, e.targetStd,
                 e.meanStandardised, e.nlpd);
+    if (sparse) std::printf(" %11.1f%%", 100.0 * std::max(uncovered(static_cast<Index>(a)), 0.0));
+    std::printf("\n");
   }
   std::printf("(rmse of the next state; target std: spread of the model's targets; mean |z|: mean of\n"
               " |error| / predicted std, about 0.8 when the predicted spread is right; nlpd: mean\n"
-              " negative log predictive density)\n");
+              " negative log predictive density%s)\n",
+              sparse ? ";\n uncovered: the share of each output's prior variance that the FITC model's inducing\n"
+                       " inputs leave unexplained at these inputs, which FITC adds to its predicted variance"
+                     : "");
   return kSuccess;
 }
 

@@ -281,6 +281,18 @@ YAML
     run predict configs/pendulum.yaml --model "$work/model.yaml" --inputs "$work/inputs.csv"
     expect_code 0
     grep -q "^dtheta.mean,dtheta.std,theta.mean,theta.std$" "$out" || fail "no --inputs prediction header"
+    # A sparse model (FITC, 20 inducing inputs for 90 points) says how much its inducing inputs
+    # leave unexplained, in training and at the held-out inputs; the full GP has no such column.
+    grep -q "uncovered" "$out" && fail "a full GP's prediction reports an uncovered share"
+    run train configs/pendulum.yaml --set dynmodel.inducing_points=20 --data "$work/r1.csv" "$work/r2.csv" "$work/r3.csv" \
+      --out "$work/fitc.yaml"
+    expect_code 0
+    grep -Eq "inducing inputs leave unexplained.*: dtheta [0-9.]+%, theta [0-9.]+%" "$err" \
+      || fail "train does not report the inducing inputs' coverage"
+    run predict configs/pendulum.yaml --set dynmodel.inducing_points=20 --model "$work/fitc.yaml" --data "$work/r4.csv"
+    expect_code 0
+    grep -Eq "^variable .* nlpd +uncovered$" "$out" || fail "no uncovered column for a FITC model"
+    grep -Eq "^dtheta +[0-9.e-]+ +[0-9.e-]+ +[0-9.]+ +-?[0-9.]+ +[0-9.]+%$" "$out" || fail "no uncovered share for dtheta"
     # Bad input: exit 2, a message naming the file, nothing written.
     sed 's/^3,/3,nan,/' "$work/r1.csv" | sed '6s/,[^,]*$//' >"$work/bad.csv"
     run train configs/pendulum.yaml --data "$work/r2.csv" "$work/bad.csv" --out "$work/bad-model.yaml"

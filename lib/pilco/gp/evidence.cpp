@@ -312,6 +312,37 @@ Objective vfeNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& input
   return sparseNegLogLikelihood(inducing, inputs, targets, hyp, true);
 }
 
+Vec inducingCoverageGap(const std::vector<Mat>& inducing, const Mat& inputs, const Mat& hyp) {
+  const Index n = inputs.rows(), D = inputs.cols(), E = hyp.cols();
+  if (n == 0 || D == 0 || E == 0) throw InvalidArgument("inducing coverage: no training data");
+  requireSize(hyp, D + 2, E, "inducing coverage hyp ((D+2) x E)");
+  requireFinite(inputs, "inducing coverage training inputs");
+  requireFinite(hyp, "inducing coverage hyp");
+  const auto sets = static_cast<Index>(inducing.size());
+  if (sets != 1 && sets != E) {
+    throw InvalidArgument("inducing coverage: inducing inputs must be one shared set or one set per output");
+  }
+  for (const Mat& u : inducing) {
+    if (u.rows() == 0) throw InvalidArgument("inducing coverage: no inducing inputs");
+    requireSize(u, inducing.front().rows(), D, "inducing coverage inducing inputs (m x D, the same m for every set)");
+    requireFinite(u, "inducing coverage inducing inputs");
+  }
+  const RowVec c = centreOf(inputs);
+  const Mat x = inputs.rowwise() - c;
+  Vec out(E);
+  parallelFor(E, [&](Index a) {
+    const Mat u = inducing[sets == 1 ? 0 : static_cast<std::size_t>(a)].rowwise() - c;
+    const Vec h = hyp.col(a);
+    const double sf2 = std::exp(2.0 * h(D));
+    Mat kmm = seArdKernel(u, u, h);
+    kmm.diagonal().array() += kInducingRidge;
+    const Eigen::LLT<Mat> lk = factorise(kmm, "inducing coverage: inducing kernel matrix Kmm");
+    const Mat v0 = lk.matrixL().solve(seArdKernel(u, x, h));
+    out(a) = (sf2 - v0.colwise().squaredNorm().array()).mean() / sf2;
+  });
+  return out;
+}
+
 Vec packInducing(const std::vector<Mat>& inducing) {
   Index total = 0;
   for (const Mat& u : inducing) total += u.size();

@@ -114,6 +114,12 @@ Objective fitcNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inpu
 Objective vfeNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& inputs,
                               const Mat& targets, const Mat& hyp);
 
+/// Per output, how much of the prior variance the inducing inputs leave unexplained at the
+/// training inputs: the mean of diag(K_se - Q) / sf^2 over them (0: every point covered, 1: none).
+/// FITC adds this gap to the noise (its Lambda), so its predictions widen where it is large.
+/// The same arguments and errors as fitcNegLogLikelihood.
+Vec inducingCoverageGap(const std::vector<Mat>& inducing, const Mat& inputs, const Mat& hyp);
+
 /// The inducing sets as one vector (vec of each set in turn), as the FITC gradient is laid out.
 Vec packInducing(const std::vector<Mat>& inducing);
 /// Inverse of packInducing for `sets` sets of m x D.

@@ -1,5 +1,6 @@
 #include "pilco/learn/stages.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -51,6 +52,19 @@ GpTrainingResult trainModelStage(const TrainingData& data, const GpTrainingSetti
                formatShortest(result.sparseObjectiveBefore) +
                " -> " + formatShortest(result.sparseObjectiveAfter) + ", " +
                counted(result.sparseIterations, "iteration") + " (" + statusText(result.sparseStatus) + ")");
+  if (result.sparse && result.sparseCoverageGap.size() == static_cast<Index>(result.outputs.size())) {
+    std::string gaps;
+    for (std::size_t a = 0; a < result.outputs.size(); ++a) {
+      const double percent = 100.0 * result.sparseCoverageGap(static_cast<Index>(a));
+      if (a > 0) gaps += ", ";
+      gaps += result.outputs[a].name;
+      gaps += ' ';
+      gaps += formatShortest(std::round(std::max(percent, 0.0) * 10) / 10);
+      gaps += '%';
+    }
+    report.say(label + "inducing inputs leave unexplained, of each output's prior variance at the "
+               "training points (FITC widens its predictions by it): " + gaps);
+  }
   report.say(label + "model trained in " + formatShortest(std::round(result.seconds * 10) / 10) + " s");
   for (const auto& o : result.outputs)
     if (o.signalToNoise > kSignalToNoiseWarning)

@@ -283,6 +283,11 @@ GpTrainingResult trainDynamicsModel(const TrainingData& data, const GpTrainingSe
       // rather than stop; the FITC posterior adds a ridge to Kmm.
       result.sparseStatus = OptimiserStatus::StartPointNotFactorisable;
     }
+    try {
+      result.sparseCoverageGap = inducingCoverageGap(inducing, x, hyp);
+    } catch (const NumericalError&) {
+      // A diagnostic only: the model stands without it.
+    }
     result.model.induce = std::move(inducing);
     result.sparse = true;
     result.sparseObjective = settings.sparseObjective;

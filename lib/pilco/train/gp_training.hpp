@@ -69,6 +69,10 @@ struct GpTrainingResult {
   /// summed over outputs.
   double sparseObjectiveBefore = 0, sparseObjectiveAfter = 0;
   InducingObjective sparseObjective = InducingObjective::Fitc;
+  /// Per output, the share of the prior variance the trained inducing inputs leave unexplained
+  /// at the training inputs (inducingCoverageGap); empty for a full GP or when it could not be
+  /// computed.
+  Vec sparseCoverageGap;
   Index sparseIterations = 0;
   Index sparseEvaluations = 0;  ///< FITC evidence evaluations, the start point included
   OptimiserStatus sparseStatus = OptimiserStatus::UnknownStatus;

@@ -288,6 +288,38 @@ TEST_CASE("the VFE bound is its definition, and lies above the full GP's evidenc
   }
 }
 
+TEST_CASE("the inducing inputs' coverage gap: none at the training inputs, all far from them",
+          "[evidence]") {
+  Rng rng(525);
+  const GpModel model = randomGpModel(rng, 15, 2, 3, 5, true);
+  // At the training inputs themselves Q = K up to the ridge: nothing is left unexplained.
+  const Vec none = inducingCoverageGap({model.inputs}, model.inputs, model.hyp);
+  REQUIRE(none.size() == 3);
+  CHECK(none.maxCoeff() < 1e-4);
+  CHECK(none.minCoeff() >= -1e-12);
+  // Far from every training input the inducing inputs explain none of it.
+  const Vec all = inducingCoverageGap({model.inputs.array() + 100.0}, model.inputs, model.hyp);
+  for (Index a = 0; a < 3; ++a) CHECK(all(a) == Approx(1.0).epsilon(1e-12));
+  // In between, each output's own set: the mean of diag(K - Q) / sf^2, computed densely.
+  const Vec some = inducingCoverageGap(model.induce, model.inputs, model.hyp);
+  for (Index a = 0; a < 3; ++a) {
+    const Mat& u = model.induce[static_cast<std::size_t>(a)];
+    const Vec h = model.hyp.col(a);
+    Mat kmm = seArdKernel(u, u, h);
+    kmm.diagonal().array() += 1e-6;
+    const Mat kmn = seArdKernel(u, model.inputs, h);
+    const Mat q = kmn.transpose() * kmm.llt().solve(kmn);
+    const double sf2 = std::exp(2.0 * h(2));
+    const double expected = (sf2 - q.diagonal().array()).mean() / sf2;
+    INFO("output " << a);
+    CHECK(some(a) == Approx(expected).epsilon(1e-9));
+    CHECK(some(a) > 1e-3);
+    CHECK(some(a) < 1.0);
+  }
+  CHECK_THROWS_WITH(inducingCoverageGap({model.induce[0], model.induce[1]}, model.inputs, model.hyp),
+                    Catch::Contains("one set per output"));
+}
+
 TEST_CASE("FITC: shared inducing inputs are the per-output case with equal sets",
           "[evidence]") {
   Rng rng(404);
