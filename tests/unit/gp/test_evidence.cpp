@@ -214,29 +214,21 @@ TEST_CASE("penalised evidence gradient agrees with finite differences", "[eviden
 }
 
 TEST_CASE("FITC inducing-input gradient agrees with finite differences", "[evidence][fd]") {
-  Rng rng(303);
-  for (const bool perOutput : {false, true}) {
-    const GpModel model = randomGpModel(rng, 30, 3, 2, 7, perOutput);
-    const Index m = 7, D = 3;
-    const auto sets = static_cast<Index>(model.induce.size());
-    const auto f = [&](const Vec& p) {
-      return fitcNegLogLikelihood(unpackInducing(p, m, D, sets), model.inputs, model.targets,
-                                  model.hyp);
-    };
-    checkGradient(f, packInducing(model.induce), perOutput ? "FITC per output" : "FITC shared");
-  }
-}
-
-TEST_CASE("VFE bound's inducing-input gradient agrees with finite differences", "[evidence][fd]") {
-  Rng rng(313);
-  for (const bool perOutput : {false, true}) {
-    const GpModel model = randomGpModel(rng, 30, 3, 2, 7, perOutput);
-    const Index m = 7, D = 3;
-    const auto sets = static_cast<Index>(model.induce.size());
-    const auto f = [&](const Vec& p) {
-      return vfeNegLogLikelihood(unpackInducing(p, m, D, sets), model.inputs, model.targets, model.hyp);
-    };
-    checkGradient(f, packInducing(model.induce), perOutput ? "VFE per output" : "VFE shared");
+  // And the VFE bound's, which shares FITC's code path.
+  for (const bool bound : {false, true}) {
+    Rng rng(bound ? 313 : 303);
+    for (const bool perOutput : {false, true}) {
+      const GpModel model = randomGpModel(rng, 30, 3, 2, 7, perOutput);
+      const Index m = 7, D = 3;
+      const auto sets = static_cast<Index>(model.induce.size());
+      const auto f = [&](const Vec& p) {
+        const std::vector<Mat> u = unpackInducing(p, m, D, sets);
+        return bound ? vfeNegLogLikelihood(u, model.inputs, model.targets, model.hyp)
+                     : fitcNegLogLikelihood(u, model.inputs, model.targets, model.hyp);
+      };
+      checkGradient(f, packInducing(model.induce),
+                    std::string(bound ? "VFE" : "FITC") + (perOutput ? " per output" : " shared"));
+    }
   }
 }
 
