@@ -190,6 +190,52 @@ Mat seArdKernelDerivative(const Mat& inputs, const Vec& logHyp, Index index) {
 
 namespace {
 
+/// The checks both sparse objectives and the coverage share make of their arguments (targets:
+/// nullptr where there are none); returns the number of inducing inputs per set.
+Index requireSparseArguments(const std::vector<Mat>& inducing, const Mat& inputs, const Mat* targets,
+                             const Mat& hyp, const std::string& name) {
+  const Index n = inputs.rows();
+  const Index D = inputs.cols();
+  const Index E = targets != nullptr ? targets->cols() : hyp.cols();
+  if (n == 0 || D == 0 || E == 0) throw InvalidArgument(name + ": no training data");
+  if (targets != nullptr) requireSize(*targets, n, E, name + " training targets (n x E)");
+  requireSize(hyp, D + 2, E, name + " hyp ((D+2) x E)");
+  requireFinite(inputs, name + " training inputs");
+  if (targets != nullptr) requireFinite(*targets, name + " training targets");
+  requireFinite(hyp, name + " hyp");
+  const auto sets = static_cast<Index>(inducing.size());
+  if (sets != 1 && sets != E) {
+    throw InvalidArgument(name + ": inducing inputs must be one shared set or one set per output");
+  }
+  const Index m = inducing.front().rows();
+  if (m == 0) throw InvalidArgument(name + ": no inducing inputs");
+  for (const Mat& u : inducing) {
+    requireSize(u, m, D, name + " inducing inputs (m x D, the same m for every set)");
+    requireFinite(u, name + " inducing inputs");
+  }
+  return m;
+}
+
+/// One output's Nystrom factor: Kmm (with the ridge) factorised, Kmn, V0 = L^{-1} Kmn and
+/// the gap diag(K - Q) = sf^2 - colsum(V0 o V0), for centred inducing and training inputs.
+struct NystromFactor {
+  Mat kmm0;  ///< k(U, U) without the ridge
+  Eigen::LLT<Mat> lk;
+  Mat kmn;
+  Mat v0;
+  Eigen::ArrayXd gap;
+
+  NystromFactor(const Mat& u, const Mat& x, const Vec& h, double sf2, const std::string& name)
+      : kmm0(seArdKernel(u, u, h)) {
+    Mat kmm = kmm0;
+    kmm.diagonal().array() += kInducingRidge;
+    lk = factorise(kmm, name + ": inducing kernel matrix Kmm");
+    kmn = seArdKernel(u, x, h);
+    v0 = lk.matrixL().solve(kmn);
+    gap = (sf2 - v0.colwise().squaredNorm().array()).transpose();
+  }
+};
+
 /// FITC's evidence (variational == false) or the VFE bound (true), item 3 or 4 of the header:
 /// one code path, since the bound is FITC's formula with Gamma = 1, a trace term, and
 /// W - I / sn^2 in the gradient where FITC has W - diag(W).
@@ -199,23 +245,8 @@ Objective sparseNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& in
   const Index n = inputs.rows();
   const Index D = inputs.cols();
   const Index E = targets.cols();
-  if (n == 0 || D == 0 || E == 0) throw InvalidArgument(name + ": no training data");
-  requireSize(targets, n, E, name + " training targets (n x E)");
-  requireSize(hyp, D + 2, E, name + " hyp ((D+2) x E)");
-  requireFinite(inputs, name + " training inputs");
-  requireFinite(targets, name + " training targets");
-  requireFinite(hyp, name + " hyp");
+  const Index m = requireSparseArguments(inducing, inputs, &targets, hyp, name);
   const auto sets = static_cast<Index>(inducing.size());
-  if (sets != 1 && sets != E) {
-    throw InvalidArgument(
-        name + ": inducing inputs must be one shared set or one set per output");
-  }
-  const Index m = inducing.front().rows();
-  if (m == 0) throw InvalidArgument(name + ": no inducing inputs");
-  for (const Mat& u : inducing) {
-    requireSize(u, m, D, name + " inducing inputs (m x D, the same m for every set)");
-    requireFinite(u, name + " inducing inputs");
-  }
 
   const RowVec c = centreOf(inputs);
   const Mat x = inputs.rowwise() - c;
@@ -231,13 +262,12 @@ Objective sparseNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& in
     const double sf2 = std::exp(2.0 * h(D));
     const double sig = std::exp(2.0 * h(D + 1));
 
-    const Mat kmm0 = seArdKernel(u, u, h);
-    Mat kmm = kmm0;
-    kmm.diagonal().array() += kInducingRidge;
-    const Eigen::LLT<Mat> lk = factorise(kmm, name + ": inducing kernel matrix Kmm");
-    const Mat kmn = seArdKernel(u, x, h);
-    const Mat v0 = lk.matrixL().solve(kmn);  // L^{-1} Kmn
-    const Eigen::ArrayXd gap = (sf2 - v0.colwise().squaredNorm().array()).transpose();  // diag(K - Q)
+    const NystromFactor f(u, x, h, sf2, name);
+    const Mat& kmm0 = f.kmm0;
+    const Eigen::LLT<Mat>& lk = f.lk;
+    const Mat& kmn = f.kmn;
+    const Mat& v0 = f.v0;  // L^{-1} Kmn
+    const Eigen::ArrayXd& gap = f.gap;  // diag(K - Q)
     const Eigen::ArrayXd gamma =
         variational ? Eigen::ArrayXd::Ones(n).eval() : (1.0 + gap / sig).eval();
     if (!(gamma > 0.0).all()) {
@@ -313,32 +343,17 @@ Objective vfeNegLogLikelihood(const std::vector<Mat>& inducing, const Mat& input
 }
 
 Vec inducingCoverageGap(const std::vector<Mat>& inducing, const Mat& inputs, const Mat& hyp) {
-  const Index n = inputs.rows(), D = inputs.cols(), E = hyp.cols();
-  if (n == 0 || D == 0 || E == 0) throw InvalidArgument("inducing coverage: no training data");
-  requireSize(hyp, D + 2, E, "inducing coverage hyp ((D+2) x E)");
-  requireFinite(inputs, "inducing coverage training inputs");
-  requireFinite(hyp, "inducing coverage hyp");
+  const std::string name = "inducing coverage";
+  const Index D = inputs.cols(), E = hyp.cols();
+  requireSparseArguments(inducing, inputs, nullptr, hyp, name);
   const auto sets = static_cast<Index>(inducing.size());
-  if (sets != 1 && sets != E) {
-    throw InvalidArgument("inducing coverage: inducing inputs must be one shared set or one set per output");
-  }
-  for (const Mat& u : inducing) {
-    if (u.rows() == 0) throw InvalidArgument("inducing coverage: no inducing inputs");
-    requireSize(u, inducing.front().rows(), D, "inducing coverage inducing inputs (m x D, the same m for every set)");
-    requireFinite(u, "inducing coverage inducing inputs");
-  }
   const RowVec c = centreOf(inputs);
   const Mat x = inputs.rowwise() - c;
   Vec out(E);
   parallelFor(E, [&](Index a) {
     const Mat u = inducing[sets == 1 ? 0 : static_cast<std::size_t>(a)].rowwise() - c;
-    const Vec h = hyp.col(a);
-    const double sf2 = std::exp(2.0 * h(D));
-    Mat kmm = seArdKernel(u, u, h);
-    kmm.diagonal().array() += kInducingRidge;
-    const Eigen::LLT<Mat> lk = factorise(kmm, "inducing coverage: inducing kernel matrix Kmm");
-    const Mat v0 = lk.matrixL().solve(seArdKernel(u, x, h));
-    out(a) = (sf2 - v0.colwise().squaredNorm().array()).mean() / sf2;
+    const double sf2 = std::exp(2.0 * hyp(D, a));
+    out(a) = NystromFactor(u, x, hyp.col(a), sf2, name).gap.mean() / sf2;
   });
   return out;
 }

@@ -11,6 +11,11 @@ namespace pilco {
 /// with FITC's equations.
 enum class InducingObjective { Fitc, Variational };
 
+/// The objective's name in scenario and model files: "fitc" or "vfe".
+constexpr const char* inducingObjectiveKey(InducingObjective o) {
+  return o == InducingObjective::Variational ? "vfe" : "fitc";
+}
+
 struct GpTrainingOptions {
   Index inducingPoints = 300;  ///< FITC when there are more training points than this
   bool sharedInducing = true;  ///< one set of inducing inputs for all outputs

@@ -630,8 +630,9 @@ void registerDynamicsModels(DynamicsModelRegistry& r) {
            s.sparseMemory = b["sparse_memory"].as<Index>();
            s.sparseStepScaling = b["sparse_scaling"].Scalar() == "step";
            s.sparseSkipPredictedRejections = b["sparse_skip_predicted_rejections"].as<bool>();
-           s.sparseObjective = b["sparse_objective"].Scalar() == "vfe" ? InducingObjective::Variational
-                                                                      : InducingObjective::Fitc;
+           s.sparseObjective = b["sparse_objective"].Scalar() == inducingObjectiveKey(InducingObjective::Variational)
+                                   ? InducingObjective::Variational
+                                   : InducingObjective::Fitc;
            s.signalToNoise = b["signal_to_noise"].as<double>();
            s.lengthScaleRatio = b["length_scale_ratio"].as<double>();
            return s;

@@ -31,7 +31,7 @@ ModelFileData modelFileData(const Scenario& sc, const GpTrainingResult& r) {
     f.inducing_training = InducingTraining{r.sparseObjectiveBefore, r.sparseObjectiveAfter,
                                            static_cast<long>(r.sparseIterations),
                                            static_cast<long>(r.sparseEvaluations), statusText(r.sparseStatus),
-                                           r.sparseObjective == InducingObjective::Variational ? "vfe" : "fitc"};
+                                           inducingObjectiveKey(r.sparseObjective)};
   }
   for (std::size_t a = 0; a < r.outputs.size(); ++a) {
     const OutputTraining& o = r.outputs[a];
