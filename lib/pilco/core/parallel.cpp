@@ -3,6 +3,7 @@
 #include <sched.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
@@ -17,6 +18,25 @@ namespace {
 
 thread_local bool insideTask = false;  // nested loops run serially instead of deadlocking
 
+// A sleeping thread takes tens of microseconds to wake, as long as a whole GP prediction with
+// few training points; so the threads wait this long awake, checking a flag, before they sleep.
+// The loops of one policy evaluation come closer together than this, and a run between them
+// (Ipopt's own step, a rollout) lets the threads sleep after it.
+constexpr std::chrono::microseconds kAwakeWait{200};
+
+/// Polls `ready` for at most kAwakeWait; true once it holds.
+template <class Ready>
+bool waitAwake(const Ready& ready) {
+  const auto until = std::chrono::steady_clock::now() + kAwakeWait;
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (ready()) return true;
+      __builtin_ia32_pause();
+    }
+    if (std::chrono::steady_clock::now() >= until) return ready();
+  }
+}
+
 class Pool {
  public:
   explicit Pool(int threads) {
@@ -26,6 +46,7 @@ class Pool {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       stop_ = true;
+      stopping_.store(true);
     }
     wake_.notify_all();
     for (auto& w : workers_) w.join();
@@ -45,9 +66,11 @@ class Pool {
       done_.store(0);
       error_ = nullptr;
       ++generation_;
+      published_.store(generation_, std::memory_order_release);
     }
     wake_.notify_all();
     work(task, count);
+    waitAwake([&] { return done_.load() == count && busy_.load() == 0; });
     std::unique_lock<std::mutex> lock(mutex_);
     // Every worker that joined this loop must have left it before its counters are reset for
     // the next one: a worker that read next_ before the reset would otherwise take an index of
@@ -83,6 +106,7 @@ class Pool {
     for (;;) {
       const std::function<void(Index)>* task = nullptr;
       Index count = 0;
+      waitAwake([&] { return published_.load(std::memory_order_acquire) != seen || stopping_.load(); });
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [&] { return stop_ || (generation_ != seen && task_ != nullptr); });
@@ -110,8 +134,10 @@ class Pool {
   std::atomic<Index> next_{0}, done_{0};
   std::exception_ptr error_;
   std::uint64_t generation_ = 0;
-  int busy_ = 0;  // workers inside the current loop
+  std::atomic<std::uint64_t> published_{0};  // generation_, for the threads waiting awake
+  std::atomic<int> busy_{0};  // workers inside the current loop; changed under mutex_
   bool stop_ = false;
+  std::atomic<bool> stopping_{false};
 };
 
 std::atomic<int>& requestedThreads() {

@@ -18,6 +18,13 @@ namespace {
 // Jitter of the inducing-point kernel matrix, as in the original FITC code (absolute).
 constexpr double kInducingRidge = 1e-6;
 
+// Threads pay off once the n_a x n_b terms of a pair outweigh handing out the tasks: from
+// 64 x 64 for the values alone, and from 32 x 32 for the values with derivatives, whose D x D
+// sums per pair add to each task (at n = 40 the cart-pole's prediction takes 68 instead of
+// 78 us on two threads; pilco_bench --call gp).
+constexpr Index kParallelWork = 64 * 64;
+constexpr Index kParallelPairsWithDerivativesWork = 32 * 32;
+
 GpPredictor::Output fullOutput(const GpModel& model, Index a, bool withUncertainty) {
   GpPredictor::Output out;
   const Index D = model.inputDim();
@@ -419,10 +426,10 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
       }
     }
   };
-  // Threads pay off only once the pairs' n x n terms outweigh handing out the tasks (the same
-  // rule as for the pairs below); with derivatives each output's D x D x D sums are worth it.
+  // With derivatives each output's D x D x D sums are worth a thread from kParallelWork terms
+  // of a pair on.
   const Index pairWork = out_.front().centres.rows() * out_.back().centres.rows();
-  if (d && pairWork >= 64 * 64) {
+  if (d && pairWork >= kParallelWork) {
     parallelFor(E, outputTask);
   } else {
     for (Index a = 0; a < E; ++a) outputTask(a);
@@ -446,7 +453,7 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
         pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)], oa.beta,
                    ob.beta, weights, s, d, block);
   };
-  if (pairWork >= 64 * 64) {
+  if (pairWork >= (d ? kParallelPairsWithDerivativesWork : kParallelWork)) {
     parallelFor(numPairs, pairTask);
   } else {
     for (Index k = 0; k < numPairs; ++k) pairTask(k);
