@@ -270,13 +270,29 @@ void diagonalSums(const PairExponent& q, const Mat& Z, const Mat& W, bool derivs
 // which reduce to the row sums r and column sums c of Omega and the product Omega zeta_b:
 // O(n^2 D) in all. Y_a = R^{-T} Lambda_a^{-1} stays of the size of s^{-1} however small the
 // length-scales, where zeta Lambda^{-1} alone would overflow.
-PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& betaA,
-                     const Vec& betaB, const Mat* weights, const Mat& s, bool derivs, Mat& E) {
-  const Eigen::ArrayXd lambdaSum = ta.invLambda + tb.invLambda;
-  Mat R = s * lambdaSum.matrix().asDiagonal();
-  R.diagonal().array() += 1.0;
-  const Eigen::PartialPivLU<Mat> luR(R);
-  const Mat Rinv = luR.inverse();
+// Storage of one pair's intermediate terms, kept per thread: the many predictions of a policy
+// evaluation reuse it instead of allocating it for every pair of every step (the products
+// themselves are the same).
+struct PairWorkspace {
+  Eigen::ArrayXd lambdaSum;
+  Mat R, Rinv, Xi;
+  Eigen::PartialPivLU<Mat> luR;
+  Vec quadA;
+  PairExponent q;
+  PairSums sums;
+  Mat E;  // a block of kernel terms
+};
+
+void pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& betaA, const Vec& betaB,
+                const Mat* weights, const Mat& s, bool derivs, PairWorkspace& ws, PairTerms& out) {
+  ws.lambdaSum = ta.invLambda + tb.invLambda;
+  const Eigen::ArrayXd& lambdaSum = ws.lambdaSum;
+  ws.R = s * lambdaSum.matrix().asDiagonal();
+  ws.R.diagonal().array() += 1.0;
+  ws.luR.compute(ws.R);
+  const Eigen::PartialPivLU<Mat>& luR = ws.luR;
+  ws.Rinv = luR.inverse();
+  const Mat& Rinv = ws.Rinv;
   // log |R|^{-1/2}: as the original computes it on the separable path (the covariances of
   // nearly known outputs are differences of terms 1e8 times their size, so even this rounding
   // shows in the last digits the reference vectors check); from the factors on the direct path,
@@ -284,12 +300,14 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
   const auto logTFactors = [&] { return -0.5 * luR.matrixLU().diagonal().array().abs().log().sum(); };
   const double det = luR.determinant();
   const double logT = std::isfinite(det) && det > 0 ? std::log(1.0 / std::sqrt(det)) : logTFactors();
-  PairExponent q;
+  PairExponent& q = ws.q;
   {
-    Mat Xi = Rinv * s;  // R^{-1} s, symmetric
+    Mat& Xi = ws.Xi;
+    Xi.noalias() = Rinv * s;  // R^{-1} s, symmetric
     Xi = 0.5 * (Xi + Xi.transpose());
-    q.A = ta.zetaScaled * Xi;
-    const Vec quadA = 0.5 * (q.A.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
+    q.A.noalias() = ta.zetaScaled * Xi;
+    ws.quadA = 0.5 * (q.A.array() * ta.zetaScaled.array()).rowwise().sum().matrix();
+    const Vec& quadA = ws.quadA;
     const Vec quadB = 0.5 * ((tb.zetaScaled * Xi).array() * tb.zetaScaled.array()).rowwise().sum().matrix();
     q.u = ta.logK + quadA;
     q.w = (tb.logK + quadB).array() + logT;
@@ -321,15 +339,14 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
   // (separable form, as R^{-T} multiplies it below) or zeta (direct form, where
   // zeta Lambda^{-1} may overflow and Y = R^{-T} Lambda^{-1} is formed first).
   const Mat& Z = q.separable ? tb.zetaScaled : tb.zeta;
-  PairSums sums;
+  PairSums& sums = ws.sums;
   if (weights == nullptr) {
-    offDiagonalSums(q, Z, betaA, betaB, derivs, sums, E);
+    offDiagonalSums(q, Z, betaA, betaB, derivs, sums, ws.E);
   } else {
-    diagonalSums(q, Z, *weights, derivs, sums, E);
+    diagonalSums(q, Z, *weights, derivs, sums, ws.E);
   }
-  PairTerms out;
   out.value = sums.value;
-  if (!derivs) return out;
+  if (!derivs) return;
   const Vec& r = sums.r;
   const Vec& c = sums.c;
   // Every sum below is a D x D product of n x D factors.
@@ -351,7 +368,6 @@ PairTerms pairMoment(const OutputTerms& ta, const OutputTerms& tb, const Vec& be
     out.ds = 0.5 * (Ya * ArA * Ya.transpose() + Yb * BcB * Yb.transpose() + cross + cross.transpose());
   }
   out.ds -= 0.5 * out.value * symmetricPart(lambdaSum.matrix().asDiagonal() * Rinv);
-  return out;
 }
 
 }  // namespace
@@ -377,7 +393,10 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
   }
 
   // 1) Means and s^{-1} cov(x, f), output by output (each writes only its own rows).
-  std::vector<OutputTerms> terms(static_cast<std::size_t>(E));
+  // Reused from one prediction to the next (the tasks use the caller's, as for the pairs below).
+  thread_local std::vector<OutputTerms> termsStorage;
+  std::vector<OutputTerms>& terms = termsStorage;
+  terms.resize(static_cast<std::size_t>(E));
   const auto outputTask = [&](Index a) {
     const Output& o = out_[static_cast<std::size_t>(a)];
     OutputTerms& tt = terms[static_cast<std::size_t>(a)];
@@ -437,21 +456,24 @@ GaussianMap GpPredictor::predict(const Vec& m, const Mat& sIn, Derivatives deriv
 
   // 2) Non-central second moments, pair by pair; the pairs are independent.
   const Index numPairs = E * (E + 1) / 2;
-  std::vector<PairTerms> pairs(static_cast<std::size_t>(numPairs));
+  // Reused, as the pairs' workspaces. Named through a local reference: the tasks below refer
+  // to the caller's vector, where a thread_local named in them would be each thread's own.
+  thread_local std::vector<PairTerms> pairsStorage;
+  std::vector<PairTerms>& pairs = pairsStorage;
+  pairs.resize(static_cast<std::size_t>(numPairs));
   std::vector<std::pair<Index, Index>> index;
   for (Index a = 0; a < E; ++a)
     for (Index b = 0; b <= a; ++b) index.emplace_back(a, b);
 
   const bool meanOnly = kind_ == GpKind::MeanOnly;
   const auto pairTask = [&](Index k) {
-    thread_local Mat block;  // per-thread buffer for a block of kernel terms
+    thread_local PairWorkspace workspace;
     const auto [a, b] = index[static_cast<std::size_t>(k)];
     const Output& oa = out_[static_cast<std::size_t>(a)];
     const Output& ob = out_[static_cast<std::size_t>(b)];
     const Mat* weights = (a == b && !meanOnly) ? &diagWeights_[static_cast<std::size_t>(a)] : nullptr;
-    pairs[static_cast<std::size_t>(k)] =
-        pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)], oa.beta,
-                   ob.beta, weights, s, d, block);
+    pairMoment(terms[static_cast<std::size_t>(a)], terms[static_cast<std::size_t>(b)], oa.beta,
+               ob.beta, weights, s, d, workspace, pairs[static_cast<std::size_t>(k)]);
   };
   if (pairWork >= (d ? kParallelPairsWithDerivativesWork : kParallelWork)) {
     parallelFor(numPairs, pairTask);
