@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "pilco/core/parallel.hpp"
@@ -30,6 +32,20 @@ TEST_CASE("back-to-back parallel loops of growing size run each task of each loo
     parallelFor(3, b);
     for (const auto& h : first) wrong += h.load() != 1;
     for (const auto& h : second) wrong += h.load() != 1;
+  }
+  CHECK(wrong.load() == 0);
+}
+
+TEST_CASE("loops further apart than the threads wait awake still run every task once",
+          "[core][threads]") {
+  // The threads poll for 200 us after a loop, then sleep: loops that follow after a pause must
+  // wake them, and loops that follow at once must find them awake.
+  std::atomic<int> wrong{0};
+  for (int round = 0; round < 40; ++round) {
+    std::vector<std::atomic<int>> hits(7);
+    parallelFor(7, [&](Index k) { hits[static_cast<std::size_t>(k)]++; });
+    for (const auto& h : hits) wrong += h.load() != 1;
+    std::this_thread::sleep_for(std::chrono::microseconds(round % 2 == 0 ? 50 : 400));
   }
   CHECK(wrong.load() == 0);
 }

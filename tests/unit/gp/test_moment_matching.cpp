@@ -4,6 +4,7 @@
 
 #include "gp/gp_fixtures.hpp"
 #include "pilco/core/error.hpp"
+#include "pilco/core/parallel.hpp"
 #include "pilco/core/random.hpp"
 #include "pilco/gp/moment_matching.hpp"
 #include "support/reference.hpp"
@@ -81,6 +82,40 @@ TEST_CASE("the derivative path and the value path give the same moments", "[gp]"
     CHECK((a.M - b.M).cwiseAbs().maxCoeff() == 0.0);
     CHECK((a.S - b.S).cwiseAbs().maxCoeff() < 1e-12 * (1.0 + b.S.cwiseAbs().maxCoeff()));
     CHECK((a.C - b.C).cwiseAbs().maxCoeff() == 0.0);
+  }
+}
+
+TEST_CASE("a GP prediction is the same spread over the threads, run serially and repeated",
+          "[gp][threads]") {
+  // Inside a task, the prediction's own loops run serially on that thread; outside, its outputs
+  // and pairs are spread over the pool from 32 x 32 terms on. The pair terms are kept per thread
+  // and reused, so predictions of two models in turn must not see each other's.
+  Rng rng(23);
+  for (const Index n : {20, 40, 70}) {
+    const GpModel first = randomGpModel(rng, n, 5, 4);
+    const GpModel second = randomGpModel(rng, n / 2 + 3, 3, 2);
+    const GpPredictor gpFirst(first, GpKind::Full), gpSecond(second, GpKind::Full);
+    const Vec m1 = rng.normalVector(5), m2 = rng.normalVector(3);
+    const Mat s1 = rng.spdMatrix(5, 0.3), s2 = rng.spdMatrix(3, 0.2);
+    const GaussianMap spread = gpFirst.predict(m1, s1, Derivatives::Input);
+    const GaussianMap other = gpSecond.predict(m2, s2, Derivatives::Input);
+    GaussianMap serial, again;
+    parallelFor(2, [&](Index k) {
+      if (k == 0) serial = gpFirst.predict(m1, s1, Derivatives::Input);
+    });
+    (void)gpSecond.predict(m2, s2, Derivatives::Input);
+    again = gpFirst.predict(m1, s1, Derivatives::Input);
+    const GaussianMap otherAgain = gpSecond.predict(m2, s2, Derivatives::Input);
+    for (const GaussianMap* g : {&serial, &again}) {
+      CHECK(g->M == spread.M);
+      CHECK(g->S == spread.S);
+      CHECK(g->C == spread.C);
+      CHECK(g->dSdm == spread.dSdm);
+      CHECK(g->dSds == spread.dSds);
+      CHECK(g->dCds == spread.dCds);
+    }
+    CHECK(otherAgain.S == other.S);
+    CHECK(otherAgain.dSds == other.dSds);
   }
 }
 
