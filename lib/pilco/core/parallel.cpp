@@ -28,12 +28,15 @@ constexpr std::chrono::microseconds kAwakeWait{200};
 template <class Ready>
 bool waitAwake(const Ready& ready) {
   const auto until = std::chrono::steady_clock::now() + kAwakeWait;
-  for (;;) {
+  for (int round = 1;; ++round) {
     for (int i = 0; i < 64; ++i) {
       if (ready()) return true;
       __builtin_ia32_pause();
     }
     if (std::chrono::steady_clock::now() >= until) return ready();
+    // Now and then, a thread of another process waiting for this core goes first (where runs
+    // share the cores, the waiting would otherwise take their time).
+    if (round % 8 == 0) sched_yield();
   }
 }
 
