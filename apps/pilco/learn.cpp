@@ -130,7 +130,8 @@ Command setupLearn(CLI::App& parent) {
       "fraction over that many iterations; max_step: the largest change of any parameter\n"
       "in one iteration, longer steps are cut back; skip_predicted_rejections: trial points\n"
       "that a quadratic through J, its slope and the last rejected point predicts to raise J\n"
-      "are cut back unevaluated; max_seconds: a wall-time cap) and\n"
+      "are cut back unevaluated; max_seconds: a wall-time cap; max_length_scale: an upper\n"
+      "bound on the RBF policy's length-scales) and\n"
       "learning.parameter_bounds. Progress is logged; the best parameters evaluated are written,\n"
       "whatever the optimiser's status. Ctrl-C stops the optimisation and writes the best so far.\n"
       "Exit code 4 when not even the start policy can be evaluated on the model.");

@@ -1,5 +1,6 @@
 #include "pilco/learn/policy_learning.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -28,6 +29,7 @@ PolicyLearningSettings policyLearningSettings(const Scenario& scenario) {
   s.maxSeconds = o.maxSeconds;
   s.maxStep = o.maxStep;
   s.skipPredictedRejections = o.skipPredictedRejections;
+  s.maxLengthScale = o.maxLengthScale;
   s.parameterMin = o.parameterMin;
   s.parameterMax = o.parameterMax;
   return s;
@@ -77,9 +79,13 @@ PolicyLearningResult learnPolicy(const PolicyEvaluationProblem& problem, const P
   // iteration: the gradient is computed only at the points Ipopt accepts.
   ms.lazyGradient = settings.lazyGradient;
   Vec x0 = start.params();
-  if (std::isfinite(settings.parameterMin) || std::isfinite(settings.parameterMax)) {
+  const std::vector<Index> lengthScales =
+      settings.maxLengthScale > 0 ? start.logLengthScaleIndices() : std::vector<Index>{};
+  if (std::isfinite(settings.parameterMin) || std::isfinite(settings.parameterMax) || !lengthScales.empty()) {
     ms.lower = Vec::Constant(x0.size(), settings.parameterMin);
     ms.upper = Vec::Constant(x0.size(), settings.parameterMax);
+    const double logMax = std::log(settings.maxLengthScale);
+    for (Index i : lengthScales) ms.upper(i) = std::max(std::min(ms.upper(i), logMax), ms.lower(i));
     x0 = x0.cwiseMax(ms.lower).cwiseMin(ms.upper);
   }
   StallRule stall(settings.stallIterations, settings.stallTolerance);

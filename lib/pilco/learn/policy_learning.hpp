@@ -61,6 +61,9 @@ struct PolicyLearningSettings {
   bool lazyGradient = true;
   /// Wall-time cap in seconds (status "Time_Limit"; 0: none).
   double maxSeconds = 0;
+  /// Upper bound on the policy's length-scales (Policy::logLengthScaleIndices), in the
+  /// inputs' units (0: none); within the box below. A start beyond it is moved onto it.
+  double maxLengthScale = 0;
   /// Box bounds on every parameter (infinite: none). A start outside is moved into the box.
   double parameterMin = -std::numeric_limits<double>::infinity();
   double parameterMax = std::numeric_limits<double>::infinity();

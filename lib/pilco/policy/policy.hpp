@@ -5,6 +5,7 @@
 // gaussian_map.hpp; dXdp columns follow each policy's parameter order.
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "pilco/core/gaussian_map.hpp"
 #include "pilco/gp/gp_model.hpp"
@@ -22,6 +23,9 @@ class Policy {
   [[nodiscard]] virtual Vec params() const = 0;
   virtual void setParams(const Vec& p) = 0;
   [[nodiscard]] virtual std::unique_ptr<Policy> clone() const = 0;
+  /// The positions in params() of the policy's log length-scales, if it has any (the RBF
+  /// network's), so that a search can bound them.
+  [[nodiscard]] virtual std::vector<Index> logLengthScaleIndices() const { return {}; }
 
   /// Moments of the control for x ~ N(m, s). Derivatives::Input adds dXdm, dXds;
   /// Derivatives::All also dXdp. Throws InvalidArgument unless m has inputDim() finite entries
@@ -112,6 +116,8 @@ class RbfPolicy final : public Policy {
   [[nodiscard]] Vec params() const override;
   void setParams(const Vec& p) override;
   [[nodiscard]] std::unique_ptr<Policy> clone() const override { return std::make_unique<RbfPolicy>(*this); }
+  /// The first D rows of hyp, one column per output.
+  [[nodiscard]] std::vector<Index> logLengthScaleIndices() const override;
   [[nodiscard]] const Mat& centres() const { return centres_; }
   [[nodiscard]] const Mat& targets() const { return targets_; }
   [[nodiscard]] const Mat& hyp() const { return hyp_; }
@@ -153,6 +159,7 @@ class SquashedPolicy final : public Policy {
   [[nodiscard]] Vec params() const override { return inner_->params(); }
   void setParams(const Vec& p) override { inner_->setParams(p); }
   [[nodiscard]] std::unique_ptr<Policy> clone() const override { return std::make_unique<SquashedPolicy>(*this); }
+  [[nodiscard]] std::vector<Index> logLengthScaleIndices() const override { return inner_->logLengthScaleIndices(); }
   [[nodiscard]] const Policy& inner() const { return *inner_; }
   [[nodiscard]] const Vec& maxU() const { return maxU_; }
   [[nodiscard]] bool contractsInPullback() const override { return inner_->contractsInPullback(); }

@@ -64,6 +64,15 @@ Vec RbfPolicy::params() const {
   return p;
 }
 
+std::vector<Index> RbfPolicy::logLengthScaleIndices() const {
+  // params() starts with vec(hyp): rows 0..D-1 of each output's column are its log length-scales.
+  const Index D = centres_.cols(), rows = hyp_.rows();
+  std::vector<Index> out;
+  for (Index a = 0; a < hyp_.cols(); ++a)
+    for (Index r = 0; r < D; ++r) out.push_back(vecIndex(r, a, rows));
+  return out;
+}
+
 void RbfPolicy::setParams(const Vec& p) {
   requireVectorSize(p, numParams(), "RBF policy: parameters");
   requireFinite(p, "RBF policy: parameters");

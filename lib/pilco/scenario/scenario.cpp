@@ -172,6 +172,15 @@ spec::NodePtr buildScenarioSpec() {
                                                    "RBF policy's length-scales) cannot carry "
                                                    "the policy off in one step",
                                                    Range{0.0, std::nullopt}, 10.0)),
+                             optional("max_length_scale",
+                                      spec::number("upper bound on the RBF policy's length-scales "
+                                                   "during policy optimisation, in each input's "
+                                                   "units (0: none); a start policy with longer "
+                                                   "ones starts at the bound. A length-scale far "
+                                                   "beyond an input's range makes the policy "
+                                                   "blind to it, with a gradient too small to "
+                                                   "bring it back",
+                                                   Range{0.0, std::nullopt}, 0.0)),
                              optional("skip_predicted_rejections",
                                       spec::boolean("refuse, without computing J, the line "
                                                     "search's trial points that the quadratic "
@@ -179,7 +188,7 @@ spec::NodePtr buildScenarioSpec() {
                                                     "J at the last rejected trial point predicts "
                                                     "to raise J; the optimiser then halves its "
                                                     "step as for a point beyond max_step (none "
-                                                    "with parameter_bounds)",
+                                                    "with parameter_bounds or max_length_scale)",
                                                     true)),
                              optional("restart_when_stuck",
                                       spec::boolean("when the search from the previous policy "
@@ -666,6 +675,7 @@ Scenario scenarioFromDocument(const YAML::Node& raw, const std::string& source) 
   sc.learning.optimiser.freshStartsUntilSolved = learning["optimiser"]["fresh_starts_until_solved"].as<bool>();
   sc.learning.optimiser.freshStartMargin = learning["optimiser"]["fresh_start_margin"].as<double>();
   sc.learning.optimiser.maxStep = learning["optimiser"]["max_step"].as<double>();
+  sc.learning.optimiser.maxLengthScale = learning["optimiser"]["max_length_scale"].as<double>();
   sc.learning.optimiser.skipPredictedRejections =
       learning["optimiser"]["skip_predicted_rejections"].as<bool>();
   sc.learning.optimiser.restartWhenStuck = learning["optimiser"]["restart_when_stuck"].as<bool>();

@@ -50,6 +50,7 @@ struct OptimiserSettings {
   bool freshStartsUntilSolved = false;  ///< pilco run: no fresh starts once a trial has solved the task
   double freshStartMargin = 0;         ///< relative J advantage a fresh start needs over the previous policy
   double maxStep = 10.0;               ///< largest parameter change per iteration (0: none)
+  double maxLengthScale = 0;           ///< upper bound on the policy's length-scales (0: none)
   bool restartWhenStuck = true;        ///< a search that made no progress is tried again fresh
   bool skipPredictedRejections = true;  ///< line-search points predicted to raise J not evaluated
   double parameterMin = -std::numeric_limits<double>::infinity();

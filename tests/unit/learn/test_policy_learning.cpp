@@ -328,6 +328,44 @@ TEST_CASE("policy optimisation: the step limit bounds every parameter's change p
   CHECK((free.policy->params() - start->params()).lpNorm<Eigen::Infinity>() > moved);
 }
 
+TEST_CASE("policy optimisation: max_length_scale bounds the policy's length-scales alone", "[learn]") {
+  const Pipeline p = pipeline();
+  const auto start = referencePolicy(p, "initial_policy");
+  const std::vector<Index> idx = start->logLengthScaleIndices();
+  REQUIRE(!idx.empty());
+  const Vec x0 = start->params();
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+  for (Index i : idx) {
+    lowest = std::min(lowest, x0(i));
+    highest = std::max(highest, x0(i));
+  }
+  REQUIRE(lowest < highest);
+  PolicyLearningSettings settings;
+  settings.maxIterations = 10;
+  const PolicyLearningResult free = learnPolicy(p.problem, *start, settings);
+  // A bound at the start's shortest length-scale: every other one starts on it.
+  settings.maxLengthScale = std::exp(lowest);
+  const PolicyLearningResult bounded = learnPolicy(p.problem, *start, settings);
+  CHECK(bounded.value < bounded.initialValue);
+  CHECK(bounded.value != free.value);
+  const Vec x = bounded.policy->params();
+  std::vector<bool> isLengthScale(static_cast<std::size_t>(x.size()), false);
+  for (Index i : idx) {
+    isLengthScale[static_cast<std::size_t>(i)] = true;
+    CHECK(x(i) <= lowest + 1e-12 * std::abs(lowest));
+  }
+  // Only the length-scales are bounded: some other parameter ends above the bound.
+  bool otherAbove = false;
+  for (Index i = 0; i < x.size(); ++i)
+    otherAbove = otherAbove || (!isLengthScale[static_cast<std::size_t>(i)] && x(i) > lowest + 0.1);
+  CHECK(otherAbove);
+  // The scenario key: 0 (none) by default, the bound in the input's units.
+  Scenario sc = loadScenario(kRoot + "/configs/cartpole.yaml");
+  CHECK(sc.learning.optimiser.maxLengthScale == 0);
+  sc.learning.optimiser.maxLengthScale = 7.5;
+  CHECK(policyLearningSettings(sc).maxLengthScale == 7.5);
+}
+
 TEST_CASE("policy optimisation: the stopping rule ends a search that no longer improves", "[learn][stop]") {
   const Pipeline p = pipeline();
   const auto start = referencePolicy(p, "initial_policy");

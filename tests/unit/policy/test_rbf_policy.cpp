@@ -84,6 +84,22 @@ TEST_CASE("RBF policy parameters are [vec(hyp); vec(centres); vec(targets)]", "[
   CHECK(policy->targets() == unvec(p.tail(6), 3, 2));
 }
 
+TEST_CASE("RBF policy: its log length-scales are the first D rows of hyp in the parameters",
+          "[policy][rbf]") {
+  Rng rng(5);
+  auto policy = randomRbf(rng, 3, 2, 4);  // D = 3 inputs, 2 outputs: hyp is 5 x 2
+  const std::vector<Index> idx = policy->logLengthScaleIndices();
+  REQUIRE(idx.size() == 6);
+  const Vec p = policy->params();
+  Index k = 0;
+  for (Index a = 0; a < 2; ++a)
+    for (Index r = 0; r < 3; ++r) CHECK(p(idx[static_cast<std::size_t>(k++)]) == policy->hyp()(r, a));
+  // The squashed policy passes its inner policy's on; a linear policy has none.
+  const SquashedPolicy squashed(policy->clone(), Vec::Ones(2));
+  CHECK(squashed.logLengthScaleIndices() == idx);
+  CHECK(LinearPolicy(Mat::Ones(2, 3), Vec::Zero(2)).logLengthScaleIndices().empty());
+}
+
 TEST_CASE("RBF policy control is the GP mean at the state", "[policy][rbf]") {
   Rng rng(21);
   const auto policy = randomRbf(rng, 4, 2, 10);

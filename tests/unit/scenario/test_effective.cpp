@@ -115,10 +115,11 @@ TEST_CASE("the effective scenario fills in every default", "[scenario][effective
         std::vector<std::string>{"max_iterations", "max_evaluations", "tolerance", "memory", "quasi_newton_scaling",
                                  "evaluations_per_iteration",
                                  "stall_iterations", "stall_tolerance", "max_seconds", "max_step",
-                                 "skip_predicted_rejections", "restart_when_stuck", "fresh_starts",
+                                 "max_length_scale", "skip_predicted_rejections", "restart_when_stuck", "fresh_starts",
                                  "fresh_starts_until_solved", "fresh_start_margin"});
   CHECK(scalarAt(optimiser["max_iterations"]) == "150");
   CHECK(scalarAt(optimiser["max_evaluations"]) == "0");
+  CHECK(scalarAt(optimiser["max_length_scale"]) == "0");
   CHECK(optimiser["tolerance"].as<double>() == 1e-6);
   CHECK(scalarAt(optimiser["memory"]) == "100");
   CHECK(scalarAt(optimiser["quasi_newton_scaling"]) == "step");
